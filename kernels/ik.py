@@ -1,0 +1,244 @@
+"""Batched inverse kinematics: Levenberg-Marquardt on the TCP pose error, many restarts per target.
+
+One thread runs one restart of one target entirely in registers: FK along the base-to-TCP chain, the
+geometric Jacobian J (6 x dof; column j = [a_j x (p_tcp - o_j); a_j] for a revolute joint with world axis
+a_j through o_j), and the damped step dq = J^T (J J^T + lambda I)^-1 e with e = [position error; rotation
+error as a rotation vector]. A step that lowers |e| is kept and lambda shrinks; otherwise the thread
+returns to its best point and lambda grows (Levenberg 1944, Marquardt 1963; Nakamura & Hanafusa 1986 for
+damped least squares in IK). Joints are clamped to their limits after every step. A second kernel picks
+one answer per target.
+"""
+
+
+import functools
+
+import numpy as np
+import warp as wp
+
+from kernels.kinematics import JOINT_REVOLUTE, KinematicArrays, joint_motion
+
+mat66 = wp.types.matrix(shape=(6, 6), dtype=float)
+vec6 = wp.types.vector(length=6, dtype=float)
+
+
+@wp.func
+def cholesky_solve6(A: mat66, b: vec6):
+    """Solve A x = b for a symmetric positive definite 6x6 A (Cholesky, then two triangular solves)."""
+    L = mat66()
+    for i in range(6):
+        for j in range(i + 1):
+            s = A[i, j]
+            for k in range(j):
+                s -= L[i, k] * L[j, k]
+            if i == j:
+                L[i, i] = wp.sqrt(wp.max(s, 1e-12))
+            else:
+                L[i, j] = s / L[j, j]
+    y = vec6()
+    for i in range(6):
+        s = b[i]
+        for k in range(i):
+            s -= L[i, k] * y[k]
+        y[i] = s / L[i, i]
+    x = vec6()
+    for ii in range(6):
+        i = 5 - ii
+        s = y[i]
+        for k in range(i + 1, 6):
+            s -= L[k, i] * x[k]
+        x[i] = s / L[i, i]
+    return x
+
+
+@wp.func
+def rotation_error(target: wp.quat, current: wp.quat):
+    """Rotation vector [rad] of target * current^-1 (world frame), shortest way round."""
+    dq = target * wp.quat_inverse(current)
+    if dq[3] < 0.0:
+        dq = -dq
+    v = wp.vec3(dq[0], dq[1], dq[2])
+    s = wp.length(v)
+    if s < 1e-9:
+        return 2.0 * v
+    return v * (2.0 * wp.atan2(s, dq[3]) / s)
+
+
+@functools.cache
+def ik_kernels(dof: int):
+    """Compile-time specialisation on the number of actuated joints (the Jacobian is 6 x dof)."""
+    vecD = wp.types.vector(length=dof, dtype=float)
+    mat6D = wp.types.matrix(shape=(6, dof), dtype=float)
+
+    @wp.func
+    def chain_fk(q: vecD, base_pose: wp.transform, chain: wp.array(dtype=int),
+                 link_parent_from_joint: wp.array(dtype=wp.transform), link_joint_type: wp.array(dtype=int),
+                 link_joint_axis: wp.array(dtype=wp.vec3), link_q_index: wp.array(dtype=int),
+                 link_q_fixed: wp.array(dtype=float), pose_error: wp.transform):
+        """TCP pose error (position [m], rotation vector [rad]) and Jacobian at q."""
+        X = base_pose
+        J = mat6D()
+        axes = mat6D()  # rows 0-2: world axis, rows 3-5: world origin of each actuated joint
+        for k in range(chain.shape[0]):
+            l = chain[k]
+            Xj = X * link_parent_from_joint[l]
+            c = link_q_index[l]
+            value = link_q_fixed[l]
+            if c >= 0:
+                value = q[c]
+                a = wp.quat_rotate(wp.transform_get_rotation(Xj), link_joint_axis[l])
+                o = wp.transform_get_translation(Xj)
+                for r in range(3):
+                    axes[r, c] = a[r]
+                    axes[r + 3, c] = o[r]
+            X = Xj * joint_motion(link_joint_type[l], link_joint_axis[l], value)
+        p = wp.transform_get_translation(X)
+        for k in range(chain.shape[0]):
+            l = chain[k]
+            c = link_q_index[l]
+            if c >= 0:
+                a = wp.vec3(axes[0, c], axes[1, c], axes[2, c])
+                o = wp.vec3(axes[3, c], axes[4, c], axes[5, c])
+                lin = a
+                ang = wp.vec3(0.0)
+                if link_joint_type[l] == JOINT_REVOLUTE:
+                    lin = wp.cross(a, p - o)
+                    ang = a
+                for r in range(3):
+                    J[r, c] = lin[r]
+                    J[r + 3, c] = ang[r]
+        ep = wp.transform_get_translation(pose_error) - p
+        er = rotation_error(wp.transform_get_rotation(pose_error), wp.transform_get_rotation(X))
+        e = vec6(ep[0], ep[1], ep[2], er[0], er[1], er[2])
+        return e, J
+
+    @wp.kernel(enable_backward=False, module="unique")
+    def lm_kernel(
+        # In:
+        targets: wp.array(dtype=wp.transform),        # [T] world_from_tcp
+        q_start: wp.array2d(dtype=float),              # [T * K, dof] restart configurations
+        base_pose: wp.transform,
+        chain: wp.array(dtype=int),                    # link indices base -> TCP
+        link_parent_from_joint: wp.array(dtype=wp.transform),
+        link_joint_type: wp.array(dtype=int),
+        link_joint_axis: wp.array(dtype=wp.vec3),
+        link_q_index: wp.array(dtype=int),
+        link_q_fixed: wp.array(dtype=float),
+        lower: vecD,                                   # [rad]
+        upper: vecD,
+        num_seeds: int,
+        max_iters: int,
+        pos_tol: float,                                # [m]
+        rot_tol: float,                                # [rad]
+        # Out:
+        q_out: wp.array2d(dtype=float),                # [T * K, dof]
+        pos_err: wp.array(dtype=float),                # [T * K] [m]
+        rot_err: wp.array(dtype=float),                # [T * K] [rad]
+    ):
+        tid = wp.tid()
+        target = targets[tid // num_seeds]
+        q = vecD()
+        for j in range(dof):
+            q[j] = q_start[tid, j]
+        e, J = chain_fk(q, base_pose, chain, link_parent_from_joint, link_joint_type, link_joint_axis,
+                        link_q_index, link_q_fixed, target)
+        best_q, best_e, best_J = q, e, J
+        best_cost = wp.dot(e, e)
+        lam = float(1e-3)
+        for it in range(max_iters):
+            ep = wp.vec3(best_e[0], best_e[1], best_e[2])
+            er = wp.vec3(best_e[3], best_e[4], best_e[5])
+            if wp.length(ep) < 0.1 * pos_tol and wp.length(er) < 0.1 * rot_tol:
+                break
+            A = best_J * wp.transpose(best_J)
+            for r in range(6):
+                A[r, r] += lam
+            dq = wp.transpose(best_J) * cholesky_solve6(A, best_e)
+            q = wp.min(wp.max(best_q + dq, lower), upper)
+            e, J = chain_fk(q, base_pose, chain, link_parent_from_joint, link_joint_type, link_joint_axis,
+                            link_q_index, link_q_fixed, target)
+            cost = wp.dot(e, e)
+            if cost < best_cost:
+                best_q, best_e, best_J, best_cost = q, e, J, cost
+                lam = wp.max(lam * 0.3, 1e-6)
+            else:
+                lam = wp.min(lam * 10.0, 1e3)
+        for j in range(dof):
+            q_out[tid, j] = best_q[j]
+        pos_err[tid] = wp.length(wp.vec3(best_e[0], best_e[1], best_e[2]))
+        rot_err[tid] = wp.length(wp.vec3(best_e[3], best_e[4], best_e[5]))
+
+    @wp.kernel(enable_backward=False, module="unique")
+    def select_kernel(
+        # In:
+        q_all: wp.array2d(dtype=float),       # [T * K, dof]
+        pos_err: wp.array(dtype=float),       # [T * K]
+        rot_err: wp.array(dtype=float),       # [T * K]
+        q_ref: wp.array2d(dtype=float),       # [T, dof] reference for "closest", unused if use_ref == 0
+        use_ref: int,
+        num_seeds: int,
+        pos_tol: float,
+        rot_tol: float,
+        # Out:
+        q_best: wp.array2d(dtype=float),      # [T, dof]
+        success: wp.array(dtype=wp.int32),    # [T]
+        pos_best: wp.array(dtype=float),      # [T]
+        rot_best: wp.array(dtype=float),      # [T]
+    ):
+        t = wp.tid()
+        best = int(-1)
+        best_ok = int(0)
+        best_score = float(1e30)
+        for k in range(num_seeds):
+            i = t * num_seeds + k
+            ok = int(0)
+            if pos_err[i] <= pos_tol and rot_err[i] <= rot_tol:
+                ok = 1
+            score = pos_err[i] / pos_tol + rot_err[i] / rot_tol
+            if ok == 1 and use_ref == 1:
+                score = float(0.0)
+                for j in range(dof):
+                    d = q_all[i, j] - q_ref[t, j]
+                    score += d * d
+            if ok > best_ok or (ok == best_ok and score < best_score):
+                best, best_ok, best_score = i, ok, score
+        for j in range(dof):
+            q_best[t, j] = q_all[best, j]
+        success[t] = best_ok
+        pos_best[t] = pos_err[best]
+        rot_best[t] = rot_err[best]
+
+    return vecD, lm_kernel, select_kernel
+
+
+def restart_configurations(lower: np.ndarray, upper: np.ndarray, n_targets: int, num_seeds: int, seed: int,
+                           q_init: np.ndarray | None) -> np.ndarray:
+    """Restart configurations [T * K, dof]: uniform within limits; restart 0 of each target is q_init."""
+    rng = np.random.default_rng(seed)
+    q0 = rng.uniform(lower, upper, size=(n_targets, num_seeds, len(lower)))
+    if q_init is not None:
+        q0[:, 0] = q_init
+    return q0.reshape(n_targets * num_seeds, len(lower)).astype(np.float32)
+
+
+def solve(arrays: KinematicArrays, chain: wp.array, targets: wp.array, *, lower, upper, q_init,
+          seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float):
+    """Run batched IK. Returns NumPy (q [T, dof], success [T] bool, pos_err [T] m, rot_err [T] rad)."""
+    dof, device, n = len(lower), arrays.device, targets.shape[0]
+    vecD, lm_kernel, select_kernel = ik_kernels(dof)
+    q_start = wp.array(restart_configurations(lower, upper, n, num_seeds, seed, q_init), dtype=float, device=device)
+    q_all = wp.empty_like(q_start)
+    pe, re = (wp.empty(n * num_seeds, dtype=float, device=device) for _ in range(2))
+    lo, hi = vecD(*lower.astype(np.float32)), vecD(*upper.astype(np.float32))
+    wp.launch(lm_kernel, dim=n * num_seeds, device=device,
+              inputs=[targets, q_start, arrays.base_pose, chain, arrays.link_parent_from_joint,
+                      arrays.link_joint_type, arrays.link_joint_axis, arrays.link_q_index, arrays.link_q_fixed,
+                      lo, hi, num_seeds, max_iters, pos_tol, rot_tol],
+              outputs=[q_all, pe, re])
+    q_ref = wp.array(q_init if q_init is not None else np.zeros((1, dof)), dtype=float, device=device)
+    q_best = wp.empty((n, dof), dtype=float, device=device)
+    success = wp.empty(n, dtype=wp.int32, device=device)
+    pb, rb = (wp.empty(n, dtype=float, device=device) for _ in range(2))
+    wp.launch(select_kernel, dim=n, device=device,
+              inputs=[q_all, pe, re, q_ref, int(q_init is not None), num_seeds, pos_tol, rot_tol],
+              outputs=[q_best, success, pb, rb])
+    return q_best.numpy(), success.numpy().astype(bool), pb.numpy(), rb.numpy()

@@ -1,0 +1,140 @@
+"""Batched forward kinematics of a kinematic tree, and world-frame collision-sphere centres.
+
+The tree is a flat table of links in topological order (every parent before its children). Each link hangs
+off its parent through a fixed transform `parent_from_joint` followed by the motion of one joint (fixed,
+revolute about `axis`, or prismatic along `axis`). A joint's value is `q[i, q_index]` when the joint is
+actuated (q_index >= 0) and `q_fixed` otherwise (e.g. the finger joints of a gripper held at one width).
+
+Both kernels are differentiable with `wp.Tape`: the link loop reads poses it wrote earlier in the same
+thread, and Warp's reverse pass visits links children-first, so every parent's adjoint is complete before
+it is propagated on (checked against finite differences in tests/test_kinematics.py).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import warp as wp
+
+JOINT_FIXED = wp.constant(0)
+JOINT_REVOLUTE = wp.constant(1)
+JOINT_PRISMATIC = wp.constant(2)
+
+
+@wp.func
+def joint_motion(joint_type: int, axis: wp.vec3, value: float):
+    """Transform from a joint frame to its child link frame for a joint value [rad or m]."""
+    if joint_type == JOINT_REVOLUTE:
+        return wp.transform(wp.vec3(0.0), wp.quat_from_axis_angle(axis, value))
+    if joint_type == JOINT_PRISMATIC:
+        return wp.transform(axis * value, wp.quat_identity())
+    return wp.transform_identity()
+
+
+@wp.func
+def joint_value(q: wp.array2d(dtype=float), i: int, q_index: int, q_fixed: float):
+    if q_index >= 0:
+        return q[i, q_index]
+    return q_fixed
+
+
+@wp.kernel
+def fk_links_kernel(
+    # In:
+    q: wp.array2d(dtype=float),                          # [N, dof] joint positions [rad or m]
+    base_pose: wp.transform,                             # world_from_root
+    link_parent: wp.array(dtype=int),                    # [L], -1 for the root
+    link_parent_from_joint: wp.array(dtype=wp.transform),  # [L]
+    link_joint_type: wp.array(dtype=int),                # [L]
+    link_joint_axis: wp.array(dtype=wp.vec3),            # [L] unit axis in the joint frame
+    link_q_index: wp.array(dtype=int),                   # [L] column of q, -1 if not actuated
+    link_q_fixed: wp.array(dtype=float),                 # [L] value of non-actuated joints
+    # Out:
+    link_pose: wp.array2d(dtype=wp.transform),           # [N, L] world_from_link
+):
+    i = wp.tid()
+    for l in range(link_parent.shape[0]):
+        value = joint_value(q, i, link_q_index[l], link_q_fixed[l])
+        local = link_parent_from_joint[l] * joint_motion(link_joint_type[l], link_joint_axis[l], value)
+        p = link_parent[l]
+        if p < 0:
+            link_pose[i, l] = base_pose * local
+        else:
+            link_pose[i, l] = link_pose[i, p] * local
+
+
+@wp.kernel
+def sphere_centres_kernel(
+    # In:
+    link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
+    sphere_link: wp.array(dtype=int),            # [S] link index of each sphere
+    sphere_local: wp.array(dtype=wp.vec3),       # [S] centre in its link frame [m]
+    # Out:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, S] world-frame centres [m]
+):
+    i, s = wp.tid()
+    centres[i, s] = wp.transform_point(link_pose[i, sphere_link[s]], sphere_local[s])
+
+
+@dataclasses.dataclass
+class KinematicArrays:
+    """Device-side tables of one robot's kinematic tree and sphere model (see the module docstring)."""
+
+    link_parent: wp.array
+    link_parent_from_joint: wp.array
+    link_joint_type: wp.array
+    link_joint_axis: wp.array
+    link_q_index: wp.array
+    link_q_fixed: wp.array
+    sphere_link: wp.array
+    sphere_local: wp.array
+    sphere_radius: wp.array
+    base_pose: wp.transform
+    device: str
+
+    @property
+    def link_count(self) -> int:
+        return self.link_parent.shape[0]
+
+    @property
+    def sphere_count(self) -> int:
+        return self.sphere_link.shape[0]
+
+
+def matrix_to_transform(T: np.ndarray) -> wp.transform:
+    """A 4x4 homogeneous matrix as a `wp.transform` (position, quaternion xyzw)."""
+    q = wp.quat_from_matrix(wp.mat33(*np.asarray(T[:3, :3], dtype=np.float64).ravel().tolist()))
+    return wp.transform(wp.vec3(*np.asarray(T[:3, 3], dtype=np.float64).tolist()), wp.normalize(q))
+
+
+def transforms_to_matrices(tf: np.ndarray) -> np.ndarray:
+    """Array of transforms (..., 7) = (px, py, pz, qx, qy, qz, qw) -> homogeneous matrices (..., 4, 4)."""
+    p, x, y, z, w = tf[..., :3], tf[..., 3], tf[..., 4], tf[..., 5], tf[..., 6]
+    T = np.zeros(tf.shape[:-1] + (4, 4), dtype=tf.dtype)
+    T[..., 0, 0] = 1 - 2 * (y * y + z * z)
+    T[..., 0, 1] = 2 * (x * y - z * w)
+    T[..., 0, 2] = 2 * (x * z + y * w)
+    T[..., 1, 0] = 2 * (x * y + z * w)
+    T[..., 1, 1] = 1 - 2 * (x * x + z * z)
+    T[..., 1, 2] = 2 * (y * z - x * w)
+    T[..., 2, 0] = 2 * (x * z - y * w)
+    T[..., 2, 1] = 2 * (y * z + x * w)
+    T[..., 2, 2] = 1 - 2 * (x * x + y * y)
+    T[..., :3, 3] = p
+    T[..., 3, 3] = 1.0
+    return T
+
+
+def fk_links(arrays: KinematicArrays, q: wp.array, link_pose: wp.array) -> None:
+    """Launch batched FK: q [N, dof] -> link_pose [N, L] (world_from_link)."""
+    wp.launch(fk_links_kernel, dim=q.shape[0], device=arrays.device,
+              inputs=[q, arrays.base_pose, arrays.link_parent, arrays.link_parent_from_joint,
+                      arrays.link_joint_type, arrays.link_joint_axis, arrays.link_q_index, arrays.link_q_fixed],
+              outputs=[link_pose])
+
+
+def sphere_centres(arrays: KinematicArrays, link_pose: wp.array, centres: wp.array) -> None:
+    """Launch: link_pose [N, L] -> world sphere centres [N, S]."""
+    wp.launch(sphere_centres_kernel, dim=(link_pose.shape[0], arrays.sphere_count), device=arrays.device,
+              inputs=[link_pose, arrays.sphere_link, arrays.sphere_local], outputs=[centres])

@@ -1,0 +1,1 @@
+"""Per-robot planning configurations (robots/NAME/robot.toml + generated sphere models), shipped as data."""

@@ -1,0 +1,44 @@
+"""Batched LM inverse kinematics: reachable targets (FK of random in-limit configurations) are solved to the
+tolerances, checked by an independent FK pass; unreachable ones are reported as failures."""
+
+import numpy as np
+from conftest import random_configurations, rotation_angle
+
+
+def test_ik_solves_reachable_targets(robot):
+    """>= 99 % of 500 reachable random TCP targets solved to <= 1 mm and <= 0.01 rad, within limits."""
+    targets = robot.tcp_pose(random_configurations(robot, 500, seed=11))
+    q, success, pos_err, rot_err = robot.ik(targets, seed=0)
+    assert success.mean() >= 0.99, f"solved {success.mean():.3f}"
+    assert robot.within_limits(q).all()
+    # independent check of the reported errors: FK of the answers against the targets
+    reached = robot.tcp_pose(q)
+    true_pos = np.linalg.norm(reached[:, :3, 3] - targets[:, :3, 3], axis=1)
+    true_rot = rotation_angle(reached[:, :3, :3], targets[:, :3, :3])
+    np.testing.assert_allclose(pos_err, true_pos, atol=2e-5)
+    np.testing.assert_allclose(rot_err, true_rot, atol=2e-5)
+    assert (true_pos[success] <= 1e-3).all() and (rot_err[success] <= 1e-2).all()
+
+
+def test_ik_reports_unreachable_targets_as_failures(robot):
+    """Targets 2 m away, or behind the base column, cannot be reached: success is False, errors are large."""
+    T = np.tile(np.eye(4), (3, 1, 1))
+    T[0, :3, 3] = [2.0, 0.0, 0.5]
+    T[1, :3, 3] = [0.0, 0.0, 1.6]
+    T[2, :3, 3] = [0.0, -1.5, -0.3]
+    q, success, pos_err, _ = robot.ik(T, num_seeds=8)
+    assert not success.any()
+    assert (pos_err > 0.1).all()
+    assert robot.within_limits(q).all()
+
+
+def test_ik_is_deterministic_and_honours_q_init(robot_cpu):
+    q_true = random_configurations(robot_cpu, 20, seed=12)
+    targets = robot_cpu.tcp_pose(q_true)
+    a = robot_cpu.ik(targets, seed=3, num_seeds=8)
+    b = robot_cpu.ik(targets, seed=3, num_seeds=8)
+    np.testing.assert_array_equal(a.q, b.q)
+    # started at the true answer, the chosen solution among successes is the one closest to it
+    c = robot_cpu.ik(targets, seed=3, num_seeds=8, q_init=q_true)
+    assert c.success.all()
+    assert np.abs(c.q - q_true).max() < 1e-2

@@ -1,0 +1,24 @@
+"""Typed exceptions. Each says what was wrong in words a user can act on."""
+
+
+class TiptopError(Exception):
+    """Base class of every error this package raises on purpose."""
+
+
+class RobotModelError(TiptopError):
+    """A robot description (URDF, planning config, sphere file) is missing or malformed."""
+
+
+class UnknownRobotError(TiptopError, KeyError):
+    """`load_robot` was given a name that no folder under robots/ provides."""
+
+    def __str__(self):  # KeyError would repr() the message
+        return str(self.args[0])
+
+
+class InputError(TiptopError, ValueError):
+    """An array argument has the wrong shape or dtype, or holds NaN / infinite values."""
+
+
+class JointLimitError(InputError):
+    """A joint configuration lies outside the robot's position limits."""

@@ -1,0 +1,263 @@
+"""The planning model of a robot: kinematic tree, limits and sphere model on a Warp device.
+
+NumPy in, NumPy out. Every public method validates its inputs and raises `InputError` /
+`JointLimitError` naming the problem; the kernels behind it are in kernels/kinematics.py and kernels/ik.py.
+"""
+
+from __future__ import annotations
+
+import json
+import typing
+
+import numpy as np
+import warp as wp
+
+from kernels import ik as ik_kernels
+from kernels import kinematics as kin
+from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
+from tiptop_warp.robot.config import RobotConfig, load_config
+from tiptop_warp.robot.urdf import KinematicTree, parse_urdf
+
+LIMIT_TOLERANCE = 1e-6  # [rad] slack on position limits before a configuration counts as outside them
+
+
+class IKResult(typing.NamedTuple):
+    """Batched IK answer; unpacks as (q, success, pos_err, rot_err).
+
+    Attributes:
+        q: best configuration per target, shape [N, dof] [rad] (within limits).
+        success: whether it meets both tolerances, shape [N].
+        pos_err: TCP position error [m], shape [N]; rot_err: TCP rotation error [rad], shape [N].
+    """
+
+    q: np.ndarray
+    success: np.ndarray
+    pos_err: np.ndarray
+    rot_err: np.ndarray
+
+
+class Robot:
+    """A robot's planning model. Build it with `load_robot`.
+
+    Attributes:
+        name: robot name (folder under robots/); config: the parsed robot.toml; tree: the URDF tree.
+        dof: number of actuated arm joints; joint_names: their names; joint_limits: JointLimits.
+        link_names: links in FK output order; tcp_index: index of the TCP link among them.
+        sphere_link_index [S], sphere_local [S, 3] (link frame) [m], sphere_radius [S] [m]: sphere model.
+        self_collision_pairs: sphere index pairs checked for self-collision, shape [K, 2].
+        device: the Warp device the kernels run on.
+    """
+
+    def __init__(self, config: RobotConfig, device: str = "cpu"):
+        self.config = config
+        self.name = config.name
+        self.device = _check_device(device)
+        self.tree: KinematicTree = parse_urdf(config.urdf_path, config.package_dirs)
+        self.joint_names = list(config.arm_joints)
+        self.dof = len(self.joint_names)
+        self.joint_limits = config.limits
+        self.link_names = list(self.tree.link_names)
+        self.tcp_index = self.tree.link_index(config.tcp_link)
+        self._q_index = self._actuated_columns()
+        self._load_spheres(config.spheres_path)
+        self._gripper_opening = config.gripper_default_opening
+        self.arrays = self._device_arrays()
+        self._ik_chain = wp.array(self._chain_to(self.tcp_index), dtype=int, device=self.device)
+
+    # ---------------------------------------------------------------- construction
+    def _actuated_columns(self) -> np.ndarray:
+        q_index = np.full(len(self.link_names), -1, np.int32)
+        for col, name in enumerate(self.joint_names):
+            if name not in self.tree.joint_names:
+                raise RobotModelError(f"{self.name}: arm joint {name!r} is not in the URDF")
+            q_index[self.tree.joint_names.index(name)] = col
+        return q_index
+
+    def _load_spheres(self, path: str) -> None:
+        try:
+            with open(path) as f:
+                data = json.load(f)
+        except FileNotFoundError:
+            raise RobotModelError(f"sphere model {path} is missing: run robots/{self.name}/generate_spheres.py")
+        links, local, radius = [], [], []
+        for link, spheres in data["links"].items():
+            li = self.tree.link_index(link)
+            for x, y, z, r in spheres:
+                links.append(li)
+                local.append((x, y, z))
+                radius.append(r)
+        self.sphere_link_index = np.asarray(links, np.int32)
+        self.sphere_local = np.asarray(local, np.float64)
+        self.sphere_radius = np.asarray(radius, np.float64)
+        pairs = []
+        for a, b in data.get("self_collision_link_pairs", []):
+            ia, ib = self.tree.link_index(a), self.tree.link_index(b)
+            sa, sb = np.flatnonzero(self.sphere_link_index == ia), np.flatnonzero(self.sphere_link_index == ib)
+            pairs.extend((i, j) for i in sa for j in sb)
+        self.self_collision_pairs = np.asarray(pairs, np.int32).reshape(-1, 2)
+
+    def _joint_fixed_values(self) -> np.ndarray:
+        values = np.zeros(len(self.link_names))
+        for name in self.config.finger_joints:  # each finger travels half the opening
+            values[self.tree.joint_names.index(name)] = 0.5 * self._gripper_opening
+        return values
+
+    def _device_arrays(self) -> kin.KinematicArrays:
+        t, d = self.tree, self.device
+        return kin.KinematicArrays(
+            link_parent=wp.array(t.parent, dtype=int, device=d),
+            link_parent_from_joint=wp.array([kin.matrix_to_transform(T) for T in t.parent_from_joint],
+                                            dtype=wp.transform, device=d),
+            link_joint_type=wp.array(t.joint_type, dtype=int, device=d),
+            link_joint_axis=wp.array(t.joint_axis.astype(np.float32), dtype=wp.vec3, device=d),
+            link_q_index=wp.array(self._q_index, dtype=int, device=d),
+            link_q_fixed=wp.array(self._joint_fixed_values().astype(np.float32), dtype=float, device=d),
+            sphere_link=wp.array(self.sphere_link_index, dtype=int, device=d),
+            sphere_local=wp.array(self.sphere_local.astype(np.float32), dtype=wp.vec3, device=d),
+            sphere_radius=wp.array(self.sphere_radius.astype(np.float32), dtype=float, device=d),
+            base_pose=wp.transform_identity(),
+            device=d,
+        )
+
+    def _chain_to(self, link: int) -> np.ndarray:
+        chain = []
+        while link >= 0:
+            chain.append(link)
+            link = int(self.tree.parent[link])
+        return np.asarray(chain[::-1], np.int32)
+
+    # ---------------------------------------------------------------- gripper
+    @property
+    def gripper_opening(self) -> float:
+        """Finger opening [m] the planning model assumes (both fingers together)."""
+        return self._gripper_opening
+
+    def set_gripper_opening(self, width: float) -> None:
+        """Set the opening [m] in [0, max_opening] used by fk / spheres (the fingers' joint values)."""
+        if not np.isfinite(width) or not 0.0 <= width <= self.config.gripper_max_opening:
+            raise InputError(f"gripper opening {width} m is outside [0, {self.config.gripper_max_opening}] m")
+        self._gripper_opening = float(width)
+        self.arrays.link_q_fixed.assign(self._joint_fixed_values().astype(np.float32))
+
+    # ---------------------------------------------------------------- input checks
+    def check_configurations(self, q, *, check_limits: bool = True) -> np.ndarray:
+        """Validate joint configurations: (dof,) or (N, dof), finite, inside limits -> float32 [N, dof]."""
+        q = _float_array(q, "q")
+        if q.ndim == 1:
+            q = q[None]
+        if q.ndim != 2 or q.shape[1] != self.dof:
+            raise InputError(f"q must have shape (N, {self.dof}) or ({self.dof},), got {q.shape}")
+        bad = ~np.isfinite(q).all(axis=1)
+        if bad.any():
+            raise InputError(f"q has NaN or infinite values in rows {np.flatnonzero(bad)[:10].tolist()}")
+        if check_limits:
+            lo, hi = self.joint_limits.lower - LIMIT_TOLERANCE, self.joint_limits.upper + LIMIT_TOLERANCE
+            outside = (q < lo) | (q > hi)
+            if outside.any():
+                row, col = np.argwhere(outside)[0]
+                raise JointLimitError(
+                    f"{outside.any(axis=1).sum()} configuration(s) outside the joint limits, first: row {row}, "
+                    f"{self.joint_names[col]} = {q[row, col]:.4f} rad not in "
+                    f"[{self.joint_limits.lower[col]:.4f}, {self.joint_limits.upper[col]:.4f}]")
+        return q.astype(np.float32)
+
+    def within_limits(self, q: np.ndarray) -> np.ndarray:
+        """Boolean per configuration [N]: every joint inside its position limits."""
+        q = np.atleast_2d(q)
+        return ((q >= self.joint_limits.lower - LIMIT_TOLERANCE) & (q <= self.joint_limits.upper + LIMIT_TOLERANCE)).all(1)
+
+    # ---------------------------------------------------------------- kinematics
+    def _link_poses_wp(self, q32: np.ndarray) -> wp.array:
+        q_wp = wp.array(q32, dtype=float, device=self.device)
+        link_pose = wp.empty((q32.shape[0], len(self.link_names)), dtype=wp.transform, device=self.device)
+        kin.fk_links(self.arrays, q_wp, link_pose)
+        return link_pose
+
+    def fk(self, q, *, check_limits: bool = True) -> np.ndarray:
+        """World poses of every link, shape [N, L, 4, 4] (links in `link_names` order), positions [m]."""
+        link_pose = self._link_poses_wp(self.check_configurations(q, check_limits=check_limits))
+        return kin.transforms_to_matrices(link_pose.numpy().astype(np.float64))
+
+    def tcp_pose(self, q, *, check_limits: bool = True) -> np.ndarray:
+        """World pose of the TCP frame, shape [N, 4, 4]."""
+        return self.fk(q, check_limits=check_limits)[:, self.tcp_index]
+
+    def spheres(self, q, *, check_limits: bool = True) -> np.ndarray:
+        """World collision spheres, shape [N, S, 4]: centre [m] and radius [m]."""
+        q32 = self.check_configurations(q, check_limits=check_limits)
+        link_pose = self._link_poses_wp(q32)
+        centres = wp.empty((q32.shape[0], len(self.sphere_radius)), dtype=wp.vec3, device=self.device)
+        kin.sphere_centres(self.arrays, link_pose, centres)
+        out = np.empty((q32.shape[0], len(self.sphere_radius), 4))
+        out[..., :3] = centres.numpy()
+        out[..., 3] = self.sphere_radius
+        return out
+
+    # ---------------------------------------------------------------- inverse kinematics
+    def ik(self, target_poses, *, seed: int = 0, num_seeds: int = 32, q_init=None, max_iters: int = 100,
+           pos_tol: float = 1e-3, rot_tol: float = 1e-2) -> IKResult:
+        """Batched TCP inverse kinematics by damped least squares (Levenberg-Marquardt) in a Warp kernel.
+
+        Args:
+            target_poses: world_from_tcp targets, shape [N, 4, 4] or [4, 4].
+            seed: random seed of the restarts (same seed, same answer on the CPU).
+            num_seeds: restarts per target, uniform within the joint limits.
+            q_init: optional start configuration(s) [dof] or [N, dof], used as the first restart; the answer
+                among successful restarts is then the one closest to it.
+            max_iters: LM iterations per restart.
+            pos_tol [m], rot_tol [rad]: success tolerances.
+        """
+        T = self._check_targets(target_poses)
+        n = T.shape[0]
+        if num_seeds < 1 or max_iters < 1:
+            raise InputError(f"num_seeds and max_iters must be >= 1, got {num_seeds}, {max_iters}")
+        if q_init is not None:
+            q_init = self.check_configurations(q_init)
+            if q_init.shape[0] not in (1, n):
+                raise InputError(f"q_init must have 1 or {n} rows, got {q_init.shape[0]}")
+            q_init = np.broadcast_to(q_init, (n, self.dof))
+        targets = wp.array([kin.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
+        q, success, pos_err, rot_err = ik_kernels.solve(
+            self.arrays, self._ik_chain, targets,
+            lower=self.joint_limits.lower, upper=self.joint_limits.upper, q_init=q_init,
+            seed=seed, num_seeds=num_seeds, max_iters=max_iters, pos_tol=pos_tol, rot_tol=rot_tol)
+        return IKResult(q.astype(np.float64), success, pos_err, rot_err)
+
+    def _check_targets(self, target_poses) -> np.ndarray:
+        T = _float_array(target_poses, "target_poses").astype(np.float64)
+        if T.ndim == 2:
+            T = T[None]
+        if T.ndim != 3 or T.shape[1:] != (4, 4):
+            raise InputError(f"target_poses must have shape (N, 4, 4) or (4, 4), got {T.shape}")
+        if T.shape[0] == 0:
+            raise InputError("target_poses is empty")
+        if not np.isfinite(T).all():
+            raise InputError("target_poses has NaN or infinite values")
+        R = T[:, :3, :3]
+        ortho_err = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(axis=(1, 2))
+        bad = (ortho_err > 1e-4) | (np.linalg.det(R) < 0)
+        if bad.any():
+            raise InputError(f"target_poses rows {np.flatnonzero(bad)[:10].tolist()} are not rigid transforms "
+                             "(rotation not orthonormal or a reflection)")
+        return T
+
+
+def _float_array(x, name: str) -> np.ndarray:
+    a = np.asarray(x)
+    if a.dtype == object or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
+        raise InputError(f"{name} must be a numeric array, got dtype {a.dtype}")
+    return a
+
+
+def _check_device(device: str) -> str:
+    if device.startswith("cuda") and not wp.is_cuda_available():
+        raise InputError(f"device {device!r} requested but no CUDA device is available; use device='cpu'")
+    try:
+        return str(wp.get_device(device))
+    except Exception as e:  # warp raises plain RuntimeError/ValueError for unknown device strings
+        raise InputError(f"unknown device {device!r}: {e}") from None
+
+
+def load_robot(name: str, device: str = "cpu") -> Robot:
+    """Build the planning model of robots/NAME on a Warp device ("cpu", or "cuda" when available)."""
+    return Robot(load_config(name), device=device)
