@@ -5,8 +5,16 @@ import numpy as np
 import pytest
 import warp as wp
 
-wp.config.quiet = True
+wp.config.log_level = wp.LOG_WARNING
 DEVICES = ["cpu"] + (["cuda"] if wp.is_cuda_available() else [])
+
+
+def pytest_sessionstart(session):
+    """Compile every kernel module once up front (cached on disk), not test by test."""
+    from kernels.warmup import compile_all
+
+    for device in DEVICES:
+        compile_all(device)
 
 
 @pytest.fixture(scope="session", params=DEVICES)

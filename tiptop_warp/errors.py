@@ -22,3 +22,11 @@ class InputError(TiptopError, ValueError):
 
 class JointLimitError(InputError):
     """A joint configuration lies outside the robot's position limits."""
+
+
+class TimingError(TiptopError):
+    """A path could not be time-parameterized under the robot's limits."""
+
+
+class PlanFormatError(TiptopError, ValueError):
+    """A plan file is malformed: wrong version, wrong joint count, NaN, bad dt or an unknown step type."""

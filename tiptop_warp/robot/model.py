@@ -12,6 +12,7 @@ import typing
 import numpy as np
 import warp as wp
 
+from kernels import collision as col
 from kernels import ik as ik_kernels
 from kernels import kinematics as kin
 from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
@@ -63,6 +64,7 @@ class Robot:
         self._gripper_opening = config.gripper_default_opening
         self.arrays = self._device_arrays()
         self._ik_chain = wp.array(self._chain_to(self.tcp_index), dtype=int, device=self.device)
+        self.self_collision_pairs_wp = wp.array(self.self_collision_pairs, dtype=wp.vec2i, device=self.device)
 
     # ---------------------------------------------------------------- construction
     def _actuated_columns(self) -> np.ndarray:
@@ -184,14 +186,29 @@ class Robot:
 
     def spheres(self, q, *, check_limits: bool = True) -> np.ndarray:
         """World collision spheres, shape [N, S, 4]: centre [m] and radius [m]."""
-        q32 = self.check_configurations(q, check_limits=check_limits)
-        link_pose = self._link_poses_wp(q32)
-        centres = wp.empty((q32.shape[0], len(self.sphere_radius)), dtype=wp.vec3, device=self.device)
-        kin.sphere_centres(self.arrays, link_pose, centres)
-        out = np.empty((q32.shape[0], len(self.sphere_radius), 4))
+        centres = self._centres_wp(q, check_limits)
+        out = np.empty((centres.shape[0], len(self.sphere_radius), 4))
         out[..., :3] = centres.numpy()
         out[..., 3] = self.sphere_radius
         return out
+
+    def _centres_wp(self, q, check_limits: bool) -> wp.array:
+        link_pose = self._link_poses_wp(self.check_configurations(q, check_limits=check_limits))
+        centres = wp.empty((link_pose.shape[0], len(self.sphere_radius)), dtype=wp.vec3, device=self.device)
+        kin.sphere_centres(self.arrays, link_pose, centres)
+        return centres
+
+    # ---------------------------------------------------------------- collision
+    def world_collision(self, q, world: col.CollisionWorld, *, eta: float = 0.0, check_limits: bool = True):
+        """Penetration cost [m] and minimum sphere clearance [m] against a CollisionWorld, shapes [N], [N]."""
+        res = col.world_collision(self._centres_wp(q, check_limits), self.arrays.sphere_radius, world, eta=eta)
+        return res.cost.numpy(), res.min_clearance.numpy()
+
+    def self_collision(self, q, *, eta: float = 0.0, check_limits: bool = True):
+        """Penetration cost [m] and minimum clearance [m] over `self_collision_pairs`, shapes [N], [N]."""
+        res = col.self_collision(self._centres_wp(q, check_limits), self.arrays.sphere_radius,
+                                 self.self_collision_pairs_wp, eta=eta)
+        return res.cost.numpy(), res.min_clearance.numpy()
 
     # ---------------------------------------------------------------- inverse kinematics
     def ik(self, target_poses, *, seed: int = 0, num_seeds: int = 32, q_init=None, max_iters: int = 100,

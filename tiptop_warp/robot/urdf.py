@@ -22,8 +22,8 @@ _JOINT_TYPES = {"fixed": JOINT_FIXED, "revolute": JOINT_REVOLUTE, "continuous": 
 
 
 @dataclasses.dataclass(frozen=True)
-class CollisionGeometry:
-    """One `<collision>` element of a link.
+class Geometry:
+    """One `<collision>` or `<visual>` element of a link.
 
     Attributes:
         kind: "mesh", "box", "sphere" or "cylinder".
@@ -50,7 +50,7 @@ class KinematicTree:
         joint_axis: joint axis in the joint frame (unit), shape [L, 3].
         joint_names: name of the joint above each link ("" for the root), length L.
         joint_lower, joint_upper: URDF position limits [rad or m], shape [L] (0 for fixed joints).
-        collisions: collision geometry per link.
+        collisions: collision geometry per link; visuals: visual geometry per link.
     """
 
     link_names: list[str]
@@ -61,7 +61,8 @@ class KinematicTree:
     joint_names: list[str]
     joint_lower: np.ndarray
     joint_upper: np.ndarray
-    collisions: dict[str, list[CollisionGeometry]]
+    collisions: dict[str, list[Geometry]]
+    visuals: dict[str, list[Geometry]]
 
     def link_index(self, name: str) -> int:
         try:
@@ -91,20 +92,20 @@ def _origin(elem) -> np.ndarray:
     return rpy_xyz_matrix(rpy, xyz)
 
 
-def _collision(elem, resolve) -> CollisionGeometry | None:
+def _geometry(elem, resolve) -> Geometry | None:
     geom = elem.find("geometry")
     if geom is None or len(geom) == 0:
         return None
     g = geom[0]
     T = _origin(elem)
     if g.tag == "mesh":
-        return CollisionGeometry("mesh", T, mesh_path=resolve(g.get("filename")))
+        return Geometry("mesh", T, mesh_path=resolve(g.get("filename")))
     if g.tag == "box":
-        return CollisionGeometry("box", T, size=np.array([float(v) for v in g.get("size").split()]))
+        return Geometry("box", T, size=np.array([float(v) for v in g.get("size").split()]))
     if g.tag == "sphere":
-        return CollisionGeometry("sphere", T, size=np.array([float(g.get("radius"))]))
+        return Geometry("sphere", T, size=np.array([float(g.get("radius"))]))
     if g.tag == "cylinder":
-        return CollisionGeometry("cylinder", T, size=np.array([float(g.get("radius")), float(g.get("length"))]))
+        return Geometry("cylinder", T, size=np.array([float(g.get("radius")), float(g.get("length"))]))
     raise RobotModelError(f"unsupported collision geometry <{g.tag}>")
 
 
@@ -170,9 +171,9 @@ def parse_urdf(path: str, package_dirs: dict[str, str]) -> KinematicTree:
         elif jt == "continuous":
             lower[i], upper[i] = -np.inf, np.inf
 
-    collisions = {}
-    for name in order:
-        geoms = [_collision(c, resolve) for c in links[name].findall("collision")]
-        collisions[name] = [g for g in geoms if g is not None]
+    def geometries(link: str, tag: str) -> list[Geometry]:
+        return [g for g in (_geometry(e, resolve) for e in links[link].findall(tag)) if g is not None]
+
     return KinematicTree(order, parent, parent_from_joint, joint_type, joint_axis, joint_names, lower, upper,
-                         collisions)
+                         collisions={n: geometries(n, "collision") for n in order},
+                         visuals={n: geometries(n, "visual") for n in order})

@@ -1,0 +1,372 @@
+"""Sphere collision kernels: signed distances, smooth penetration cost, and their launch wrappers.
+
+Robots and held objects are approximated by spheres; the world by oriented boxes, planes, spheres and
+capsules. Every kernel writes a per-configuration cost (differentiable through `wp.Tape` with respect to
+the sphere centres) and a per-configuration minimum clearance (not differentiated). Lengths are in metres.
+All signed distances are negative inside the primitive; a sphere (c, r) has clearance ``sdf(c) - r``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import partial
+
+import numpy as np
+import warp as wp
+
+CLEARANCE_INIT = 1.0e6
+"""Value [m] the minimum-clearance outputs start from; it stays there when nothing was tested."""
+
+
+@wp.func
+def sdf_box(p: wp.vec3, world_from_box: wp.transform, half_extents: wp.vec3):
+    """Signed distance [m] from point `p` [m] to an oriented box with `half_extents` [m]."""
+    d = wp.abs(wp.transform_point(wp.transform_inverse(world_from_box), p)) - half_extents
+    outside = wp.length(wp.max(d, wp.vec3(0.0)))
+    inside = wp.min(wp.max(d), 0.0)
+    return outside + inside
+
+
+@wp.func
+def sdf_plane(p: wp.vec3, normal: wp.vec3, offset: float):
+    """Signed distance [m] from `p` to the plane dot(normal, x) = offset; the unit `normal` points outside."""
+    return wp.dot(normal, p) - offset
+
+
+@wp.func
+def sdf_sphere(p: wp.vec3, centre: wp.vec3, radius: float):
+    """Signed distance [m] from `p` to a sphere."""
+    return wp.length(p - centre) - radius
+
+
+@wp.func
+def sdf_capsule(p: wp.vec3, a: wp.vec3, b: wp.vec3, radius: float):
+    """Signed distance [m] from `p` to the capsule swept by a sphere of `radius` along segment a-b."""
+    ab = b - a
+    ab_sq = wp.dot(ab, ab)
+    t = float(0.0)
+    if ab_sq > 0.0:
+        t = wp.clamp(wp.dot(p - a, ab) / ab_sq, 0.0, 1.0)
+    return wp.length(p - (a + t * ab)) - radius
+
+
+@wp.func
+def penetration_cost(clearance: float, eta: float):
+    """Smooth (C1) penetration cost of a `clearance` [m] with activation distance `eta` [m] (CHOMP form).
+
+    With p = eta - clearance: 0 for p <= 0, p^2 / (2 eta) for 0 < p <= eta, p - eta / 2 beyond;
+    eta = 0 gives the hinge max(0, -clearance).
+    """
+    p = eta - clearance
+    cost = float(0.0)
+    if p > eta:
+        cost = p - 0.5 * eta
+    elif p > 0.0:
+        cost = p * p / (2.0 * eta)
+    return cost
+
+
+@wp.kernel
+def world_collision_kernel(
+    # In:
+    centres: wp.array2d(dtype=wp.vec3),                # [N, S] robot sphere centres [m]
+    radii: wp.array(dtype=float),                      # [S] [m]
+    box_world_from_box: wp.array(dtype=wp.transform),  # [B]
+    box_half_extents: wp.array(dtype=wp.vec3),         # [B] [m]
+    plane_normals: wp.array(dtype=wp.vec3),            # [P] unit, pointing out of the solid
+    plane_offsets: wp.array(dtype=float),              # [P] [m]
+    sphere_centres: wp.array(dtype=wp.vec3),           # [Q] [m]
+    sphere_radii: wp.array(dtype=float),               # [Q] [m]
+    capsule_a: wp.array(dtype=wp.vec3),                # [C] segment starts [m]
+    capsule_b: wp.array(dtype=wp.vec3),                # [C] segment ends [m]
+    capsule_radii: wp.array(dtype=float),              # [C] [m]
+    eta: float,                                        # activation distance [m]
+    weight: float,
+    # Out:
+    cost: wp.array(dtype=float),                       # [N] zeroed by the caller
+    min_clearance: wp.array(dtype=float),              # [N] [m] preset to CLEARANCE_INIT
+    sphere_clearance: wp.array2d(dtype=float),         # [N, S] [m] preset to CLEARANCE_INIT
+):
+    """Robot spheres [N, S] against every world primitive; launch dim (N, S)."""
+    i, j = wp.tid()
+    c = centres[i, j]
+    r = radii[j]
+    # The atomics stay in the kernel body: inside a @wp.func they would run again in the adjoint's replay.
+    for k in range(box_world_from_box.shape[0]):
+        d = sdf_box(c, box_world_from_box[k], box_half_extents[k]) - r
+        pen = penetration_cost(d, eta)
+        if pen > 0.0:
+            wp.atomic_add(cost, i, weight * pen)
+        wp.atomic_min(sphere_clearance, i, j, d)
+    for k in range(plane_normals.shape[0]):
+        d = sdf_plane(c, plane_normals[k], plane_offsets[k]) - r
+        pen = penetration_cost(d, eta)
+        if pen > 0.0:
+            wp.atomic_add(cost, i, weight * pen)
+        wp.atomic_min(sphere_clearance, i, j, d)
+    for k in range(sphere_centres.shape[0]):
+        d = sdf_sphere(c, sphere_centres[k], sphere_radii[k]) - r
+        pen = penetration_cost(d, eta)
+        if pen > 0.0:
+            wp.atomic_add(cost, i, weight * pen)
+        wp.atomic_min(sphere_clearance, i, j, d)
+    for k in range(capsule_a.shape[0]):
+        d = sdf_capsule(c, capsule_a[k], capsule_b[k], capsule_radii[k]) - r
+        pen = penetration_cost(d, eta)
+        if pen > 0.0:
+            wp.atomic_add(cost, i, weight * pen)
+        wp.atomic_min(sphere_clearance, i, j, d)
+    wp.atomic_min(min_clearance, i, sphere_clearance[i, j])
+
+
+@wp.kernel
+def sphere_set_collision_kernel(
+    # In:
+    centres_a: wp.array2d(dtype=wp.vec3),  # [N, SA] [m]
+    radii_a: wp.array(dtype=float),        # [SA] [m]
+    centres_b: wp.array2d(dtype=wp.vec3),  # [N, SB] [m]
+    radii_b: wp.array(dtype=float),        # [SB] [m]
+    eta: float,                            # activation distance [m]
+    weight: float,
+    # Out:
+    cost: wp.array(dtype=float),           # [N] zeroed by the caller
+    min_clearance: wp.array(dtype=float),  # [N] [m] preset to CLEARANCE_INIT
+):
+    """Sphere set A [N, SA] against a per-configuration sphere set B [N, SB]; launch dim (N, SA, SB)."""
+    i, j, k = wp.tid()
+    d = sdf_sphere(centres_a[i, j], centres_b[i, k], radii_b[k]) - radii_a[j]
+    pen = penetration_cost(d, eta)
+    if pen > 0.0:
+        wp.atomic_add(cost, i, weight * pen)
+    wp.atomic_min(min_clearance, i, d)
+
+
+@wp.kernel
+def self_collision_kernel(
+    # In:
+    centres: wp.array2d(dtype=wp.vec3),    # [N, S] [m]
+    radii: wp.array(dtype=float),          # [S] [m]
+    pairs: wp.array(dtype=wp.vec2i),       # [K] sphere indices
+    eta: float,                            # activation distance [m]
+    weight: float,
+    # Out:
+    cost: wp.array(dtype=float),           # [N] zeroed by the caller
+    min_clearance: wp.array(dtype=float),  # [N] [m] preset to CLEARANCE_INIT
+):
+    """Sphere pairs [K] within each configuration of spheres [N, S]; launch dim (N, K)."""
+    i, k = wp.tid()
+    a = pairs[k][0]
+    b = pairs[k][1]
+    d = sdf_sphere(centres[i, a], centres[i, b], radii[b]) - radii[a]
+    pen = penetration_cost(d, eta)
+    if pen > 0.0:
+        wp.atomic_add(cost, i, weight * pen)
+    wp.atomic_min(min_clearance, i, d)
+
+
+@dataclass
+class CollisionWorld:
+    """World primitives as device arrays. Build with `CollisionWorld.from_numpy`.
+
+    Attributes:
+        box_world_from_box: Box poses, shape [B], dtype wp.transform (position [m], quaternion xyzw).
+        box_half_extents: Box half extents [m], shape [B], dtype wp.vec3.
+        plane_normals: Unit plane normals pointing out of the solid half-space, shape [P], dtype wp.vec3.
+        plane_offsets: Plane offsets [m] (plane is dot(n, x) = offset), shape [P].
+        sphere_centres: Sphere centres [m], shape [Q], dtype wp.vec3.
+        sphere_radii: Sphere radii [m], shape [Q].
+        capsule_a: Capsule segment starts [m], shape [C], dtype wp.vec3.
+        capsule_b: Capsule segment ends [m], shape [C], dtype wp.vec3.
+        capsule_radii: Capsule radii [m], shape [C].
+    """
+
+    box_world_from_box: wp.array
+    box_half_extents: wp.array
+    plane_normals: wp.array
+    plane_offsets: wp.array
+    sphere_centres: wp.array
+    sphere_radii: wp.array
+    capsule_a: wp.array
+    capsule_b: wp.array
+    capsule_radii: wp.array
+
+    @property
+    def device(self) -> wp.Device:
+        """The device holding the primitive arrays."""
+        return self.box_world_from_box.device
+
+    @classmethod
+    def from_numpy(cls, *, boxes=None, planes=None, spheres=None, capsules=None, device=None) -> CollisionWorld:
+        """Validates NumPy primitives and copies them to `device`; each group is optional (None = none).
+
+        Args:
+            boxes: (poses [B, 7] as x, y, z [m], qx, qy, qz, qw; half_extents [B, 3] [m], >= 0).
+            planes: (normals [P, 3], nonzero, normalised here; offsets [P] [m]).
+            spheres: (centres [Q, 3] [m]; radii [Q] [m], >= 0).
+            capsules: (a [C, 3] [m]; b [C, 3] [m]; radii [C] [m], >= 0).
+            device: Warp device for the arrays; None for the default device.
+
+        Raises:
+            ValueError: If a group has the wrong number of parts, a wrong shape, non-finite values, a negative
+                size, a zero-length normal or a zero quaternion.
+        """
+        poses, half = _parts("boxes", boxes, ((7,), (3,)))
+        normals, offsets = _parts("planes", planes, ((3,), ()))
+        centres, radii = _parts("spheres", spheres, ((3,), ()))
+        cap_a, cap_b, cap_r = _parts("capsules", capsules, ((3,), (3,), ()))
+        for name, size in (("box half extents", half), ("sphere radii", radii), ("capsule radii", cap_r)):
+            if np.any(size < 0.0):
+                raise ValueError(f"{name} must be >= 0, got minimum {size.min()}")
+        quat_norm = np.linalg.norm(poses[:, 3:], axis=1, keepdims=True)
+        if np.any(quat_norm < 1e-6):
+            raise ValueError("box pose quaternions (columns 3:7) must be nonzero")
+        poses = np.concatenate([poses[:, :3], poses[:, 3:] / quat_norm], axis=1)
+        normal_norm = np.linalg.norm(normals, axis=1, keepdims=True)
+        if np.any(normal_norm < 1e-6):
+            raise ValueError("plane normals must have nonzero length")
+        vec3s = partial(wp.array, dtype=wp.vec3, device=device)
+        floats = partial(wp.array, dtype=float, device=device)
+        return cls(
+            box_world_from_box=wp.array(poses, dtype=wp.transform, device=device),
+            box_half_extents=vec3s(half),
+            plane_normals=vec3s(normals / normal_norm),
+            plane_offsets=floats(offsets),
+            sphere_centres=vec3s(centres),
+            sphere_radii=floats(radii),
+            capsule_a=vec3s(cap_a),
+            capsule_b=vec3s(cap_b),
+            capsule_radii=floats(cap_r),
+        )
+
+
+def _parts(name: str, group, trailing_shapes: tuple) -> list[np.ndarray]:
+    """Splits one primitive group into float32 arrays of shape [count, *trailing] (empty when None)."""
+    if group is None:
+        return [np.zeros((0, *t), np.float32) for t in trailing_shapes]
+    if len(group) != len(trailing_shapes):
+        raise ValueError(f"{name} must be a tuple of {len(trailing_shapes)} arrays, got {len(group)}")
+    parts = [np.asarray(x, dtype=np.float32) for x in group]
+    count = parts[0].shape[0] if parts[0].ndim > 0 else -1
+    for k, (x, t) in enumerate(zip(parts, trailing_shapes)):
+        if x.shape != (count, *t):
+            want = ", ".join(["count", *map(str, t)])
+            raise ValueError(f"{name} part {k} must have shape [{want}] with count {count}, got {x.shape}")
+        if not np.all(np.isfinite(x)):
+            raise ValueError(f"{name} part {k} has non-finite values")
+    return parts
+
+
+@dataclass
+class CollisionResult:
+    """Outputs of a collision launch.
+
+    Attributes:
+        cost: Weighted penetration cost per configuration, shape [N]; differentiable.
+        min_clearance: Minimum signed clearance [m] per configuration, shape [N]; CLEARANCE_INIT if none.
+        sphere_clearance: Minimum clearance [m] per sphere, shape [N, S] (world collision only, else None).
+    """
+
+    cost: wp.array
+    min_clearance: wp.array
+    sphere_clearance: wp.array | None = None
+
+
+def _outputs(n: int, device, requires_grad: bool, eta: float, cost, min_clearance) -> tuple[wp.array, wp.array]:
+    """Checks `eta`, allocates missing outputs of length `n`, zeroes cost and resets min clearance."""
+    if eta < 0.0:
+        raise ValueError(f"eta must be >= 0, got {eta}")
+    if cost is None:
+        cost = wp.zeros(n, dtype=float, device=device, requires_grad=requires_grad)
+    if min_clearance is None:
+        min_clearance = wp.empty(n, dtype=float, device=device)
+    if cost.shape != (n,) or min_clearance.shape != (n,):
+        raise ValueError(f"cost and min_clearance must have shape ({n},), got {cost.shape}, {min_clearance.shape}")
+    if requires_grad and not cost.requires_grad:
+        raise ValueError("cost needs requires_grad=True when the centres have it, or their gradients stay zero")
+    cost.zero_()
+    min_clearance.fill_(CLEARANCE_INIT)
+    return cost, min_clearance
+
+
+def world_collision(
+    centres: wp.array, radii: wp.array, world: CollisionWorld, *, eta: float, weight: float = 1.0,
+    cost: wp.array | None = None, min_clearance: wp.array | None = None, sphere_clearance: wp.array | None = None,
+) -> CollisionResult:
+    """Penetration cost of robot spheres against a CollisionWorld, one value per configuration.
+
+    Args:
+        centres: Sphere centres [m], shape [N, S], dtype wp.vec3; set requires_grad for gradients.
+        radii: Sphere radii [m], shape [S].
+        world: Primitives on the same device as `centres`.
+        eta: Activation distance [m], >= 0: pairs closer than this cost something.
+        weight: Cost multiplier.
+        cost, min_clearance, sphere_clearance: Optional preallocated outputs ([N], [N], [N, S]).
+
+    Returns:
+        The cost, minimum clearance and per-sphere clearance arrays (on the device of `centres`).
+    """
+    n, s = centres.shape
+    if world.device != centres.device:
+        raise ValueError(f"world is on {world.device} but centres are on {centres.device}")
+    cost, min_clearance = _outputs(n, centres.device, centres.requires_grad, eta, cost, min_clearance)
+    if sphere_clearance is None:
+        sphere_clearance = wp.empty((n, s), dtype=float, device=centres.device)
+    sphere_clearance.fill_(CLEARANCE_INIT)
+    w = world
+    wp.launch(
+        world_collision_kernel, dim=(n, s), device=centres.device,
+        inputs=[centres, radii, w.box_world_from_box, w.box_half_extents, w.plane_normals, w.plane_offsets,
+                w.sphere_centres, w.sphere_radii, w.capsule_a, w.capsule_b, w.capsule_radii, eta, weight],
+        outputs=[cost, min_clearance, sphere_clearance],
+    )  # fmt: skip
+    return CollisionResult(cost, min_clearance, sphere_clearance)
+
+
+def sphere_set_collision(
+    centres_a: wp.array, radii_a: wp.array, centres_b: wp.array, radii_b: wp.array, *, eta: float,
+    weight: float = 1.0, cost: wp.array | None = None, min_clearance: wp.array | None = None,
+) -> CollisionResult:
+    """Penetration cost between sphere sets A [N, SA] and B [N, SB] of each configuration.
+
+    Args:
+        centres_a, centres_b: Sphere centres [m], shapes [N, SA] and [N, SB], dtype wp.vec3.
+        radii_a, radii_b: Sphere radii [m], shapes [SA] and [SB].
+        eta, weight, cost, min_clearance: As in `world_collision`.
+
+    Returns:
+        The cost and minimum clearance arrays, shape [N] each.
+    """
+    n = centres_a.shape[0]
+    if centres_b.shape[0] != n:
+        raise ValueError(f"centres_a and centres_b need the same count N, got {n} and {centres_b.shape[0]}")
+    grad = centres_a.requires_grad or centres_b.requires_grad
+    cost, min_clearance = _outputs(n, centres_a.device, grad, eta, cost, min_clearance)
+    wp.launch(
+        sphere_set_collision_kernel, dim=(n, centres_a.shape[1], centres_b.shape[1]), device=centres_a.device,
+        inputs=[centres_a, radii_a, centres_b, radii_b, eta, weight], outputs=[cost, min_clearance],
+    )  # fmt: skip
+    return CollisionResult(cost, min_clearance)
+
+
+def self_collision(
+    centres: wp.array, radii: wp.array, pairs: wp.array, *, eta: float, weight: float = 1.0,
+    cost: wp.array | None = None, min_clearance: wp.array | None = None,
+) -> CollisionResult:
+    """Penetration cost between listed sphere pairs within each configuration.
+
+    Args:
+        centres: Sphere centres [m], shape [N, S], dtype wp.vec3.
+        radii: Sphere radii [m], shape [S].
+        pairs: Sphere index pairs, shape [K], dtype wp.vec2i; indices in [0, S).
+        eta, weight, cost, min_clearance: As in `world_collision`.
+
+    Returns:
+        The cost and minimum clearance arrays, shape [N] each.
+    """
+    n = centres.shape[0]
+    cost, min_clearance = _outputs(n, centres.device, centres.requires_grad, eta, cost, min_clearance)
+    wp.launch(
+        self_collision_kernel, dim=(n, pairs.shape[0]), device=centres.device,
+        inputs=[centres, radii, pairs, eta, weight], outputs=[cost, min_clearance],
+    )  # fmt: skip
+    return CollisionResult(cost, min_clearance)

@@ -1,0 +1,12 @@
+"""Compile every kernel module once for a device, so later calls load from Warp's on-disk kernel cache."""
+
+import warp as wp
+
+
+def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
+    """Load (compiling where the cache misses) all kernel modules of this package on `device`."""
+    from kernels import collision, ik, kinematics  # noqa: F401  (importing registers the modules)
+
+    for dof in dofs:
+        ik.ik_kernels(dof)
+    wp.force_load(device=device)

@@ -1,0 +1,1 @@
+"""Planning: time-parameterization now; the cuTAMP particle planner and motion generation follow."""
