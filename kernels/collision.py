@@ -271,6 +271,12 @@ class CollisionResult:
     sphere_clearance: wp.array | None = None
 
 
+def _check_radii(name: str, centres: wp.array, radii: wp.array) -> None:
+    """Raises ValueError unless `radii` has one entry per sphere column of `centres` [N, S]."""
+    if centres.ndim != 2 or radii.shape != (centres.shape[1],):
+        raise ValueError(f"{name}: centres [N, S] need radii [S], got shapes {centres.shape} and {radii.shape}")
+
+
 def _outputs(n: int, device, requires_grad: bool, eta: float, cost, min_clearance) -> tuple[wp.array, wp.array]:
     """Checks `eta`, allocates missing outputs of length `n`, zeroes cost and resets min clearance."""
     if eta < 0.0:
@@ -304,13 +310,20 @@ def world_collision(
 
     Returns:
         The cost, minimum clearance and per-sphere clearance arrays (on the device of `centres`).
+
+    Raises:
+        ValueError: On mismatched shapes or devices, eta < 0, or a given `cost` without requires_grad while
+            `centres` has it (its gradient would silently stay zero).
     """
+    _check_radii("world_collision", centres, radii)
     n, s = centres.shape
     if world.device != centres.device:
         raise ValueError(f"world is on {world.device} but centres are on {centres.device}")
     cost, min_clearance = _outputs(n, centres.device, centres.requires_grad, eta, cost, min_clearance)
     if sphere_clearance is None:
         sphere_clearance = wp.empty((n, s), dtype=float, device=centres.device)
+    if sphere_clearance.shape != (n, s):
+        raise ValueError(f"sphere_clearance must have shape ({n}, {s}), got {sphere_clearance.shape}")
     sphere_clearance.fill_(CLEARANCE_INIT)
     w = world
     wp.launch(
@@ -335,7 +348,12 @@ def sphere_set_collision(
 
     Returns:
         The cost and minimum clearance arrays, shape [N] each.
+
+    Raises:
+        ValueError: As in `world_collision`, or if A and B differ in N.
     """
+    _check_radii("sphere_set_collision A", centres_a, radii_a)
+    _check_radii("sphere_set_collision B", centres_b, radii_b)
     n = centres_a.shape[0]
     if centres_b.shape[0] != n:
         raise ValueError(f"centres_a and centres_b need the same count N, got {n} and {centres_b.shape[0]}")
@@ -362,7 +380,11 @@ def self_collision(
 
     Returns:
         The cost and minimum clearance arrays, shape [N] each.
+
+    Raises:
+        ValueError: As in `world_collision` (pair indices are not checked).
     """
+    _check_radii("self_collision", centres, radii)
     n = centres.shape[0]
     cost, min_clearance = _outputs(n, centres.device, centres.requires_grad, eta, cost, min_clearance)
     wp.launch(

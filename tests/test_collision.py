@@ -431,6 +431,8 @@ def test_wrappers_reject_bad_arguments(device):
     with pytest.raises(ValueError, match=r"must have shape \(2,\)"):
         col.self_collision(centres, radii, wp.zeros(0, dtype=wp.vec2i, device=device), eta=ETA,
                            cost=wp.zeros(3, dtype=float, device=device))  # fmt: skip
+    with pytest.raises(ValueError, match=r"world_collision: centres \[N, S\] need radii \[S\]"):
+        col.world_collision(centres, floats([0.1, 0.2], device), world, eta=ETA)
     with pytest.raises(ValueError, match="cost needs requires_grad"):
         col.world_collision(vec3s(np.zeros((2, 1, 3)), device, grad=True), radii, world, eta=ETA,
                             cost=wp.zeros(2, dtype=float, device=device))  # fmt: skip
