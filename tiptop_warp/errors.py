@@ -30,3 +30,11 @@ class TimingError(TiptopError):
 
 class PlanFormatError(TiptopError, ValueError):
     """A plan file is malformed: wrong version, wrong joint count, NaN, bad dt or an unknown step type."""
+
+
+class SceneError(TiptopError, ValueError):
+    """A scene description is invalid: the message names the object and what is wrong with it."""
+
+
+class SimulationError(TiptopError, RuntimeError):
+    """The simulation diverged (non-finite state) or was asked for something it cannot do."""

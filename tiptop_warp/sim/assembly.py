@@ -1,0 +1,90 @@
+"""Turn the table and ObjectSpecs of a SceneSpec into Newton bodies and shapes."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import newton
+import numpy as np
+import warp as wp
+
+from tiptop_warp.sim import geometry as geo
+from tiptop_warp.sim.specs import ObjectSpec, TableSpec
+
+
+@dataclasses.dataclass(frozen=True)
+class ObjectHandles:
+    """An object in the Newton model: body index (-1 when static) and its shape indices."""
+
+    body: int
+    shapes: tuple[int, ...]
+
+
+def _transform(T: np.ndarray) -> wp.transform:
+    q = wp.quat_from_matrix(wp.mat33(*T[:3, :3].ravel().tolist()))
+    return wp.transform(wp.vec3(*T[:3, 3].tolist()), q)
+
+
+def add_table(builder: newton.ModelBuilder, table: TableSpec) -> int:
+    """The table slab as a static box shape; returns its shape index."""
+    box = table.box()
+    cfg = dataclasses.replace(builder.default_shape_cfg, mu=table.friction)
+    return builder.add_shape_box(-1, xform=wp.transform(wp.vec3(*box.centre.tolist()), wp.quat_identity()),
+                                 hx=float(box.half[0]), hy=float(box.half[1]), hz=float(box.half[2]), cfg=cfg,
+                                 color=wp.vec3(*table.colour), label="table")
+
+
+def _volume(spec: ObjectSpec) -> float:
+    if spec.shape == "cylinder":
+        return float(np.pi * spec.size[0] ** 2 * spec.size[1])
+    if spec.shape == "sphere":
+        return float(4.0 / 3.0 * np.pi * spec.size[0] ** 3)
+    if spec.shape == "mesh":
+        mesh = geo.load_mesh(spec.mesh_path, spec.name)
+        return float(mesh.convex_hull.volume * np.prod(spec.mesh_scale))
+    return float(sum(np.prod(2.0 * p.half) for p in spec.parts()))
+
+
+def _set_body_mass(builder: newton.ModelBuilder, body: int, mass: float) -> None:
+    """Rescale a body's mass and inertia so that its mass is exactly `mass` [kg]."""
+    f = mass / builder.body_mass[body]
+    builder.body_mass[body] = mass
+    builder.body_inv_mass[body] = 1.0 / mass
+    builder.body_inertia[body] = builder.body_inertia[body] * f
+    builder.body_inv_inertia[body] = wp.inverse(builder.body_inertia[body])
+
+
+def add_object(builder: newton.ModelBuilder, spec: ObjectSpec) -> ObjectHandles:
+    """One object: a free body with its shapes (density from its mass), or static shapes on the world body."""
+    cfg = dataclasses.replace(builder.default_shape_cfg, mu=spec.friction,
+                              density=spec.mass / _volume(spec) if not spec.static else 0.0)
+    pose = _transform(spec.world_from_object)
+    if spec.static:
+        body, base = -1, spec.world_from_object
+    else:
+        body, base = builder.add_body(xform=pose, label=spec.name), np.eye(4)
+    colour = wp.vec3(*spec.colour)
+    shapes = []
+    if spec.shape in ("box", "tray"):
+        for k, part in enumerate(spec.parts()):
+            local = np.eye(4)
+            local[:3, 3] = part.centre
+            shapes.append(builder.add_shape_box(
+                body, xform=_transform(base @ local), hx=float(part.half[0]), hy=float(part.half[1]),
+                hz=float(part.half[2]), cfg=cfg, color=colour, label=f"{spec.name}/part{k}"))
+    elif spec.shape == "cylinder":
+        shapes.append(builder.add_shape_cylinder(body, xform=_transform(base), radius=spec.size[0],
+                                                 half_height=0.5 * spec.size[1], cfg=cfg, color=colour,
+                                                 label=spec.name))
+    elif spec.shape == "sphere":
+        shapes.append(builder.add_shape_sphere(body, xform=_transform(base), radius=spec.size[0], cfg=cfg,
+                                               color=colour, label=spec.name))
+    else:
+        mesh = geo.load_mesh(spec.mesh_path, spec.name)
+        src = newton.Mesh(np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.int32).ravel())
+        shapes.append(builder.add_shape_mesh(body, xform=_transform(base), mesh=src,
+                                             scale=wp.vec3(*spec.mesh_scale), cfg=cfg, color=colour,
+                                             label=spec.name))
+    if body >= 0:
+        _set_body_mass(builder, body, spec.mass)
+    return ObjectHandles(body, tuple(shapes))
