@@ -141,9 +141,10 @@ def test_torques_are_clipped_to_the_limits(world):
 
 
 def test_gripper_moves_at_its_speed_limit(world):
+    start = world.gripper_width()  # the ramp starts from the measured opening
     world.set_gripper(0.0)
     _hold(world, world.config.q_home, 0.1)
-    assert world.gripper_target() == pytest.approx(0.08 - 0.1 * 0.1, abs=1e-9)  # 0.1 m/s
+    assert world.gripper_target() == pytest.approx(start - 0.1 * 0.1, abs=1e-9)  # 0.1 m/s
     assert world.gripper_width() == pytest.approx(0.07, abs=3e-3)
     with pytest.raises(InputError, match="outside"):
         world.set_gripper(0.1)

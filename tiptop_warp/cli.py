@@ -1,4 +1,9 @@
-"""`tiptop-warp` command line: `tiptop-warp demo [--device cpu|cuda] [--out out/demo.html]`."""
+"""`tiptop-warp` command line.
+
+    tiptop-warp run SCENARIO [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
+    tiptop-warp replay PLAN.json [--scene SCENARIO] [--json OUT.json] [--html OUT.html]
+    tiptop-warp demo [--device cpu|cuda] [--out out/demo.html]
+"""
 
 from __future__ import annotations
 
@@ -15,6 +20,20 @@ def _demo(args) -> int:
     return 0
 
 
+def _run(args) -> int:
+    from tiptop_warp.scenario import run_scenario
+
+    rep = run_scenario(args.scenario, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan)
+    return 0 if rep["success"] else 1
+
+
+def _replay(args) -> int:
+    from tiptop_warp.scenario import replay_plan
+
+    rep = replay_plan(args.plan, scene=args.scene, seed=args.seed, json_out=args.json, html=args.html)
+    return 0 if not rep["failure_stage"] else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="tiptop-warp", description="Table-top TAMP on Warp kernels.")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -24,6 +43,21 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--no-html", action="store_true", help="skip the HTML replay")
     demo.add_argument("--seed", type=int, default=0)
     demo.set_defaults(func=_demo)
+
+    from tiptop_warp.scenario import add_run_arguments
+
+    run = sub.add_parser("run", help="run a scenario (scenarios/NAME.py) end to end in simulation")
+    run.add_argument("scenario", help="scenario name (e.g. box_to_tray) or path to a scenario .py file")
+    add_run_arguments(run)
+    run.set_defaults(func=_run)
+
+    replay = sub.add_parser("replay", help="execute a TiPToP plan JSON in simulation and report tracking")
+    replay.add_argument("plan", help="plan file (TiPToP plan JSON v1.0.0)")
+    replay.add_argument("--scene", default=None, help="scenario whose scene to execute in (default: empty table)")
+    replay.add_argument("--seed", type=int, default=0)
+    replay.add_argument("--json", default=None, help="write the report as JSON here")
+    replay.add_argument("--html", default=None, help="write a Meshcat HTML replay here")
+    replay.set_defaults(func=_replay)
     return ap
 
 

@@ -60,3 +60,38 @@ class Plan:
     def duration(self) -> float:
         """Total trajectory time [s] (gripper actions take extra time when executed)."""
         return sum(s.duration for s in self.trajectories)
+
+
+@dataclasses.dataclass(frozen=True)
+class GoalAtom:
+    """On(obj, support): `obj` resting on `support` at the end."""
+
+    obj: str
+    support: str
+
+    def __str__(self) -> str:
+        return f"On({self.obj}, {self.support})"
+
+
+@dataclasses.dataclass
+class Outcome:
+    """What an episode achieved, checked in the simulated final state.
+
+    Attributes:
+        goal: the goal atoms; satisfied: per atom, whether it holds at the end.
+        failure_stage / failure_reason: where and why the episode stopped early ("" when it did not).
+        timings: wall time per stage [s]; tracking: the tracker's error summary; displacement: how far each
+        object moved [m].
+    """
+
+    goal: tuple[GoalAtom, ...]
+    satisfied: tuple[bool, ...] = ()
+    failure_stage: str = ""
+    failure_reason: str = ""
+    timings: dict = dataclasses.field(default_factory=dict)
+    tracking: dict = dataclasses.field(default_factory=dict)
+    displacement: dict = dataclasses.field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        return not self.failure_stage and len(self.satisfied) == len(self.goal) and all(self.satisfied)

@@ -93,12 +93,13 @@ class TrackerOptions:
 
 
 def execute_plan(plan: Plan, robot: RobotInterface, controller: ImpedanceController, tcp_fk,
-                 options: TrackerOptions = TrackerOptions()) -> ExecutionReport:
+                 options: TrackerOptions = TrackerOptions(), on_cycle=None) -> ExecutionReport:
     """Run every step of `plan` on `robot`.
 
     Args:
         tcp_fk: planning-model FK, q [K, dof] -> world_from_tcp [K, 4, 4] (e.g. Robot.tcp_pose), for the
             desired TCP path.
+        on_cycle: optional callback `on_cycle(t)` after every control cycle (e.g. to record a replay).
     """
     start_gap = np.abs(robot.q() - plan.q_init).max()
     if start_gap > options.start_tolerance:
@@ -109,7 +110,7 @@ def execute_plan(plan: Plan, robot: RobotInterface, controller: ImpedanceControl
     hold = np.asarray(plan.q_init, float)
     for step in plan.steps:
         if isinstance(step, GripperStep):
-            t, n_clip = _run_gripper(step, robot, controller, hold, options, t)
+            t, n_clip = _run_gripper(step, robot, controller, hold, options, t, on_cycle)
             events.append(GripperEvent(step.label, step.action, robot.gripper_width()))
             clipped += n_clip
             continue
@@ -118,6 +119,8 @@ def execute_plan(plan: Plan, robot: RobotInterface, controller: ImpedanceControl
             q_des, qd_des, qdd_des = follow(k * robot.dt)
             clipped += _cycle(robot, controller, q_des, qd_des, qdd_des)
             t += robot.dt
+            if on_cycle is not None:
+                on_cycle(t)
             q = robot.q()
             err = np.abs(q - q_des).max()
             log["time"].append(t)
@@ -140,7 +143,8 @@ def _cycle(robot: RobotInterface, controller: ImpedanceController, q_des, qd_des
     return int(cmd.clipped)
 
 
-def _run_gripper(step: GripperStep, robot: RobotInterface, controller, hold, options: TrackerOptions, t: float):
+def _run_gripper(step: GripperStep, robot: RobotInterface, controller, hold, options: TrackerOptions, t: float,
+                 on_cycle):
     """Command the fingers and hold the arm still until they come to rest (or time out)."""
     robot.set_gripper(options.open_width if step.action == "open" else options.close_width)
     zero = np.zeros_like(hold)
@@ -149,6 +153,8 @@ def _run_gripper(step: GripperStep, robot: RobotInterface, controller, hold, opt
     while waited < options.gripper_timeout:
         clipped += _cycle(robot, controller, hold, zero, zero)
         waited += robot.dt
+        if on_cycle is not None:
+            on_cycle(t + waited)
         width = robot.gripper_width()
         if waited > min_wait and abs(width - last) / robot.dt < options.gripper_settle_speed:
             break

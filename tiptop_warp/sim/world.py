@@ -135,10 +135,13 @@ class SimWorld(WorldReadout):
         return self.last_clipped
 
     def set_gripper(self, width: float) -> None:
-        """Command a finger opening [m] in [0, max_opening]; the drive target moves there at max_speed."""
+        """Command a finger opening [m] in [0, max_opening]; the drive target moves there at max_speed,
+        starting from the measured opening (as the real gripper's move command does), so opening after a
+        grasp starts at once instead of first winding the target back from where the close left it."""
         if not (np.isfinite(width) and 0.0 <= width <= self.config.gripper_max_opening):
             raise InputError(f"gripper width {width} m is outside [0, {self.config.gripper_max_opening}] m")
         self._grip_command = float(width)
+        self._grip_target = self.gripper_width()
 
     def hold_torque(self, q_des: np.ndarray, qd_des: np.ndarray | None = None) -> np.ndarray:
         """Joint-impedance torque [N m] towards q_des [rad]: Kp, Kd of the robot config plus bias forces."""

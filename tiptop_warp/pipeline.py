@@ -1,0 +1,143 @@
+"""Episodes end to end: scene -> simulated world -> plan -> execution -> goal check.
+
+Until the particle planner and perception land, plans come from `planning.scripted` with object poses read
+from the settled simulation (an oracle). Planning never sees the simulator: this module reads poses out of
+the world and hands plain arrays to the planner.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from tiptop_warp.control import ImpedanceController, execute_plan
+from tiptop_warp.control.tracker import ExecutionReport, TrackingError
+from tiptop_warp.errors import TiptopError
+from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan, top_down_tcp
+from tiptop_warp.robot import Robot, load_robot
+from tiptop_warp.sim import SceneSpec, SimWorld, displacement, on
+from tiptop_warp.types import GoalAtom, Outcome, Plan
+
+PLACE_CLEARANCE = 0.005  # [m] gap between the object's bottom and the support when the gripper opens
+REPLAY_FPS = 30.0
+
+
+class GoalError(TiptopError, ValueError):
+    """A goal names an object the scene does not have, or asks for something the scripted planner can't do."""
+
+
+@dataclasses.dataclass
+class Recording:
+    """World state sampled at REPLAY_FPS during execution: q [F, 7]; simulated robot link poses and object
+    poses, name -> [F, 4, 4] (the simulated fingers, not the planning model's, so the replay shows grasps)."""
+
+    time: list = dataclasses.field(default_factory=list)
+    q: list = dataclasses.field(default_factory=list)
+    links: dict = dataclasses.field(default_factory=dict)
+    objects: dict = dataclasses.field(default_factory=dict)
+
+    def sample(self, world: SimWorld, t: float) -> None:
+        if self.time and t - self.time[-1] < 1.0 / REPLAY_FPS:
+            return
+        self.time.append(t)
+        self.q.append(world.q())
+        for name in world.robot.link_bodies:
+            self.links.setdefault(name, []).append(world.link_pose(name))
+        for name in world.objects:
+            self.objects.setdefault(name, []).append(world.object_pose(name))
+
+
+@dataclasses.dataclass
+class Episode:
+    scene: SceneSpec
+    plan: Plan | None
+    report: ExecutionReport | None
+    outcome: Outcome
+    recording: Recording
+
+
+def grasp_pose(scene: SceneSpec, world: SimWorld, name: str) -> np.ndarray:
+    """Top-down TCP pose at the object's centre, fingers closing across its narrower horizontal side."""
+    spec = scene.object(name)
+    T = world.object_pose(name)
+    lo, hi = spec.local_bounds()
+    width_x, width_y = hi[0] - lo[0], hi[1] - lo[1]
+    yaw = np.arctan2(T[1, 0], T[0, 0])
+    if width_x < width_y:  # close along the object's x: turn the fingers by 90 degrees
+        yaw += np.pi / 2
+    if min(width_x, width_y) >= world.config.gripper_max_opening:
+        raise GoalError(f"{name!r} is {min(width_x, width_y) * 100:.1f} cm across its narrow side: wider than the "
+                        f"gripper's {world.config.gripper_max_opening * 100:.0f} cm opening")
+    yaw = (yaw + np.pi / 2) % np.pi - np.pi / 2  # the grasp is symmetric: keep the wrist turn small
+    return top_down_tcp(T[:3, 3], yaw)
+
+
+def place_pose(scene: SceneSpec, world: SimWorld, obj: str, support: str, grasp: np.ndarray) -> np.ndarray:
+    """TCP pose that releases `obj` (held at its centre) just above the centre of `support`'s top face."""
+    if support == "table":
+        top = scene.table.top_z
+        xy = world.object_pose(obj)[:2, 3]
+    else:
+        T = world.object_pose(support)
+        top = float((T @ np.array([0, 0, scene.object(support).support().z, 1.0]))[2])
+        xy = T[:2, 3]
+    below = -scene.object(obj).local_bounds()[0][2]
+    yaw = np.arctan2(grasp[1, 0], grasp[0, 0])
+    return top_down_tcp([xy[0], xy[1], top + below + PLACE_CLEARANCE], yaw)
+
+
+def scripted_plan(robot: Robot, scene: SceneSpec, world: SimWorld, goal: tuple[GoalAtom, ...],
+                  settings: PickPlaceSettings = PickPlaceSettings()) -> Plan:
+    """One known-pose pick-and-place per goal atom, chained."""
+    q, steps = world.q(), []
+    for atom in goal:
+        grasp = grasp_pose(scene, world, atom.obj)
+        sub = pick_and_place_plan(robot, q, grasp, place_pose(scene, world, atom.obj, atom.support, grasp), settings)
+        steps.extend(sub.steps)
+        q = sub.trajectories[-1].positions[-1]
+    return Plan(world.q(), tuple(steps))
+
+
+def check_goal(scene: SceneSpec, goal) -> tuple[GoalAtom, ...]:
+    atoms = tuple(g if isinstance(g, GoalAtom) else GoalAtom(*g) for g in goal)
+    known = set(scene.names) | {"table"}
+    for a in atoms:
+        for name in (a.obj, a.support):
+            if name not in known:
+                raise GoalError(f"goal {a} names unknown object {name!r}; the scene has {sorted(known)}")
+        if a.obj == "table" or a.obj == a.support:
+            raise GoalError(f"goal {a} is not a pick-and-place")
+    return atoms
+
+
+def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
+                         settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None) -> Episode:
+    """Build and settle the world, plan (unless `plan` is given), execute, check the goal atoms."""
+    atoms = check_goal(scene, goal)
+    robot = robot or load_robot("franka_panda")
+    outcome, timings, recording = Outcome(atoms), {}, Recording()
+    t = time.perf_counter()
+    world = SimWorld(scene, robot.config)
+    world.settle(0.5)
+    timings["sim_setup_s"] = time.perf_counter() - t
+    report = None
+    try:
+        t = time.perf_counter()
+        plan = plan or scripted_plan(robot, scene, world, atoms, settings)
+        timings["planning_s"] = time.perf_counter() - t
+        t = time.perf_counter()
+        controller = ImpedanceController.from_config(robot.config)
+        report = execute_plan(plan, world, controller, robot.tcp_pose, on_cycle=lambda tt: recording.sample(world, tt))
+        timings["execution_wall_s"] = time.perf_counter() - t
+        outcome.tracking = report.summary()
+    except TrackingError as e:
+        outcome.failure_stage, outcome.failure_reason = "execution", str(e)
+    except TiptopError as e:
+        outcome.failure_stage, outcome.failure_reason = "planning", str(e)
+    outcome.satisfied = tuple(on(world, a.obj, a.support) for a in atoms)
+    outcome.displacement = {n: displacement(world, n) for n in world.objects}
+    outcome.timings = timings
+    return Episode(scene, plan, report, outcome, recording)
+

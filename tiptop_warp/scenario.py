@@ -1,0 +1,164 @@
+"""Scenario scripts (scenarios/NAME.py): loading them, running them, reporting what happened.
+
+A scenario module defines `build_scene(seed) -> SceneSpec`, `GOAL` (a list of (object, support) pairs) and
+`INSTRUCTION`. `tiptop-warp run NAME` and `python scenarios/NAME.py` both end up in `run_scenario`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import os
+import sys
+import time
+
+from tiptop_warp.errors import TiptopError
+
+SCENARIOS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scenarios")
+
+
+class ScenarioError(TiptopError, ValueError):
+    """A scenario cannot be found or does not define what a scenario must."""
+
+
+def known_scenarios() -> list[str]:
+    if not os.path.isdir(SCENARIOS_DIR):
+        return []
+    return sorted(f[:-3] for f in os.listdir(SCENARIOS_DIR) if f.endswith(".py") and not f.startswith("_"))
+
+
+def load_scenario(name_or_path: str):
+    """Import a scenario by name (scenarios/NAME.py) or by file path."""
+    path = name_or_path if name_or_path.endswith(".py") else os.path.join(SCENARIOS_DIR, f"{name_or_path}.py")
+    if not os.path.isfile(path):
+        raise ScenarioError(f"unknown scenario {name_or_path!r}; known scenarios: {', '.join(known_scenarios())}")
+    spec = importlib.util.spec_from_file_location(f"tiptop_scenario_{os.path.basename(path)[:-3]}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    for attr in ("build_scene", "GOAL"):
+        if not hasattr(module, attr):
+            raise ScenarioError(f"scenario {path} does not define {attr}")
+    return module
+
+
+def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, json_out: str | None = None,
+                 plan_out: str | None = None, plan_in: str | None = None) -> dict:
+    """Run a scenario end to end; print and return its report (dict, JSON-ready)."""
+    from tiptop_warp.pipeline import run_scripted_episode
+    from tiptop_warp.plan_json import load_plan, save_plan
+    from tiptop_warp.robot import load_robot
+
+    t0 = time.perf_counter()
+    module = load_scenario(name_or_path)
+    scene = module.build_scene(seed)
+    robot = load_robot("franka_panda")
+    plan = load_plan(plan_in, robot.dof) if plan_in else None
+    episode = run_scripted_episode(scene, module.GOAL, robot=robot, plan=plan)
+    report = episode_report(episode, name_or_path, seed)
+    if plan_out and episode.plan is not None:
+        save_plan(episode.plan, plan_out)
+    if html and episode.recording.time:
+        from tiptop_warp.viz.replay import write_episode_html
+
+        _ensure_dir(html)
+        report["html_bytes"] = write_episode_html(robot, scene, episode.recording, html)
+    report["wall_s"] = time.perf_counter() - t0
+    print_report(report, html)
+    if json_out:
+        _ensure_dir(json_out)
+        with open(json_out, "w") as f:
+            json.dump(report, f, indent=2)
+    return report
+
+
+def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json_out: str | None = None,
+                html: str | None = None) -> dict:
+    """Execute a plan file in simulation (in a scenario's scene, or on an empty table); print and return the
+    tracking report and final object states. The plan is validated before anything moves."""
+    from tiptop_warp.pipeline import run_scripted_episode
+    from tiptop_warp.plan_json import load_plan
+    from tiptop_warp.robot import load_robot
+    from tiptop_warp.sim import SceneBuilder
+
+    robot = load_robot("franka_panda")
+    plan = load_plan(plan_path, robot.dof)
+    module = load_scenario(scene) if scene else None
+    spec = module.build_scene(seed) if module else SceneBuilder().robot(plan.q_init).build()
+    goal = module.GOAL if module else []
+    episode = run_scripted_episode(spec, goal, robot=robot, plan=plan)
+    rep = episode_report(episode, scene or "empty table", seed)
+    rep["plan"] = plan_path
+    if episode.report is not None:
+        rep["final_objects"] = {n: {"position_m": s[-1][:3, 3].tolist()} for n, s in episode.recording.objects.items()}
+    if html and episode.recording.time:
+        from tiptop_warp.viz.replay import write_episode_html
+
+        _ensure_dir(html)
+        rep["html_bytes"] = write_episode_html(robot, spec, episode.recording, html)
+    print_report(rep, html)
+    if json_out:
+        _ensure_dir(json_out)
+        with open(json_out, "w") as f:
+            json.dump(rep, f, indent=2)
+    return rep
+
+
+def episode_report(episode, name: str, seed: int) -> dict:
+    o = episode.outcome
+    rep = {"scenario": name, "seed": seed, "success": o.success,
+           "goal": {str(a): bool(s) for a, s in zip(o.goal, o.satisfied)},
+           "failure_stage": o.failure_stage, "failure_reason": o.failure_reason,
+           "timings": o.timings, "tracking": o.tracking,
+           "displacement_m": {k: float(v) for k, v in o.displacement.items()}}
+    if episode.plan is not None:
+        rep["plan_duration_s"] = episode.plan.duration
+        rep["plan_steps"] = [s.label for s in episode.plan.steps]
+    return rep
+
+
+def print_report(rep: dict, html: str | None) -> None:
+    status = "SUCCESS" if rep["success"] else f"FAILED at {rep['failure_stage'] or 'goal check'}"
+    print(f"scenario {rep['scenario']} (seed {rep['seed']}): {status}")
+    for atom, ok in rep["goal"].items():
+        print(f"  {atom}: {'holds' if ok else 'does not hold'}")
+    if rep["failure_reason"]:
+        print(f"  reason: {rep['failure_reason']}")
+    tr = rep["tracking"]
+    if tr:
+        print(f"  executed {tr['duration_s']:.2f} s of plan; TCP tracking error max {tr['tcp_error_max_m'] * 1e3:.2f} mm, "
+              f"rms {tr['tcp_error_rms_m'] * 1e3:.2f} mm; joint error max {tr['joint_error_max_rad']:.4f} rad; "
+              f"torque-clipped cycles {tr['torque_clipped_cycles']}")
+        for g in tr["gripper"]:
+            print(f"  gripper {g['action']} ({g['label']}): width {g['width'] * 1e3:.1f} mm")
+    t = rep["timings"]
+    print("  wall time: " + ", ".join(f"{k[:-2]} {v:.2f} s" for k, v in t.items()))
+    if html and "html_bytes" in rep:
+        print(f"  Meshcat replay: {html} ({rep['html_bytes'] / 1e6:.1f} MB)")
+
+
+def main(script_path: str, argv: list[str] | None = None) -> None:
+    """Entry point of `python scenarios/NAME.py`."""
+    ap = argparse.ArgumentParser(description=f"run scenario {os.path.basename(script_path)}")
+    add_run_arguments(ap)
+    args = ap.parse_args(argv)
+    import warp as wp
+
+    wp.config.log_level = wp.LOG_WARNING
+    try:
+        rep = run_scenario(script_path, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan)
+    except TiptopError as e:
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(2)
+    sys.exit(0 if rep["success"] else 1)
+
+
+def add_run_arguments(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--seed", type=int, default=0, help="scene randomization seed")
+    ap.add_argument("--html", default=None, help="write a Meshcat HTML replay here")
+    ap.add_argument("--json", default=None, help="write the report as JSON here")
+    ap.add_argument("--save-plan", default=None, help="write the executed plan (TiPToP JSON v1.0.0) here")
+
+
+def _ensure_dir(path: str) -> None:
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
