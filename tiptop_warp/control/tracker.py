@@ -117,19 +117,19 @@ def execute_plan(plan: Plan, robot: RobotInterface, controller: ImpedanceControl
         follow = TrajectoryInterpolator(step)
         for k in range(int(np.ceil(follow.duration / robot.dt)) + 1):
             q_des, qd_des, qdd_des = follow(k * robot.dt)
-            clipped += _cycle(robot, controller, q_des, qd_des, qdd_des)
-            t += robot.dt
-            if on_cycle is not None:
-                on_cycle(t)
-            q = robot.q()
-            err = np.abs(q - q_des).max()
+            q = robot.q()  # measured at the same instant as q_des, before the step
             log["time"].append(t)
             log["q_des"].append(q_des)
             log["q"].append(q)
             log["tcp"].append(robot.tcp_pose()[:3, 3])
+            err = np.abs(q - q_des).max()
             if err > options.max_joint_error:
                 raise TrackingError(f"step {step.label!r}: joint tracking error {err:.3f} rad at t = {t:.2f} s "
                                     f"exceeds the bound {options.max_joint_error} rad")
+            clipped += _cycle(robot, controller, q_des, qd_des, qdd_des)
+            t += robot.dt
+            if on_cycle is not None:
+                on_cycle(t)
         hold = step.positions[-1]
     q_des = np.asarray(log["q_des"]).reshape(-1, len(hold))
     tcp_des = tcp_fk(q_des)[:, :3, 3] if len(q_des) else np.zeros((0, 3))
