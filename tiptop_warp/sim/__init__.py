@@ -9,10 +9,10 @@ from tiptop_warp.sim.geometry import pose_xyz_yaw
 from tiptop_warp.sim.scene import SceneBuilder, SceneSpec, resting_pose, validate_layout
 from tiptop_warp.sim.specs import ObjectSpec, SupportSurface, TableSpec
 
-_LAZY = {"SimWorld": "tiptop_warp.sim.world", "on": "tiptop_warp.sim.predicates",
+_LAZY = {"SimWorld": "tiptop_warp.sim.world", "StereoCamera": "tiptop_warp.sim.camera", "on": "tiptop_warp.sim.predicates",
          "holding": "tiptop_warp.sim.predicates", "displacement": "tiptop_warp.sim.predicates"}
 
-__all__ = ["ObjectSpec", "SceneBuilder", "SceneError", "SceneSpec", "SimWorld", "SimulationError",
+__all__ = ["ObjectSpec", "SceneBuilder", "SceneError", "SceneSpec", "SimWorld", "StereoCamera", "SimulationError",
            "SupportSurface", "TableSpec", "displacement", "holding", "on", "pose_xyz_yaw", "resting_pose",
            "validate_layout"]
 

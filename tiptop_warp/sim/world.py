@@ -109,6 +109,11 @@ class SimWorld(WorldReadout):
         self._geom_owner = {g: self.shape_owner.get(int(s), "") for g, s in
                             enumerate(self.solver.mjc_geom_to_newton_shape.numpy()[0]) if s >= 0}
 
+    @property
+    def state(self) -> "newton.State":
+        """The current Newton state (the two state buffers swap every step: don't keep a reference)."""
+        return self._state
+
     # ---------------------------------------------------------------- stepping
     def step(self, tau: np.ndarray) -> bool:
         """Apply arm torques `tau` [N m], shape [7], for one dt; returns whether any was clipped to the limits."""
