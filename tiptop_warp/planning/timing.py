@@ -70,7 +70,10 @@ def drop_collinear(path: np.ndarray, tol: float = COLLINEAR_TOL) -> np.ndarray:
 
 def _on_segment(x: np.ndarray, a: np.ndarray, b: np.ndarray, tol: float) -> bool:
     d = b - a
-    t = float(np.dot(x - a, d) / np.dot(d, d))
+    dd = float(np.dot(d, d))
+    if dd <= tol * tol:  # a and b coincide (the path turns back): x is not between them
+        return False
+    t = float(np.dot(x - a, d) / dd)
     return 0.0 < t < 1.0 and np.linalg.norm(a + t * d - x) <= tol
 
 
