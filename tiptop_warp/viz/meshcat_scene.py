@@ -46,6 +46,8 @@ class SceneViewer:
         self.robot = robot
         self.vis = meshcat.Visualizer()
         self.vis.delete()
+        # look at the table from the front-right, about 1.6 m away (meshcat's default view is far off)
+        self.vis["/Cameras/default/rotated/<object>"].set_property("position", [1.3, 0.9, 1.1])
         self.show_spheres = show_spheres
         geoms = robot.tree.collisions if meshes == "collision" else robot.tree.visuals
         for link, items in geoms.items():
