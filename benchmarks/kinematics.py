@@ -68,6 +68,8 @@ def bench_fk(robot, chain, q: np.ndarray, device: str, repeats: int):
 
 def bench_ik(robot, serial, q: np.ndarray, device: str, seeds: int, iters: int):
     targets = robot.tcp_pose(q)
+    robot.ik(targets[:8], seed=1, num_seeds=seeds, max_iters=iters)  # warm-up, as for pytorch-kinematics
+    wp.synchronize()
     t = time.perf_counter()
     res = robot.ik(targets, seed=0, num_seeds=seeds, max_iters=iters)
     wp.synchronize()
@@ -78,6 +80,7 @@ def bench_ik(robot, serial, q: np.ndarray, device: str, seeds: int, iters: int):
                                 early_stopping_any_converged=True, lr=0.2, pos_tolerance=1e-3, rot_tolerance=1e-2)
     goal = pk.Transform3d(matrix=torch.tensor(targets, dtype=torch.float32, device=device), device=device)
     sync = torch.cuda.synchronize if device.startswith("cuda") else (lambda: None)
+    solver.solve(pk.Transform3d(matrix=goal.get_matrix()[:8], device=device))  # warm-up (allocations, caches)
     sync()
     t = time.perf_counter()
     sol = solver.solve(goal)

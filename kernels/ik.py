@@ -129,13 +129,16 @@ def ik_kernels(dof: int):
         max_iters: int,
         pos_tol: float,                                # [m]
         rot_tol: float,                                # [rad]
+        early_stop: int,                               # 1: stop every restart of a target once one converged
         # Out:
+        solved: wp.array(dtype=wp.int32),              # [T] set to 1 when a restart of the target converged
         q_out: wp.array2d(dtype=float),                # [T * K, dof]
         pos_err: wp.array(dtype=float),                # [T * K] [m]
         rot_err: wp.array(dtype=float),                # [T * K] [rad]
     ):
         tid = wp.tid()
-        target = targets[tid // num_seeds]
+        t = tid // num_seeds
+        target = targets[t]
         q = vecD()
         for j in range(dof):
             q[j] = q_start[tid, j]
@@ -148,6 +151,9 @@ def ik_kernels(dof: int):
             ep = wp.vec3(best_e[0], best_e[1], best_e[2])
             er = wp.vec3(best_e[3], best_e[4], best_e[5])
             if wp.length(ep) < 0.1 * pos_tol and wp.length(er) < 0.1 * rot_tol:
+                solved[t] = 1  # benign race: every writer writes 1
+                break
+            if early_stop == 1 and solved[t] == 1:
                 break
             A = best_J * wp.transpose(best_J)
             for r in range(6):
@@ -221,19 +227,24 @@ def restart_configurations(lower: np.ndarray, upper: np.ndarray, n_targets: int,
 
 
 def solve(arrays: KinematicArrays, chain: wp.array, targets: wp.array, *, lower, upper, q_init,
-          seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float):
-    """Run batched IK. Returns NumPy (q [T, dof], success [T] bool, pos_err [T] m, rot_err [T] rad)."""
+          seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float, early_stop: bool = True):
+    """Run batched IK. Returns NumPy (q [T, dof], success [T] bool, pos_err [T] m, rot_err [T] rad).
+
+    With `early_stop`, all restarts of a target stop once one of them converged (most of the work is in
+    restarts that never converge); without it every restart runs to its own end, which is what choosing
+    the solution closest to `q_init` needs."""
     dof, device, n = len(lower), arrays.device, targets.shape[0]
     vecD, lm_kernel, select_kernel = ik_kernels(dof)
     q_start = wp.array(restart_configurations(lower, upper, n, num_seeds, seed, q_init), dtype=float, device=device)
     q_all = wp.empty_like(q_start)
     pe, re = (wp.empty(n * num_seeds, dtype=float, device=device) for _ in range(2))
     lo, hi = vecD(*lower.astype(np.float32)), vecD(*upper.astype(np.float32))
+    solved = wp.zeros(n, dtype=wp.int32, device=device)
     wp.launch(lm_kernel, dim=n * num_seeds, device=device,
               inputs=[targets, q_start, arrays.base_pose, chain, arrays.link_parent_from_joint,
                       arrays.link_joint_type, arrays.link_joint_axis, arrays.link_q_index, arrays.link_q_fixed,
-                      lo, hi, num_seeds, max_iters, pos_tol, rot_tol],
-              outputs=[q_all, pe, re])
+                      lo, hi, num_seeds, max_iters, pos_tol, rot_tol, int(early_stop)],
+              outputs=[solved, q_all, pe, re])
     q_ref = wp.array(q_init if q_init is not None else np.zeros((1, dof)), dtype=float, device=device)
     q_best = wp.empty((n, dof), dtype=float, device=device)
     success = wp.empty(n, dtype=wp.int32, device=device)

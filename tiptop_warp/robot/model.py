@@ -220,7 +220,8 @@ class Robot:
             seed: random seed of the restarts (same seed, same answer on the CPU).
             num_seeds: restarts per target, uniform within the joint limits.
             q_init: optional start configuration(s) [dof] or [N, dof], used as the first restart; the answer
-                among successful restarts is then the one closest to it.
+                among successful restarts is then the one closest to it (every restart runs to its end).
+                Without it, all restarts of a target stop as soon as one has converged.
             max_iters: LM iterations per restart.
             pos_tol [m], rot_tol [rad]: success tolerances.
         """
@@ -237,7 +238,8 @@ class Robot:
         q, success, pos_err, rot_err = ik_kernels.solve(
             self.arrays, self._ik_chain, targets,
             lower=self.joint_limits.lower, upper=self.joint_limits.upper, q_init=q_init,
-            seed=seed, num_seeds=num_seeds, max_iters=max_iters, pos_tol=pos_tol, rot_tol=rot_tol)
+            seed=seed, num_seeds=num_seeds, max_iters=max_iters, pos_tol=pos_tol, rot_tol=rot_tol,
+            early_stop=q_init is None)
         return IKResult(q.astype(np.float64), success, pos_err, rot_err)
 
     def _check_targets(self, target_poses) -> np.ndarray:
