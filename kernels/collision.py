@@ -1,7 +1,7 @@
 """Sphere collision kernels: signed distances, smooth penetration cost, and their launch wrappers.
 
-Robots and held objects are approximated by spheres; the world by oriented boxes, planes, spheres and
-capsules. Every kernel writes a per-configuration cost (differentiable through `wp.Tape` with respect to
+Robots and held objects are approximated by spheres; the world by oriented boxes, planes, spheres,
+capsules and oriented cylinders. Every kernel writes a per-configuration cost (differentiable through `wp.Tape` with respect to
 the sphere centres) and a per-configuration minimum clearance (not differentiated). Lengths are in metres.
 All signed distances are negative inside the primitive; a sphere (c, r) has clearance ``sdf(c) - r``.
 """
@@ -16,6 +16,7 @@ import warp as wp
 
 CLEARANCE_INIT = 1.0e6
 """Value [m] the minimum-clearance outputs start from; it stays there when nothing was tested."""
+_CLEARANCE_INIT = wp.constant(CLEARANCE_INIT)
 
 
 @wp.func
@@ -51,6 +52,17 @@ def sdf_capsule(p: wp.vec3, a: wp.vec3, b: wp.vec3, radius: float):
 
 
 @wp.func
+def sdf_cylinder(p: wp.vec3, world_from_cylinder: wp.transform, radius: float, half_height: float):
+    """Signed distance [m] from `p` to a solid cylinder along its local z axis, centred on its frame origin."""
+    local = wp.transform_point(wp.transform_inverse(world_from_cylinder), p)
+    radial = wp.sqrt(local[0] * local[0] + local[1] * local[1]) - radius
+    axial = wp.abs(local[2]) - half_height
+    outside = wp.sqrt(wp.max(radial, 0.0) * wp.max(radial, 0.0) + wp.max(axial, 0.0) * wp.max(axial, 0.0))
+    inside = wp.min(wp.max(radial, axial), 0.0)
+    return outside + inside
+
+
+@wp.func
 def penetration_cost(clearance: float, eta: float):
     """Smooth (C1) penetration cost of a `clearance` [m] with activation distance `eta` [m] (CHOMP form).
 
@@ -80,43 +92,51 @@ def world_collision_kernel(
     capsule_a: wp.array(dtype=wp.vec3),                # [C] segment starts [m]
     capsule_b: wp.array(dtype=wp.vec3),                # [C] segment ends [m]
     capsule_radii: wp.array(dtype=float),              # [C] [m]
+    cylinder_world_from_cylinder: wp.array(dtype=wp.transform),  # [Y] axis = local z
+    cylinder_radii: wp.array(dtype=float),             # [Y] [m]
+    cylinder_half_heights: wp.array(dtype=float),      # [Y] [m]
     eta: float,                                        # activation distance [m]
     weight: float,
     # Out:
     cost: wp.array(dtype=float),                       # [N] zeroed by the caller
     min_clearance: wp.array(dtype=float),              # [N] [m] preset to CLEARANCE_INIT
-    sphere_clearance: wp.array2d(dtype=float),         # [N, S] [m] preset to CLEARANCE_INIT
+    sphere_clearance: wp.array2d(dtype=float),         # [N, S] [m] written by every thread
 ):
-    """Robot spheres [N, S] against every world primitive; launch dim (N, S)."""
+    """Robot spheres [N, S] against every world primitive; launch dim (N, S).
+
+    Each thread sums its sphere's cost in a register and adds it to cost[i] with one atomic at the end.
+    """
     i, j = wp.tid()
     c = centres[i, j]
     r = radii[j]
-    # The atomics stay in the kernel body: inside a @wp.func they would run again in the adjoint's replay.
+    total = float(0.0)
+    nearest = float(_CLEARANCE_INIT)
     for k in range(box_world_from_box.shape[0]):
         d = sdf_box(c, box_world_from_box[k], box_half_extents[k]) - r
-        pen = penetration_cost(d, eta)
-        if pen > 0.0:
-            wp.atomic_add(cost, i, weight * pen)
-        wp.atomic_min(sphere_clearance, i, j, d)
+        total += penetration_cost(d, eta)
+        nearest = wp.min(nearest, d)
     for k in range(plane_normals.shape[0]):
         d = sdf_plane(c, plane_normals[k], plane_offsets[k]) - r
-        pen = penetration_cost(d, eta)
-        if pen > 0.0:
-            wp.atomic_add(cost, i, weight * pen)
-        wp.atomic_min(sphere_clearance, i, j, d)
+        total += penetration_cost(d, eta)
+        nearest = wp.min(nearest, d)
     for k in range(sphere_centres.shape[0]):
         d = sdf_sphere(c, sphere_centres[k], sphere_radii[k]) - r
-        pen = penetration_cost(d, eta)
-        if pen > 0.0:
-            wp.atomic_add(cost, i, weight * pen)
-        wp.atomic_min(sphere_clearance, i, j, d)
+        total += penetration_cost(d, eta)
+        nearest = wp.min(nearest, d)
     for k in range(capsule_a.shape[0]):
         d = sdf_capsule(c, capsule_a[k], capsule_b[k], capsule_radii[k]) - r
-        pen = penetration_cost(d, eta)
-        if pen > 0.0:
-            wp.atomic_add(cost, i, weight * pen)
-        wp.atomic_min(sphere_clearance, i, j, d)
-    wp.atomic_min(min_clearance, i, sphere_clearance[i, j])
+        total += penetration_cost(d, eta)
+        nearest = wp.min(nearest, d)
+    for k in range(cylinder_world_from_cylinder.shape[0]):
+        d = sdf_cylinder(c, cylinder_world_from_cylinder[k], cylinder_radii[k], cylinder_half_heights[k]) - r
+        total += penetration_cost(d, eta)
+        nearest = wp.min(nearest, d)
+    # The atomics stay in the kernel body: inside a @wp.func they would run again in the adjoint's replay.
+    # No `if total > 0` guard: the adjoint replays dynamic loops in reverse, so after them it sees the
+    # loop-carried `total` at its initial value and a guard on it would drop every gradient.
+    wp.atomic_add(cost, i, weight * total)
+    sphere_clearance[i, j] = nearest
+    wp.atomic_min(min_clearance, i, nearest)
 
 
 @wp.kernel
@@ -178,6 +198,10 @@ class CollisionWorld:
         capsule_a: Capsule segment starts [m], shape [C], dtype wp.vec3.
         capsule_b: Capsule segment ends [m], shape [C], dtype wp.vec3.
         capsule_radii: Capsule radii [m], shape [C].
+        cylinder_world_from_cylinder: Cylinder poses, shape [Y], dtype wp.transform; the axis is local z and
+            the frame origin is the cylinder's centre.
+        cylinder_radii: Cylinder radii [m], shape [Y].
+        cylinder_half_heights: Half of each cylinder's length along its axis [m], shape [Y].
     """
 
     box_world_from_box: wp.array
@@ -189,6 +213,9 @@ class CollisionWorld:
     capsule_a: wp.array
     capsule_b: wp.array
     capsule_radii: wp.array
+    cylinder_world_from_cylinder: wp.array
+    cylinder_radii: wp.array
+    cylinder_half_heights: wp.array
 
     @property
     def device(self) -> wp.Device:
@@ -196,7 +223,8 @@ class CollisionWorld:
         return self.box_world_from_box.device
 
     @classmethod
-    def from_numpy(cls, *, boxes=None, planes=None, spheres=None, capsules=None, device=None) -> CollisionWorld:
+    def from_numpy(cls, *, boxes=None, planes=None, spheres=None, capsules=None, cylinders=None,
+                   device=None) -> CollisionWorld:
         """Validates NumPy primitives and copies them to `device`; each group is optional (None = none).
 
         Args:
@@ -204,6 +232,8 @@ class CollisionWorld:
             planes: (normals [P, 3], nonzero, normalised here; offsets [P] [m]).
             spheres: (centres [Q, 3] [m]; radii [Q] [m], >= 0).
             capsules: (a [C, 3] [m]; b [C, 3] [m]; radii [C] [m], >= 0).
+            cylinders: (poses [Y, 7] as x, y, z [m], qx, qy, qz, qw of the centre, axis = local z;
+                radii [Y] [m], >= 0; half_heights [Y] [m], >= 0).
             device: Warp device for the arrays; None for the default device.
 
         Raises:
@@ -214,13 +244,13 @@ class CollisionWorld:
         normals, offsets = _parts("planes", planes, ((3,), ()))
         centres, radii = _parts("spheres", spheres, ((3,), ()))
         cap_a, cap_b, cap_r = _parts("capsules", capsules, ((3,), (3,), ()))
-        for name, size in (("box half extents", half), ("sphere radii", radii), ("capsule radii", cap_r)):
+        cyl_poses, cyl_r, cyl_h = _parts("cylinders", cylinders, ((7,), (), ()))
+        for name, size in (("box half extents", half), ("sphere radii", radii), ("capsule radii", cap_r),
+                           ("cylinder radii", cyl_r), ("cylinder half heights", cyl_h)):
             if np.any(size < 0.0):
                 raise ValueError(f"{name} must be >= 0, got minimum {size.min()}")
-        quat_norm = np.linalg.norm(poses[:, 3:], axis=1, keepdims=True)
-        if np.any(quat_norm < 1e-6):
-            raise ValueError("box pose quaternions (columns 3:7) must be nonzero")
-        poses = np.concatenate([poses[:, :3], poses[:, 3:] / quat_norm], axis=1)
+        poses = _normalise_poses("box", poses)
+        cyl_poses = _normalise_poses("cylinder", cyl_poses)
         normal_norm = np.linalg.norm(normals, axis=1, keepdims=True)
         if np.any(normal_norm < 1e-6):
             raise ValueError("plane normals must have nonzero length")
@@ -236,7 +266,18 @@ class CollisionWorld:
             capsule_a=vec3s(cap_a),
             capsule_b=vec3s(cap_b),
             capsule_radii=floats(cap_r),
+            cylinder_world_from_cylinder=wp.array(cyl_poses, dtype=wp.transform, device=device),
+            cylinder_radii=floats(cyl_r),
+            cylinder_half_heights=floats(cyl_h),
         )
+
+
+def _normalise_poses(name: str, poses: np.ndarray) -> np.ndarray:
+    """Poses [K, 7] with unit quaternions; raises ValueError on a zero quaternion."""
+    quat_norm = np.linalg.norm(poses[:, 3:], axis=1, keepdims=True)
+    if np.any(quat_norm < 1e-6):
+        raise ValueError(f"{name} pose quaternions (columns 3:7) must be nonzero")
+    return np.concatenate([poses[:, :3], poses[:, 3:] / quat_norm], axis=1)
 
 
 def _parts(name: str, group, trailing_shapes: tuple) -> list[np.ndarray]:
@@ -324,12 +365,12 @@ def world_collision(
         sphere_clearance = wp.empty((n, s), dtype=float, device=centres.device)
     if sphere_clearance.shape != (n, s):
         raise ValueError(f"sphere_clearance must have shape ({n}, {s}), got {sphere_clearance.shape}")
-    sphere_clearance.fill_(CLEARANCE_INIT)
-    w = world
+    w = world  # the kernel writes every entry of sphere_clearance
     wp.launch(
         world_collision_kernel, dim=(n, s), device=centres.device,
         inputs=[centres, radii, w.box_world_from_box, w.box_half_extents, w.plane_normals, w.plane_offsets,
-                w.sphere_centres, w.sphere_radii, w.capsule_a, w.capsule_b, w.capsule_radii, eta, weight],
+                w.sphere_centres, w.sphere_radii, w.capsule_a, w.capsule_b, w.capsule_radii,
+                w.cylinder_world_from_cylinder, w.cylinder_radii, w.cylinder_half_heights, eta, weight],
         outputs=[cost, min_clearance, sphere_clearance],
     )  # fmt: skip
     return CollisionResult(cost, min_clearance, sphere_clearance)

@@ -53,6 +53,15 @@ def np_sdf_capsule(p, a, b, radius):
     return np.linalg.norm(p - (a + t[..., None] * ab), axis=-1) - radius
 
 
+def np_sdf_cylinder(p, pos, quat, radius, half_height):
+    """Solid cylinder along its local z axis, centred on `pos`."""
+    local = (p - pos) @ np_rotation(quat)
+    radial = np.linalg.norm(local[..., :2], axis=-1) - radius
+    axial = np.abs(local[..., 2]) - half_height
+    outside = np.hypot(np.maximum(radial, 0.0), np.maximum(axial, 0.0))
+    return outside + np.minimum(np.maximum(radial, axial), 0.0)
+
+
 def np_cost(clearance, eta):
     p = eta - np.asarray(clearance, dtype=np.float64)
     if eta == 0.0:
@@ -67,10 +76,11 @@ def np_world_clearance(centres, radii, world):
     cols += [np_sdf_plane(centres, n, o) for n, o in zip(*world.get("planes", ((), ())))]
     cols += [np_sdf_sphere(centres, c, r) for c, r in zip(*world.get("spheres", ((), ())))]
     cols += [np_sdf_capsule(centres, a, b, r) for a, b, r in zip(*world.get("capsules", ((), (), ())))]
+    cols += [np_sdf_cylinder(centres, p[:3], p[3:], r, h) for p, r, h in zip(*world.get("cylinders", ((), (), ())))]
     return np.stack(cols, axis=-1) - radii[None, :, None]
 
 
-def np_random_world(rng, kinds=("boxes", "planes", "spheres", "capsules"), count=2):
+def np_random_world(rng, kinds=("boxes", "planes", "spheres", "capsules", "cylinders"), count=2):
     world = {}
     if "boxes" in kinds:
         poses = np.array([np.concatenate(np_random_pose(rng)) for _ in range(count)])
@@ -83,6 +93,9 @@ def np_random_world(rng, kinds=("boxes", "planes", "spheres", "capsules"), count
     if "capsules" in kinds:
         a = rng.uniform(-0.3, 0.3, (count, 3))
         world["capsules"] = (a, a + rng.uniform(-0.2, 0.2, (count, 3)), rng.uniform(0.03, 0.1, count))
+    if "cylinders" in kinds:
+        poses = np.array([np.concatenate(np_random_pose(rng)) for _ in range(count)])
+        world["cylinders"] = (poses, rng.uniform(0.04, 0.15, count), rng.uniform(0.05, 0.2, count))
     return world
 
 
@@ -109,6 +122,18 @@ def _eval_sdfs(
     out[i, 1] = col.sdf_plane(p, normal, offset)
     out[i, 2] = col.sdf_sphere(p, centre, radius)
     out[i, 3] = col.sdf_capsule(p, cap_a, cap_b, cap_radius)
+
+
+@wp.kernel
+def _eval_cylinder_sdf(
+    points: wp.array(dtype=wp.vec3),
+    world_from_cylinder: wp.transform,
+    radius: float,
+    half_height: float,
+    out: wp.array(dtype=float),
+):
+    i = wp.tid()
+    out[i] = col.sdf_cylinder(points[i], world_from_cylinder, radius, half_height)
 
 
 @wp.kernel
@@ -214,6 +239,32 @@ def test_signed_distances_match_numpy(device):
 
 
 @pytest.mark.parametrize("device", DEVICES)
+def test_cylinder_sdf_matches_numpy(device):
+    rng = np.random.default_rng(5)
+    regions = np.zeros(4, bool)  # inside, beside the curved side, beyond a cap, off a rim
+    for _ in range(5):
+        pos, quat = np_random_pose(rng)
+        radius, half_height = rng.uniform(0.03, 0.2), rng.uniform(0.02, 0.3)
+        local = rng.uniform(-1.6, 1.6, (600, 3)) * np.array([radius, radius, half_height])
+        points = local @ np_rotation(quat).T + pos
+        out = wp.zeros(len(points), dtype=float, device=device)
+        wp.launch(_eval_cylinder_sdf, dim=len(points), device=device, outputs=[out],
+                  inputs=[vec3s(points, device), wp.transform(wp.vec3(pos), wp.quat(quat)), radius, half_height])
+        want = np_sdf_cylinder(points, pos, quat, radius, half_height)
+        np.testing.assert_allclose(out.numpy(), want, atol=1e-5)
+        rho, z = np.linalg.norm(local[:, :2], axis=1), np.abs(local[:, 2])
+        regions |= [(want < 0).any(), ((rho > radius) & (z < half_height)).any(),
+                    ((rho < radius) & (z > half_height)).any(), ((rho > radius) & (z > half_height)).any()]
+    assert regions.all(), "points must cover the inside, the side, the caps and the rims"
+    # closed forms on the axis and on the rim's diagonal
+    points = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.5], [0.3, 0.0, 0.0], [0.2, 0.0, 0.5], [0.05, 0.0, 0.02]])
+    out = wp.zeros(len(points), dtype=float, device=device)
+    wp.launch(_eval_cylinder_sdf, dim=len(points), device=device, outputs=[out],
+              inputs=[vec3s(points, device), wp.transform_identity(), 0.1, 0.2])
+    np.testing.assert_allclose(out.numpy(), [-0.1, 0.3, 0.2, np.hypot(0.1, 0.3), -0.05], atol=1e-6)
+
+
+@pytest.mark.parametrize("device", DEVICES)
 def test_penetration_cost_regimes_and_continuity(device):
     def cost(clearance, eta):
         out = wp.zeros(len(clearance), dtype=float, device=device)
@@ -279,7 +330,7 @@ def sample_box_point(rng, half):
 
 
 @pytest.mark.parametrize("device", DEVICES)
-@pytest.mark.parametrize("kind", ["boxes", "planes", "spheres", "capsules"])
+@pytest.mark.parametrize("kind", ["boxes", "planes", "spheres", "capsules", "cylinders"])
 def test_world_collision_gradient(device, kind):
     rng = np.random.default_rng(2)
     world_np = np_random_world(rng, kinds=(kind,), count=1)
@@ -300,9 +351,13 @@ def test_world_collision_gradient(device, kind):
                     direction = rng.normal(size=3)
                     distance = rng.uniform(0.02, world_np["spheres"][1][0] + 0.1)
                     c = world_np["spheres"][0][0] + distance * direction / np.linalg.norm(direction)
-                else:
+                elif kind == "capsules":
                     a, b = world_np["capsules"][0][0], world_np["capsules"][1][0]
                     c = a + rng.uniform(-0.2, 1.2) * (b - a) + rng.uniform(-0.15, 0.15, 3)
+                else:
+                    pose, radius, half_height = (x[0] for x in world_np["cylinders"])
+                    local = rng.uniform(-1.4, 1.4, 3) * np.array([radius, radius, half_height])
+                    c = local @ np_rotation(pose[3:]).T + pose[:3]
                 # stay off the cost's regime boundaries and the SDF's kinks (sphere centre, capsule axis)
                 distance_to_core = np_world_clearance(c[None, None], np.zeros(1), world_np).min()
                 if kind == "spheres":
@@ -310,6 +365,10 @@ def test_world_collision_gradient(device, kind):
                 elif kind == "capsules":
                     distance_to_core += world_np["capsules"][2][0]
                 clearance = np_world_clearance(c[None, None], radii[j : j + 1], world_np)
+                if kind == "cylinders":  # off the axis and the interior's medial cone (radial == axial)
+                    radial, axial = np.linalg.norm(local[:2]) - radius, abs(local[2]) - half_height
+                    distance_to_core = min(np.linalg.norm(local[:2]), 1.0 if max(radial, axial) > 0 else
+                                           abs(radial - axial))
                 if away_from_kinks(clearance) and (kind in ("boxes", "planes") or distance_to_core > 0.02):
                     centres[i, j] = c
                     break
@@ -407,12 +466,19 @@ def test_self_collision(device):
         ({"boxes": (np.zeros((1, 6)), np.ones((1, 3)))}, r"boxes part 0 must have shape \[count, 7\]"),
         ({"boxes": (np.tile([0, 0, 0, 0, 0, 0, 1.0], (2, 1)), np.ones((3, 3)))}, r"boxes part 1 .* count 2"),
         ({"boxes": (np.array([[0, 0, 0, 0, 0, 0, 1.0]]), -np.ones((1, 3)))}, "box half extents must be >= 0"),
-        ({"boxes": (np.zeros((1, 7)), np.ones((1, 3)))}, "quaternions .* must be nonzero"),
+        ({"boxes": (np.zeros((1, 7)), np.ones((1, 3)))}, "box pose quaternions .* must be nonzero"),
         ({"planes": (np.zeros((1, 3)), np.zeros(1))}, "plane normals must have nonzero length"),
         ({"spheres": (np.zeros((2, 3)), np.array([0.1, -0.1]))}, "sphere radii must be >= 0"),
         ({"spheres": (np.full((1, 3), np.nan), np.ones(1))}, "spheres part 0 has non-finite values"),
         ({"capsules": (np.zeros((1, 3)), np.ones((1, 3)))}, "capsules must be a tuple of 3 arrays"),
         ({"capsules": (np.zeros((1, 3)), np.ones((1, 3)), -np.ones(1))}, "capsule radii must be >= 0"),
+        ({"cylinders": (np.zeros((1, 7)), np.ones(1))}, "cylinders must be a tuple of 3 arrays"),
+        ({"cylinders": (np.tile([0, 0, 0, 0, 0, 0, 1.0], (1, 1)), -np.ones(1), np.ones(1))},
+         "cylinder radii must be >= 0"),
+        ({"cylinders": (np.tile([0, 0, 0, 0, 0, 0, 1.0], (1, 1)), np.ones(1), -np.ones(1))},
+         "cylinder half heights must be >= 0"),
+        ({"cylinders": (np.zeros((1, 7)), np.ones(1), np.ones(1))}, "cylinder pose quaternions .* must be nonzero"),
+        ({"cylinders": (np.zeros((2, 7)), np.ones(1), np.ones(2))}, r"cylinders part 1 .* count 2"),
     ],
 )
 def test_collision_world_rejects_bad_input(device, kwargs, message):

@@ -1,0 +1,155 @@
+"""The collision world a motion planner sees: obstacle primitives, perceived objects as sphere sets, and an
+optional object held by the gripper (a sphere set rigidly attached to the TCP).
+
+Pure data; `collision_world()` turns the obstacles into the device arrays of kernels/collision.py.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from kernels.collision import CollisionWorld
+from tiptop_warp.errors import InputError
+
+
+def _pose(T, name: str) -> np.ndarray:
+    T = np.asarray(T, dtype=np.float64)
+    if T.shape != (4, 4) or not np.isfinite(T).all():
+        raise InputError(f"obstacle {name!r}: pose must be a finite 4x4 matrix, got shape {T.shape}")
+    R = T[:3, :3]
+    if np.abs(R @ R.T - np.eye(3)).max() > 1e-4 or np.linalg.det(R) < 0:
+        raise InputError(f"obstacle {name!r}: pose rotation is not a rotation matrix")
+    return T
+
+
+def _positive(values, n: int, name: str, what: str) -> np.ndarray:
+    v = np.asarray(values, dtype=np.float64).reshape(-1)
+    if v.shape != (n,) or not np.isfinite(v).all() or (v <= 0).any():
+        raise InputError(f"obstacle {name!r}: {what} must be {n} positive number(s), got {values}")
+    return v
+
+
+@dataclasses.dataclass(frozen=True)
+class Box:
+    """Oriented box: world_from_box pose [4, 4], full extents size [m] (3,)."""
+
+    name: str
+    pose: np.ndarray
+    size: np.ndarray
+
+    def __post_init__(self):
+        object.__setattr__(self, "pose", _pose(self.pose, self.name))
+        object.__setattr__(self, "size", _positive(self.size, 3, self.name, "box size"))
+
+
+@dataclasses.dataclass(frozen=True)
+class Sphere:
+    """Sphere: centre [m] (3,), radius [m]."""
+
+    name: str
+    centre: np.ndarray
+    radius: float
+
+    def __post_init__(self):
+        c = np.asarray(self.centre, dtype=np.float64)
+        if c.shape != (3,) or not np.isfinite(c).all():
+            raise InputError(f"obstacle {self.name!r}: centre must be 3 finite numbers")
+        object.__setattr__(self, "centre", c)
+        object.__setattr__(self, "radius", float(_positive(self.radius, 1, self.name, "radius")[0]))
+
+
+@dataclasses.dataclass(frozen=True)
+class Cylinder:
+    """Cylinder along the local z axis: world_from_cylinder pose [4, 4], radius [m], height [m] (full)."""
+
+    name: str
+    pose: np.ndarray
+    radius: float
+    height: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "pose", _pose(self.pose, self.name))
+        r, h = _positive([self.radius, self.height], 2, self.name, "cylinder radius and height")
+        object.__setattr__(self, "radius", float(r))
+        object.__setattr__(self, "height", float(h))
+
+
+@dataclasses.dataclass(frozen=True)
+class SphereSet:
+    """An object approximated by spheres (e.g. from perception): centres [m] (K, 3) in the world or, when
+    attached, in the TCP frame; radii [m] (K,)."""
+
+    name: str
+    centres: np.ndarray
+    radii: np.ndarray
+
+    def __post_init__(self):
+        c = np.asarray(self.centres, dtype=np.float64).reshape(-1, 3)
+        r = _positive(self.radii, len(c), self.name, "sphere radii")
+        if len(c) == 0 or not np.isfinite(c).all():
+            raise InputError(f"sphere set {self.name!r}: needs at least one finite centre")
+        object.__setattr__(self, "centres", c)
+        object.__setattr__(self, "radii", r)
+
+
+Obstacle = Box | Sphere | Cylinder | SphereSet
+
+
+@dataclasses.dataclass(frozen=True)
+class PlanningWorld:
+    """Obstacles (world frame) and an optional held object whose spheres are given in the TCP frame."""
+
+    obstacles: tuple[Obstacle, ...] = ()
+    attached: SphereSet | None = None
+
+    def __post_init__(self):
+        names = [o.name for o in self.obstacles]
+        dup = {n for n in names if names.count(n) > 1}
+        if dup:
+            raise InputError(f"obstacle names must be unique, repeated: {sorted(dup)}")
+
+    def with_attached(self, attached: SphereSet | None) -> "PlanningWorld":
+        return dataclasses.replace(self, attached=attached)
+
+    def without(self, *names: str) -> "PlanningWorld":
+        """The same world minus the named obstacles (e.g. the object about to be grasped)."""
+        unknown = set(names) - {o.name for o in self.obstacles}
+        if unknown:
+            raise InputError(f"unknown obstacle(s) {sorted(unknown)}; obstacles are {[o.name for o in self.obstacles]}")
+        return dataclasses.replace(self, obstacles=tuple(o for o in self.obstacles if o.name not in names))
+
+    def collision_world(self, device: str = "cpu") -> CollisionWorld:
+        """Device arrays for the collision kernels: boxes, spheres (sphere sets as their spheres) and exact
+        cylinders. The held object is not included (CollisionChecker attaches it to the TCP)."""
+        boxes = [o for o in self.obstacles if isinstance(o, Box)]
+        spheres = [(o.centre, o.radius) for o in self.obstacles if isinstance(o, Sphere)]
+        for s in (o for o in self.obstacles if isinstance(o, SphereSet)):
+            spheres.extend(zip(s.centres, s.radii))
+        cylinders = [o for o in self.obstacles if isinstance(o, Cylinder)]
+        return CollisionWorld.from_numpy(
+            boxes=(np.array([_pose7(b.pose) for b in boxes]).reshape(-1, 7),
+                   np.array([0.5 * b.size for b in boxes]).reshape(-1, 3)),
+            spheres=(np.array([c for c, _ in spheres]).reshape(-1, 3), np.array([r for _, r in spheres])),
+            cylinders=(np.array([_pose7(c.pose) for c in cylinders]).reshape(-1, 7),
+                       np.array([c.radius for c in cylinders]), np.array([0.5 * c.height for c in cylinders])),
+            device=device)
+
+
+def _pose7(T: np.ndarray) -> np.ndarray:
+    """4x4 pose -> (x, y, z, qx, qy, qz, qw)."""
+    R = T[:3, :3]
+    w = np.sqrt(max(1e-12, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
+    if w > 1e-3:
+        q = np.array([(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w), w])
+    else:  # rotation by ~pi: take the largest diagonal element
+        i = int(np.argmax(np.diag(R)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = np.sqrt(max(1e-12, 1.0 + R[i, i] - R[j, j] - R[k, k])) * 2.0
+        q = np.zeros(4)
+        q[i] = 0.25 * s
+        q[j] = (R[j, i] + R[i, j]) / s
+        q[k] = (R[k, i] + R[i, k]) / s
+        q[3] = (R[k, j] - R[j, k]) / s
+    return np.concatenate([T[:3, 3], q / np.linalg.norm(q)])
