@@ -2,10 +2,15 @@
 
 Ruckig's `intermediate_positions` calls a cloud service, so a path is timed as a chain of state-to-state
 segments, one per waypoint pair:
-- `blend=False` (default): every segment is rest-to-rest with phase synchronization, so all joints move in
-  proportion and the timed motion stays exactly on the straight joint-space line between waypoints: a path
-  whose polyline was collision-checked stays checked. Interior waypoints that lie on the line through their
-  neighbours are dropped first, so a densely sampled straight stretch does not stop at every sample.
+- `blend=False` (default): every segment is rest-to-rest and timed as a one-DoF Ruckig problem in the path
+  parameter s in [0, 1] (q = a + s (b - a)) under the tightest of the joints' limits (v_s = min_j v_j /
+  |b_j - a_j|, likewise for acceleration and jerk), so the timed motion stays exactly on the straight
+  joint-space line between waypoints: a path whose polyline was collision-checked stays checked. (7-DoF
+  phase synchronization is not enough: when the joint that limits the duration by velocity is not the one
+  that limits it by acceleration or jerk, Ruckig silently falls back to time synchronization, which leaves
+  the line - seen on a Panda path, 0.065 rad off a 1.5 rad segment.) Interior waypoints that lie on the line
+  through their neighbours are dropped first, so a densely sampled straight stretch does not stop at every
+  sample.
 - `blend=True`: interior waypoints are passed with a non-zero velocity (faster, smoother), which leaves
   the polyline; the caller must collision-check the timed samples.
 Speed scale s scales velocity, acceleration and jerk limits by s, s^2 and s^3: the same motion in 1/s the time.
@@ -47,10 +52,40 @@ def time_parameterize(waypoints, limits: JointLimits, *, speed_scale: float = 1.
     vmax = limits.velocity * speed_scale
     amax = limits.acceleration * speed_scale**2
     jmax = limits.jerk * speed_scale**3
-    through = pass_through_velocities(path, vmax, amax) if blend else np.zeros_like(path)
-    segments = [_segment(path[k], through[k], path[k + 1], through[k + 1], vmax, amax, jmax, limits, blend)
-                for k in range(len(path) - 1)]
+    segments = _blended(path, vmax, amax, jmax, limits) if blend else None
+    if segments is None:  # rest-to-rest (also when a blended segment has no solution)
+        segments = [LineSegment(a, b, vmax, amax, jmax) for a, b in zip(path[:-1], path[1:])]
     return _sample(segments, path[-1], dt, label)
+
+
+class LineSegment:
+    """Rest-to-rest motion along the straight joint-space line a -> b: a one-DoF jerk-limited profile s(t)
+    in [0, 1] under the tightest joint limits. Same `duration` / `at_time` interface as ruckig.Trajectory."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray):
+        self.a, self.d = a, b - a
+        moving = np.abs(self.d) > 1e-12
+        self.traj = None
+        self.duration = 0.0
+        if moving.any():
+            scale = np.abs(self.d[moving])
+            inp = InputParameter(1)
+            inp.current_position, inp.current_velocity, inp.current_acceleration = [0.0], [0.0], [0.0]
+            inp.target_position, inp.target_velocity, inp.target_acceleration = [1.0], [0.0], [0.0]
+            inp.max_velocity = [float((vmax[moving] / scale).min())]
+            inp.max_acceleration = [float((amax[moving] / scale).min())]
+            inp.max_jerk = [float((jmax[moving] / scale).min())]
+            self.traj = Trajectory(1)
+            result = Ruckig(1).calculate(inp, self.traj)
+            if result not in (Result.Working, Result.Finished):
+                raise TimingError(f"Ruckig could not time the segment {np.round(a, 4)} -> {np.round(b, 4)}: {result}")
+            self.duration = self.traj.duration
+
+    def at_time(self, t: float):
+        if self.traj is None:
+            return self.a, np.zeros_like(self.a), np.zeros_like(self.a)
+        s, sd, sdd = self.traj.at_time(t)
+        return self.a + s[0] * self.d, sd[0] * self.d, sdd[0] * self.d
 
 
 def drop_collinear(path: np.ndarray, tol: float = COLLINEAR_TOL) -> np.ndarray:
@@ -93,24 +128,32 @@ def pass_through_velocities(path: np.ndarray, vmax: np.ndarray, amax: np.ndarray
     return v
 
 
-def _segment(p0, v0, p1, v1, vmax, amax, jmax, limits: JointLimits, blend: bool) -> Trajectory:
+def _blended(path, vmax, amax, jmax, limits: JointLimits) -> list[Trajectory] | None:
+    """Segments passing the interior waypoints at `pass_through_velocities`; None if one has no solution."""
+    through = pass_through_velocities(path, vmax, amax)
+    segments = []
+    for k in range(len(path) - 1):
+        traj = _segment(path[k], through[k], path[k + 1], through[k + 1], vmax, amax, jmax, limits)
+        if traj is None:
+            return None
+        segments.append(traj)
+    return segments
+
+
+def _segment(p0, v0, p1, v1, vmax, amax, jmax, limits: JointLimits) -> Trajectory | None:
     dof = len(p0)
     inp = InputParameter(dof)
     inp.current_position, inp.current_velocity, inp.current_acceleration = p0, v0, np.zeros(dof)
     inp.target_position, inp.target_velocity, inp.target_acceleration = p1, v1, np.zeros(dof)
     inp.max_velocity, inp.max_acceleration, inp.max_jerk = vmax, amax, jmax
     inp.min_position, inp.max_position = limits.lower, limits.upper
-    inp.synchronization = Synchronization.TimeIfNecessary if blend else Synchronization.Phase
+    inp.synchronization = Synchronization.TimeIfNecessary
     traj = Trajectory(dof)
     result = Ruckig(dof).calculate(inp, traj)
-    if result not in (Result.Working, Result.Finished) and blend:
-        return _segment(p0, np.zeros(dof), p1, np.zeros(dof), vmax, amax, jmax, limits, False)
-    if result not in (Result.Working, Result.Finished):
-        raise TimingError(f"Ruckig could not time the segment {np.round(p0, 4)} -> {np.round(p1, 4)}: {result}")
-    return traj
+    return traj if result in (Result.Working, Result.Finished) else None
 
 
-def _sample(segments: list[Trajectory], end: np.ndarray, dt: float, label: str) -> TrajectoryStep:
+def _sample(segments: list, end: np.ndarray, dt: float, label: str) -> TrajectoryStep:
     dof = len(end)
     durations = np.array([s.duration for s in segments])
     starts = np.concatenate([[0.0], np.cumsum(durations)])
