@@ -5,7 +5,7 @@ import warp as wp
 
 def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
     """Load (compiling where the cache misses) all kernel modules of this package on `device`."""
-    from kernels import collision, ik, kinematics  # noqa: F401  (importing registers the modules)
+    from kernels import collision, ik, kinematics, optim, rollout, validity  # noqa: F401  (importing registers them)
 
     for dof in dofs:
         ik.ik_kernels(dof)

@@ -3,6 +3,8 @@
     tiptop-warp run SCENARIO [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
     tiptop-warp replay PLAN.json [--scene SCENARIO] [--json OUT.json] [--html OUT.html]
     tiptop-warp demo [--device cpu|cuda] [--out out/demo.html]
+    tiptop-warp motion-bench PROBLEMS_DIR [--planner trajopt|rrtc|rrtstar|prm|auto] [--device cpu|cuda]
+                             [--json OUT] [--limit N] [--time-budget S] [--seed K] [--margin M] [-v]
 """
 
 from __future__ import annotations
@@ -34,6 +36,23 @@ def _replay(args) -> int:
     return 0 if not rep["failure_stage"] else 1
 
 
+def _motion_bench(args) -> int:
+    from tiptop_warp.planning.motion import bench
+
+    def progress(k, n, rec):
+        if args.verbose:
+            what = f"{rec['planning_time'] * 1e3:8.1f} ms" if rec["success"] else f"FAILED {rec['error']}: {rec['message']}"
+            print(f"[{k + 1}/{n}] {rec['name']}: {what}", file=sys.stderr)
+
+    result = bench.run_bench(args.problems, planner=args.planner, device=args.device, limit=args.limit,
+                             time_budget=args.time_budget, seed=args.seed, margin=args.margin, progress=progress)
+    print(bench.format_report(result))
+    if args.json:
+        bench.write_json(result, args.json)
+        print(f"wrote {args.json}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="tiptop-warp", description="Table-top TAMP on Warp kernels.")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -58,6 +77,18 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--json", default=None, help="write the report as JSON here")
     replay.add_argument("--html", default=None, help="write a Meshcat HTML replay here")
     replay.set_defaults(func=_replay)
+
+    mb = sub.add_parser("motion-bench", help="run the motion planner on a MoveIt-format problem set")
+    mb.add_argument("problems", metavar="PROBLEMS_DIR", help="folder with index.yaml or sceneNNNN/requestNNNN.yaml")
+    mb.add_argument("--planner", default="rrtc", help="trajopt, rrtc (default), rrtstar, prm or auto")
+    mb.add_argument("--device", default="cpu", help="Warp device: cpu (default) or cuda")
+    mb.add_argument("--json", default=None, metavar="OUT", help="write per-problem and total figures as JSON")
+    mb.add_argument("--limit", type=int, default=None, metavar="N", help="only the first N problems")
+    mb.add_argument("--time-budget", type=float, default=5.0, metavar="S", help="planning budget per problem [s]")
+    mb.add_argument("--seed", type=int, default=0)
+    mb.add_argument("--margin", type=float, default=0.0, metavar="M", help="required clearance [m]")
+    mb.add_argument("-v", "--verbose", action="store_true", help="one line per problem on stderr")
+    mb.set_defaults(func=_motion_bench)
     return ap
 
 

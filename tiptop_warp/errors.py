@@ -38,3 +38,32 @@ class SceneError(TiptopError, ValueError):
 
 class SimulationError(TiptopError, RuntimeError):
     """The simulation diverged (non-finite state) or was asked for something it cannot do."""
+
+
+class MotionPlanningError(TiptopError):
+    """No collision-free motion could be planned or returned; the subclass says why."""
+
+
+class StartInCollisionError(MotionPlanningError):
+    """The start configuration is in collision by more than the repair threshold (the message says by how much
+    and with what)."""
+
+
+class GoalInCollisionError(MotionPlanningError):
+    """The goal configuration is in collision by more than the repair threshold."""
+
+
+class PlanningTimeoutError(MotionPlanningError):
+    """The time budget ran out before a path was found."""
+
+
+class NoPathError(MotionPlanningError):
+    """The planner finished its search (or a straight Cartesian segment was blocked) without a valid path."""
+
+
+class PlannerUnavailableError(MotionPlanningError):
+    """The requested planner is unknown, or its module could not be imported."""
+
+
+class MoveItFormatError(TiptopError, ValueError):
+    """A MoveIt planning-scene or motion-plan-request YAML is malformed: the message names the field."""

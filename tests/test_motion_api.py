@@ -1,0 +1,172 @@
+"""plan_motion's failures and repairs, the planner registry, and approach_retreat."""
+
+import time
+
+import numpy as np
+import pytest
+
+from tiptop_warp.errors import (GoalInCollisionError, JointLimitError, MotionPlanningError, NoPathError,
+                                PlannerUnavailableError, PlanningTimeoutError, StartInCollisionError)
+from tiptop_warp.planning.motion import (CollisionChecker, PlannerOutput, approach_retreat, plan_motion,
+                                         register_planner, registry)
+from tiptop_warp.planning.motion.reference import reference_clearance
+from tiptop_warp.planning.world import Box, PlanningWorld, Sphere
+
+TOP_DOWN = np.diag([1.0, -1.0, -1.0])
+
+
+def box(name, lo, hi):
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    T = np.eye(4)
+    T[:3, 3] = (lo + hi) / 2
+    return Box(name, T, hi - lo)
+
+
+TABLE = box("table", [0.2, -1.0, -0.1], [1.2, 1.0, 0.0])
+# Two tall half-walls in the plane y = 0 in front of and behind the base, and a wall above the shoulder between
+# them: the elbow, 0.316 m from the shoulder, can cross y = 0 nowhere, so the arm cannot swing from +y to -y.
+WALLED = PlanningWorld((box("floor", [-1.5, -1.5, -0.2], [1.5, 1.5, -0.1]),
+                        box("wall_front", [0.2, -0.01, -0.2], [1.5, 0.01, 1.8]),
+                        box("wall_back", [-1.5, -0.01, -0.2], [-0.2, 0.01, 1.8]),
+                        box("wall_top", [-0.2, -0.01, 0.5], [0.2, 0.01, 1.8])))
+Q_LEFT = np.array([1.57, 0.6, 0.0, -1.8, 0.0, 2.4, 0.785])
+Q_RIGHT = Q_LEFT * [-1, 1, 1, 1, 1, 1, 1]
+
+
+def top_down_q(robot, p):
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = TOP_DOWN, p
+    res = robot.ik(T, num_seeds=16, q_init=np.asarray(robot.config.q_home))
+    assert res.success[0]
+    return res.q[0]
+
+
+@pytest.fixture(scope="module")
+def pair(robot_cpu):
+    return top_down_q(robot_cpu, [0.5, 0.3, 0.25]), top_down_q(robot_cpu, [0.5, -0.3, 0.25])
+
+
+# ---------------------------------------------------------------------------- endpoint errors
+@pytest.mark.parametrize("which", ["start", "goal"])
+def test_endpoint_inside_obstacle(robot_cpu, pair, which):
+    qs, qg = pair
+    q = qs if which == "start" else qg
+    tcp = robot_cpu.tcp_pose(q)[0, :3, 3]
+    world = PlanningWorld((TABLE, box("blocker", tcp - 0.06, tcp + 0.06)))
+    error = StartInCollisionError if which == "start" else GoalInCollisionError
+    t0 = time.perf_counter()
+    with pytest.raises(error, match=rf"{which} configuration is in collision by \d+\.\d mm \(world:blocker by"):
+        plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=5.0)
+    assert time.perf_counter() - t0 < 1.0
+
+
+def test_goal_outside_joint_limits(robot_cpu, pair):
+    qs, qg = pair
+    qg = qg.copy()
+    qg[3] = robot_cpu.joint_limits.upper[3] + 0.05
+    with pytest.raises(JointLimitError, match="goal configuration is outside the joint limits: panda_joint4"):
+        plan_motion(robot_cpu, PlanningWorld((TABLE,)), qs, qg)
+
+
+@pytest.mark.parametrize("planner", ["rrtc", "rrtstar", "prm"])
+def test_walled_off_goal_times_out_within_budget(robot_cpu, planner):
+    checker = CollisionChecker(robot_cpu, WALLED)
+    assert checker.valid(np.stack([Q_LEFT, Q_RIGHT])).all()
+    budget = 1.0
+    t0 = time.perf_counter()
+    with pytest.raises(PlanningTimeoutError, match=f"{planner}: time budget ran out"):
+        plan_motion(robot_cpu, WALLED, Q_LEFT, Q_RIGHT, planner=planner, time_budget=budget, checker=checker)
+    assert time.perf_counter() - t0 < budget + 0.5
+
+
+def test_slightly_penetrating_start_is_repaired(robot_cpu, pair):
+    qs, qg = pair
+    spheres = robot_cpu.spheres(qs)[0]
+    hand = [i for i, l in enumerate(robot_cpu.sphere_link_index) if robot_cpu.link_names[l] == "panda_hand"]
+    s = max(hand, key=lambda i: spheres[i, 1])  # the hand sphere farthest towards +y, away from the arm
+    depth, radius = 0.004, 0.03
+    bump = Sphere("bump", spheres[s, :3] + [0.0, spheres[s, 3] + radius - depth, 0.0], radius)
+    world = PlanningWorld((TABLE, bump))
+    c0 = reference_clearance(robot_cpu, world, qs)[0]
+    assert -0.01 < c0 < 0
+    res = plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=5.0)
+    (rep,) = res.repairs
+    assert rep.which == "start" and rep.penetration == pytest.approx(-c0, abs=1e-4) and "bump" in rep.detail
+    assert rep.clearance > 0 and np.abs(rep.q_repaired - qs).max() < 0.1
+    p = res.trajectory.positions
+    np.testing.assert_allclose(p[0], qs, atol=1e-12)  # the trajectory starts where the robot is
+    np.testing.assert_allclose(p[-1], qg, atol=1e-12)
+    c = reference_clearance(robot_cpu, world, p)
+    free = int(np.argmax(np.all(np.abs(p - rep.q_repaired) < 1e-12, axis=1)))  # end of the escape segment
+    assert c[free:].min() > 0 and c[0] < 0
+
+
+# ---------------------------------------------------------------------------- registry
+def test_unknown_planner(robot_cpu, pair):
+    with pytest.raises(PlannerUnavailableError, match="unknown planner 'magic'"):
+        plan_motion(robot_cpu, PlanningWorld((TABLE,)), *pair, planner="magic")
+
+
+def test_custom_planners_and_auto_fallback(robot_cpu, pair, monkeypatch):
+    monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
+    monkeypatch.setattr(registry, "_LAZY", {"trajopt": ("tiptop_warp.planning.motion.no_such_module", "plan")})
+    qs, qg = pair
+    world = PlanningWorld((TABLE, box("post", [0.45, -0.05, 0.0], [0.55, 0.05, 0.6])))
+    with pytest.raises(PlannerUnavailableError, match="'trajopt' is not available: importing"):
+        plan_motion(robot_cpu, world, qs, qg, planner="trajopt")
+    res = plan_motion(robot_cpu, world, qs, qg, planner="auto", time_budget=5.0)
+    assert res.planner == "rrtc" and [a.planner for a in res.attempts] == ["trajopt", "rrtc"]
+    assert not res.attempts[0].ok and res.attempts[1].ok
+
+    def straight(problem):  # through the post: must be rejected by validation
+        return PlannerOutput(np.stack([problem.q_start, problem.q_goal]))
+
+    register_planner("straight", straight)
+    with pytest.raises(MotionPlanningError, match="straight: the returned path failed validation"):
+        plan_motion(robot_cpu, world, qs, qg, planner="straight")
+    register_planner("trajopt", straight)  # a failing first choice in "auto"
+    res = plan_motion(robot_cpu, world, qs, qg, planner="auto", time_budget=5.0)
+    assert res.planner == "rrtc" and "failed validation" in res.attempts[0].message
+    with pytest.raises(ValueError, match="already registered"):
+        register_planner("rrtc", straight)
+
+
+# ---------------------------------------------------------------------------- approach / retreat
+def _line_check(robot, res, q, axis, distance, tol=0.0021):
+    T0 = robot.tcp_pose(q)[0]
+    T = robot.tcp_pose(res.trajectory.positions)
+    d = T[:, :3, 3] - T0[:3, 3]
+    along = d @ axis
+    assert np.linalg.norm(d - along[:, None] * axis, axis=1).max() <= tol
+    assert along[-1] == pytest.approx(distance, abs=1e-3) and along.min() >= min(0.0, distance) - 1e-3
+    cos = (np.trace(np.swapaxes(T[:, :3, :3], 1, 2) @ T0[:3, :3], axis1=1, axis2=2) - 1) / 2
+    assert np.arccos(np.clip(cos, -1, 1)).max() < 0.01
+
+
+def test_approach_retreat_straight_lines(robot_cpu):
+    world = PlanningWorld((TABLE,))
+    q = top_down_q(robot_cpu, [0.5, 0.1, 0.15])
+    down = robot_cpu.tcp_pose(q)[0, :3, 2]
+    res = approach_retreat(robot_cpu, world, q, 0.08)  # along the gripper axis (down, towards the table)
+    assert res.planner == "cartesian" and len(res.path) < res.stats["ik_points"]
+    np.testing.assert_allclose(res.trajectory.positions[0], q, atol=1e-12)
+    _line_check(robot_cpu, res, q, down, 0.08)
+    assert res.tcp_path_length == pytest.approx(0.08, abs=2e-3)
+    up = approach_retreat(robot_cpu, world, q, 0.1, "world_z")
+    _line_check(robot_cpu, up, q, np.array([0.0, 0.0, 1.0]), 0.1)
+    # an approach that ends at q, coming from 8 cm back along the gripper axis
+    app = approach_retreat(robot_cpu, world, q, 0.08, "-tcp_z", towards_q=True)
+    np.testing.assert_allclose(app.trajectory.positions[-1], q, atol=1e-12)
+    _line_check(robot_cpu, app.reversed(), q, -down, 0.08)
+    np.testing.assert_allclose(app.reversed().trajectory.velocities, -app.trajectory.velocities[::-1])
+    assert reference_clearance(robot_cpu, world, res.trajectory.positions).min() > 0
+
+
+def test_approach_blocked_names_the_obstacle(robot_cpu):
+    q = top_down_q(robot_cpu, [0.5, 0.1, 0.2])
+    tcp = robot_cpu.tcp_pose(q)[0, :3, 3]
+    world = PlanningWorld((TABLE, box("brick", tcp + [-0.05, -0.05, -0.12], tcp + [0.05, 0.05, -0.06])))
+    with pytest.raises(NoPathError, match="straight line is in collision .*world:brick"):
+        approach_retreat(robot_cpu, world, q, 0.1)
+    with pytest.raises(StartInCollisionError):
+        approach_retreat(robot_cpu, PlanningWorld((box("cage", tcp - 0.05, tcp + 0.05),)), q, 0.05)

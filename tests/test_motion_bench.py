@@ -1,0 +1,52 @@
+"""`tiptop-warp motion-bench` on a few problems of benchmarks/motion_problems."""
+
+import json
+import os
+
+import pytest
+
+from tiptop_warp.cli import main
+from tiptop_warp.planning.motion import registry
+from tiptop_warp.planning.motion.bench import find_problems
+
+PROBLEMS = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "motion_problems")
+
+
+def test_problem_set_is_complete():
+    problems = find_problems(PROBLEMS)
+    assert len(problems) >= 100
+    families = {p["name"].split("/")[0] for p in problems}
+    assert families == {"table_pick", "shelf", "cage"}
+    assert all(os.path.exists(p["scene"]) and os.path.exists(p["request"]) for p in problems)
+    size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(PROBLEMS) for f in fs)
+    assert size < 2_000_000
+
+
+def test_motion_bench_cli(tmp_path, capsys):
+    out = tmp_path / "bench.json"
+    assert main(["motion-bench", PROBLEMS, "--limit", "3", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "3/3 solved (100.0 %)" in text and "time per timed trajectory" in text and "max jerk" in text
+    result = json.loads(out.read_text())
+    assert result["total"]["success_rate"] == 1.0 and len(result["problems"]) == 3
+    for p in result["problems"]:
+        assert p["success"] and p["start_error"] < 1e-6 and p["goal_error"] < 1e-6
+        assert p["max_jerk_ratio"] <= 1.001 and p["max_acceleration_ratio"] <= 1.001 and p["min_clearance"] > 0
+
+
+def test_motion_bench_says_when_trajopt_is_missing(monkeypatch, capsys):
+    monkeypatch.setattr(registry, "_PLANNERS", {k: v for k, v in registry._PLANNERS.items() if k != "trajopt"})
+    monkeypatch.setattr(registry, "_LAZY", {"trajopt": ("tiptop_warp.planning.motion.no_such_module", "plan")})
+    assert main(["motion-bench", PROBLEMS, "--planner", "trajopt", "--limit", "1"]) == 2
+    err = capsys.readouterr().err
+    assert "planner 'trajopt' is not available" in err
+
+
+def test_find_problems_without_index(tmp_path):
+    with pytest.raises(Exception, match="no problems"):
+        find_problems(str(tmp_path))
+    (tmp_path / "a").mkdir()
+    for n in ("scene0007.yaml", "request0007.yaml"):
+        (tmp_path / "a" / n).write_text("{}")
+    (p,) = find_problems(str(tmp_path))
+    assert p["name"] == os.path.join("a", "0007")

@@ -1,0 +1,151 @@
+"""CollisionChecker (kernels/validity.py) against independent references: the separate FK / sphere / collision
+kernels of the robot model, a NumPy twin of every signed distance, and a slow per-configuration edge check."""
+
+import numpy as np
+import pytest
+
+from conftest import random_configurations
+from tiptop_warp.errors import InputError
+from tiptop_warp.planning.motion import checker as checker_module
+from tiptop_warp.planning.motion.checker import CollisionChecker
+from tiptop_warp.planning.motion.reference import reference_clearance
+from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, SphereSet
+
+
+def pose(p, axis_angle=(0.0, 0.0, 0.0)):
+    v = np.asarray(axis_angle, float)
+    a = np.linalg.norm(v)
+    K = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]]) / max(a, 1e-12)
+    T = np.eye(4)
+    T[:3, :3] = np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
+    T[:3, 3] = p
+    return T
+
+
+HELD = SphereSet("held", [[0.0, 0.0, 0.03], [0.0, 0.04, 0.03], [0.0, 0.0, 0.12]], [0.03, 0.025, 0.04])
+WORLD = PlanningWorld(
+    (Box("table", pose([0.6, 0.0, -0.05]), [0.8, 1.2, 0.1]),
+     Box("crate", pose([0.45, 0.25, 0.2], [0.0, 0.0, 0.6]), [0.15, 0.2, 0.4]),
+     Sphere("ball", [0.35, -0.3, 0.45], 0.1),
+     Cylinder("post", pose([0.3, 0.35, 0.4], [0.4, 0.2, 0.0]), radius=0.05, height=0.6),
+     SphereSet("blob", [[0.55, -0.1, 0.6], [0.6, -0.1, 0.62]], [0.05, 0.04])),
+    attached=HELD)
+
+
+@pytest.fixture(scope="module")
+def checker(robot):
+    return CollisionChecker(robot, WORLD)
+
+
+def test_clearance_matches_independent_references(robot, checker):
+    q = random_configurations(robot, 300, seed=1)
+    got = checker.clearance(q)
+    want = reference_clearance(robot, WORLD, q, rigid_with_tcp=checker.rigid_with_tcp)
+    np.testing.assert_allclose(got, want, atol=2e-5)
+    assert (want < 0).sum() > 30 and (want > 0).sum() > 30, "need both colliding and free configurations"
+    # the robot model's own kernels (world and self collision, no held object) agree too
+    bare = CollisionChecker(robot, WORLD.with_attached(None))
+    _, world_min = robot.world_collision(q, WORLD.collision_world(robot.device))
+    _, self_min = robot.self_collision(q)
+    np.testing.assert_allclose(bare.clearance(q), np.minimum(world_min, self_min), atol=2e-5)
+
+
+def test_held_object_skips_the_links_that_carry_it(robot, checker):
+    names = {robot.link_names[i] for i in checker.rigid_with_tcp}
+    assert names == {"panda_link7", "panda_link8", "panda_hand", "panda_hand_tcp", "panda_leftfinger",
+                     "panda_rightfinger"}
+    # in free space, at home, the held object (between the fingers) collides with nothing
+    free = CollisionChecker(robot, PlanningWorld(attached=HELD))
+    assert free.valid(np.asarray(robot.config.q_home))[0]
+
+
+def test_valid_uses_margin_and_limits(robot, checker):
+    q = random_configurations(robot, 200, seed=2)
+    c = checker.clearance(q)
+    margin = float(np.median(c[c > 0]))
+    strict = checker.with_margin(margin)
+    np.testing.assert_array_equal(strict.valid(q), c > margin)
+    assert strict.valid(q).sum() < checker.valid(q).sum()
+    outside = q[c > 0][:3].copy()
+    outside[:, 3] = robot.joint_limits.upper[3] + 0.1
+    assert not checker.valid(outside).any()
+    with pytest.raises(InputError, match="must be finite"):
+        checker.valid(np.full((1, 7), np.nan))
+
+
+def slow_edges_valid(checker, qa, qb):
+    """Reference: every configuration the edge is checked at, one kernel call per configuration."""
+    return np.array([all(checker.valid(x[None])[0] for x in pts) for pts in checker.interpolate(qa, qb)])
+
+
+def valid_edges(robot, checker, n, seed, spread):
+    rng = np.random.default_rng(seed)
+    q = random_configurations(robot, 20 * n, seed=seed)
+    q = q[checker.valid(q)][:n]
+    qb = np.clip(q + rng.normal(0.0, spread, q.shape), robot.joint_limits.lower, robot.joint_limits.upper)
+    return q, qb
+
+
+def test_edges_valid_matches_slow_reference(robot, checker):
+    qa, qb = valid_edges(robot, checker, 24, seed=3, spread=0.25)
+    got = checker.edges_valid(qa, qb)
+    want = slow_edges_valid(checker, qa, qb)
+    np.testing.assert_array_equal(got, want)
+    assert want.any() and not want.all()
+
+
+def test_edges_valid_groups_and_batches(robot, checker, monkeypatch):
+    qa, qb = valid_edges(robot, checker, 24, seed=4, spread=0.3)
+    single = slow_edges_valid(checker, qa, qb)
+    groups = np.repeat(np.arange(6), 4)  # chains of 4 edges: everything after a chain's first failure fails
+    want = single.reshape(6, 4).copy()
+    for row in want:
+        bad = np.flatnonzero(~row)
+        if len(bad):
+            row[bad[0]:] = False
+    np.testing.assert_array_equal(checker.edges_valid(qa, qb, groups=groups), want.ravel())
+    # split across several launches (tiny MAX_BATCH): the same answers
+    monkeypatch.setattr(checker_module, "MAX_BATCH", 64)
+    before = checker.launches
+    np.testing.assert_array_equal(checker.edges_valid(qa, qb), single)
+    np.testing.assert_array_equal(checker.edges_valid(qa, qb, groups=groups), want.ravel())
+    assert checker.launches - before > 4
+    np.testing.assert_allclose(checker.clearance(qa[:20].repeat(10, 0)), checker.clearance(qa[:20]).repeat(10), atol=0)
+
+
+def test_edge_resolution(robot, checker):
+    """Consecutive checked configurations: <= 0.01 rad per joint, every sphere and the TCP move <= 1 cm."""
+    qa, qb = valid_edges(robot, checker, 12, seed=5, spread=0.6)
+    for pts in checker.interpolate(qa, qb):
+        assert np.abs(np.diff(pts, axis=0)).max() <= checker.angular_resolution + 1e-12
+        tcp = robot.tcp_pose(pts)[:, :3, 3]
+        spheres = robot.spheres(pts)[..., :3]
+        assert np.linalg.norm(np.diff(tcp, axis=0), axis=-1).max() <= checker.resolution
+        assert np.linalg.norm(np.diff(spheres, axis=0), axis=-1).max() <= checker.resolution
+
+
+def test_lipschitz_bound_holds(robot, checker):
+    """|d point / d q_j| <= L_j for the TCP and every sphere, at random configurations (finite differences)."""
+    q = random_configurations(robot, 50, seed=6)
+    h = 1e-4
+    p0 = np.concatenate([robot.spheres(q)[..., :3], robot.tcp_pose(q)[:, None, :3, 3]], axis=1)
+    for j in range(robot.dof):
+        dq = q.copy()
+        dq[:, j] = np.clip(dq[:, j] + h, robot.joint_limits.lower[j], robot.joint_limits.upper[j])
+        p1 = np.concatenate([robot.spheres(dq)[..., :3], robot.tcp_pose(dq)[:, None, :3, 3]], axis=1)
+        speed = np.linalg.norm(p1 - p0, axis=-1).max() / h
+        assert speed <= checker.lipschitz[j] * (1 + 1e-3), (j, speed, checker.lipschitz[j])
+        if j < 2:  # the shoulder joints' bound is the arm's reach: close to what random configurations show
+            assert speed > 0.5 * checker.lipschitz[j]
+
+
+def test_path_helpers(robot, checker):
+    qa, qb = valid_edges(robot, checker, 30, seed=7, spread=0.2)
+    ok = slow_edges_valid(checker, qa, qb)
+    i = int(np.flatnonzero(ok)[0])
+    path = np.stack([qa[i], qb[i]])
+    assert checker.path_valid(path)
+    dense = checker.interpolate(qa[i], qb[i])[0]
+    assert checker.path_clearance(path) == pytest.approx(checker.clearance(dense).min(), abs=1e-7)
+    j = int(np.flatnonzero(~ok)[0])
+    assert not checker.path_valid(np.stack([qa[i], qb[i], qa[i], qa[j], qb[j]]))

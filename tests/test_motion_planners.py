@@ -1,0 +1,103 @@
+"""Sampling planners through plan_motion on a few problems of benchmarks/motion_problems, every trajectory
+checked independently: NumPy signed distances (and the robot model's own collision kernels) on a dense
+resampling of the timed samples, joint / velocity / acceleration / jerk limits from finite differences of the
+positions, and the requested start and goal."""
+
+import os
+
+import numpy as np
+import pytest
+
+from tiptop_warp.planning.motion import plan_motion
+from tiptop_warp.planning.motion.reference import reference_clearance
+from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
+from tiptop_warp.planning.world import SphereSet
+
+PROBLEMS = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "motion_problems")
+SUBSET = ["table_pick/0001", "table_pick/0002", "shelf/0001", "cage/0001", "cage/0002"]
+
+
+@pytest.fixture(scope="module")
+def problems(robot_cpu):
+    out = {}
+    for name in SUBSET:
+        family, k = name.split("/")
+        world = load_planning_scene(os.path.join(PROBLEMS, family, f"scene{k}.yaml"))
+        out[name] = (world, *load_motion_plan_request(os.path.join(PROBLEMS, family, f"request{k}.yaml"), robot_cpu))
+    return out
+
+
+def dense(positions: np.ndarray, sub: int = 4) -> np.ndarray:
+    """Positions with `sub` - 1 extra points on each straight piece between consecutive samples."""
+    t = np.arange(sub)[None, :, None] / sub
+    inner = positions[:-1, None] + t * (positions[1:] - positions[:-1])[:, None]
+    return np.concatenate([inner.reshape(-1, positions.shape[1]), positions[-1:]])
+
+
+def assert_trajectory_ok(robot, world, result, q_start, q_goal, speed_scale=1.0):
+    tr = result.trajectory
+    p, dt, lim = tr.positions, tr.dt, robot.joint_limits
+    np.testing.assert_allclose(p[0], q_start, atol=1e-9)
+    np.testing.assert_allclose(p[-1], q_goal, atol=1e-9)
+    np.testing.assert_allclose(tr.velocities[[0, -1]], 0.0, atol=1e-9)
+    assert ((p >= lim.lower - 1e-9) & (p <= lim.upper + 1e-9)).all()
+    v = np.diff(p, axis=0) / dt
+    a = np.diff(v, axis=0) / dt
+    j = np.diff(a, axis=0) / dt
+    tol = 1 + 1e-3
+    assert (np.abs(v) <= lim.velocity * speed_scale * tol).all(), np.abs(v / lim.velocity).max()
+    assert (np.abs(a) <= lim.acceleration * speed_scale**2 * tol).all(), np.abs(a / lim.acceleration).max()
+    assert (np.abs(j) <= lim.jerk * speed_scale**3 * tol).all(), np.abs(j / lim.jerk).max()
+    q = dense(p)
+    clearance = reference_clearance(robot, world, q, rigid_with_tcp=_rigid(robot))
+    assert clearance.min() > 0.0, f"independent check: penetration {-1000 * clearance.min():.3f} mm"
+    assert result.min_clearance == pytest.approx(clearance.min(), abs=3e-3)
+    _, world_min = robot.world_collision(p, world.collision_world("cpu"))
+    _, self_min = robot.self_collision(p)
+    assert world_min.min() > 0.0 and self_min.min() > 0.0
+
+
+def _rigid(robot):
+    from tiptop_warp.planning.motion import CollisionChecker
+    from tiptop_warp.planning.world import PlanningWorld
+
+    return CollisionChecker(robot, PlanningWorld()).rigid_with_tcp
+
+
+@pytest.mark.parametrize("name", SUBSET)
+def test_rrtc_trajectories_are_valid(robot_cpu, problems, name):
+    world, qs, qg = problems[name]
+    res = plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=10.0, seed=0)
+    assert res.planner == "rrtc" and res.repairs == ()
+    assert_trajectory_ok(robot_cpu, world, res, qs, qg)
+    assert res.path_length >= np.linalg.norm(qg - qs) - 1e-9
+    assert res.tcp_path_length > 0 and res.planning_time > 0 and res.timing_time > 0
+
+
+@pytest.mark.parametrize("planner", ["rrtstar", "prm"])
+@pytest.mark.parametrize("name", ["table_pick/0002", "cage/0001"])
+def test_other_planners_trajectories_are_valid(robot_cpu, problems, planner, name):
+    world, qs, qg = problems[name]
+    res = plan_motion(robot_cpu, world, qs, qg, planner=planner, time_budget=10.0, seed=1,
+                      options={"refine_iterations": 50})
+    assert res.planner == planner
+    assert_trajectory_ok(robot_cpu, world, res, qs, qg)
+
+
+@pytest.mark.parametrize("planner", ["rrtc", "rrtstar", "prm"])
+def test_same_seed_same_path(robot_cpu, problems, planner):
+    world, qs, qg = problems["shelf/0001"]
+    kw = dict(planner=planner, time_budget=10.0, options={"refine_iterations": 30})
+    a = plan_motion(robot_cpu, world, qs, qg, seed=3, **kw)
+    b = plan_motion(robot_cpu, world, qs, qg, seed=3, **kw)
+    np.testing.assert_array_equal(a.path, b.path)
+    np.testing.assert_array_equal(a.trajectory.positions, b.trajectory.positions)
+
+
+def test_speed_scale_and_held_object(robot_cpu, problems):
+    world, qs, qg = problems["cage/0002"]
+    held = SphereSet("cube", [[0.0, 0.0, -0.005], [0.0, 0.02, -0.005]], [0.025, 0.02])  # between the fingers
+    world = world.with_attached(held)
+    res = plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=10.0, speed_scale=0.5, dt=0.004)
+    assert res.trajectory.dt == 0.004
+    assert_trajectory_ok(robot_cpu, world, res, qs, qg, speed_scale=0.5)

@@ -1,0 +1,153 @@
+"""`tiptop-warp motion-bench`: run plan_motion on every problem of a MoveIt-format problem set and report.
+
+A problem set is a folder with index.yaml (benchmarks/generate_motion_problems.py) or, MotionBenchMaker style,
+sceneNNNN.yaml + requestNNNN.yaml pairs anywhere below it. Per problem: success, the error if any, planning
+time (search + shortcut + validation), time per timed trajectory (planning + Ruckig timing + validation of the
+timed samples), joint-space and TCP path length, minimum clearance, trajectory duration, and the largest
+velocity, acceleration and jerk (finite differences of the samples) as fractions of the limits.
+"""
+
+from __future__ import annotations
+
+import glob
+import json
+import os
+import re
+import time
+
+import numpy as np
+import yaml
+
+from tiptop_warp.errors import InputError, TiptopError
+from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
+
+
+def find_problems(folder: str) -> list[dict]:
+    """Problems of a set: dicts with name, scene and request paths (sorted by name)."""
+    index = os.path.join(folder, "index.yaml")
+    if os.path.exists(index):
+        with open(index) as f:
+            data = yaml.safe_load(f)
+        return [{"name": p["name"], "scene": os.path.join(folder, p["scene"]),
+                 "request": os.path.join(folder, p["request"])} for p in data["problems"]]
+    out = []
+    for scene in sorted(glob.glob(os.path.join(folder, "**", "scene*.yaml"), recursive=True)):
+        m = re.fullmatch(r"scene(.*)\.yaml", os.path.basename(scene))
+        request = os.path.join(os.path.dirname(scene), f"request{m.group(1)}.yaml")
+        if os.path.exists(request):
+            rel = os.path.relpath(os.path.dirname(scene), folder)
+            out.append({"name": os.path.normpath(os.path.join(rel, m.group(1))), "scene": scene, "request": request})
+    if not out:
+        raise InputError(f"no problems in {folder}: expected index.yaml or sceneNNNN.yaml + requestNNNN.yaml pairs")
+    return out
+
+
+def trajectory_limits(robot, traj) -> dict:
+    """Largest |velocity|, |acceleration|, |jerk| of a TrajectoryStep from finite differences of its samples,
+    absolute [rad/s, rad/s^2, rad/s^3] and as fractions of the robot's limits."""
+    lim, dt, p = robot.joint_limits, traj.dt, traj.positions
+    if len(p) < 4:
+        return {"max_velocity_ratio": 0.0, "max_acceleration_ratio": 0.0, "max_jerk_ratio": 0.0, "max_jerk": 0.0}
+    v = np.diff(p, axis=0) / dt
+    a = np.diff(v, axis=0) / dt
+    j = np.diff(traj.accelerations, axis=0) / dt  # from the sampled accelerations: finite differences of
+    # positions amplify float noise by 1/dt^3
+    return {"max_velocity_ratio": float((np.abs(v) / lim.velocity).max()),
+            "max_acceleration_ratio": float((np.abs(a) / lim.acceleration).max()),
+            "max_jerk_ratio": float((np.abs(j) / lim.jerk).max()),
+            "max_jerk": float(np.abs(j).max())}
+
+
+def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed: int, margin: float) -> dict:
+    from tiptop_warp.planning.motion import plan_motion
+
+    rec = {"name": problem["name"], "success": False}
+    t0 = time.perf_counter()
+    try:
+        world = load_planning_scene(problem["scene"])
+        qs, qg = load_motion_plan_request(problem["request"], robot)
+        res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=time_budget, seed=seed, margin=margin)
+    except TiptopError as e:
+        rec.update(error=type(e).__name__, message=str(e), wall_time=time.perf_counter() - t0)
+        return rec
+    tr = res.trajectory
+    rec.update(success=True, planner=res.planner, planning_time=res.planning_time, timing_time=res.timing_time,
+               total_time=res.total_time, path_length=res.path_length, tcp_path_length=res.tcp_path_length,
+               min_clearance=res.min_clearance, duration=tr.duration, waypoints=len(res.path),
+               start_error=float(np.abs(tr.positions[0] - qs).max()), goal_error=float(np.abs(tr.positions[-1] - qg).max()),
+               repairs=[r.which for r in res.repairs], wall_time=time.perf_counter() - t0,
+               **trajectory_limits(robot, tr))
+    return rec
+
+
+def summarize(records: list[dict]) -> dict:
+    ok = [r for r in records if r["success"]]
+
+    def stats(key):
+        x = np.array([r[key] for r in ok], dtype=float)
+        if not len(x):
+            return None
+        return {"median": float(np.median(x)), "p95": float(np.percentile(x, 95)), "max": float(x.max()),
+                "mean": float(x.mean()), "min": float(x.min())}
+
+    failures: dict[str, int] = {}
+    for r in records:
+        if not r["success"]:
+            failures[r["error"]] = failures.get(r["error"], 0) + 1
+    return {"problems": len(records), "solved": len(ok), "success_rate": len(ok) / max(1, len(records)),
+            "failures": failures,
+            **{k: stats(k) for k in ("planning_time", "timing_time", "total_time", "path_length", "tcp_path_length",
+                                     "min_clearance", "duration", "max_jerk", "max_jerk_ratio",
+                                     "max_acceleration_ratio", "max_velocity_ratio")}}
+
+
+def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit: int | None = None,
+              time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, progress=None) -> dict:
+    """Run every problem (the first `limit`); returns {"settings", "total", "problems"}."""
+    from kernels.warmup import compile_all
+    from tiptop_warp.planning.motion import get_planner
+    from tiptop_warp.robot import load_robot
+
+    if planner != "auto":
+        get_planner(planner)  # PlannerUnavailableError now, not once per problem
+    problems = find_problems(folder)[:limit]
+    robot = load_robot("franka_panda", device=device)
+    compile_all(robot.device)
+    if problems:  # warm-up: load every module the planner uses before anything is timed
+        run_problem(robot, problems[0], planner=planner, time_budget=time_budget, seed=seed, margin=margin)
+    records = []
+    for k, p in enumerate(problems):
+        rec = run_problem(robot, p, planner=planner, time_budget=time_budget, seed=seed, margin=margin)
+        records.append(rec)
+        if progress:
+            progress(k, len(problems), rec)
+    settings = {"folder": folder, "planner": planner, "device": robot.device, "time_budget": time_budget,
+                "seed": seed, "margin": margin}
+    return {"settings": settings, "total": summarize(records), "problems": records}
+
+
+def format_report(result: dict) -> str:
+    t, s = result["total"], result["settings"]
+    lines = [f"motion-bench: {t['solved']}/{t['problems']} solved ({100 * t['success_rate']:.1f} %), planner "
+             f"{s['planner']} on {s['device']}, budget {s['time_budget']:g} s, seed {s['seed']}"]
+    if t["failures"]:
+        lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in sorted(t["failures"].items())))
+    rows = [("planning time [ms]", "planning_time", 1e3), ("time per timed trajectory [ms]", "total_time", 1e3),
+            ("  of which Ruckig + validation [ms]", "timing_time", 1e3), ("path length, joints [rad]", "path_length", 1),
+            ("path length, TCP [m]", "tcp_path_length", 1), ("min clearance [mm]", "min_clearance", 1e3),
+            ("trajectory duration [s]", "duration", 1), ("max jerk [rad/s^3]", "max_jerk", 1),
+            ("max jerk / limit", "max_jerk_ratio", 1), ("max acceleration / limit", "max_acceleration_ratio", 1),
+            ("max velocity / limit", "max_velocity_ratio", 1)]
+    lines.append(f"  {'':36s} {'median':>10s} {'p95':>10s} {'max':>10s} {'min':>10s}")
+    for label, key, scale in rows:
+        v = t.get(key)
+        if v:
+            lines.append(f"  {label:36s} {v['median'] * scale:10.3f} {v['p95'] * scale:10.3f} {v['max'] * scale:10.3f} "
+                         f"{v['min'] * scale:10.3f}")
+    return "\n".join(lines)
+
+
+def write_json(result: dict, path: str) -> None:
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        json.dump(result, f, indent=1)

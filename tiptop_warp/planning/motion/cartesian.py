@@ -1,0 +1,114 @@
+"""Straight TCP segments for grasps and placements: `approach_retreat` (IK along the line with q_init chaining,
+fewest joint-space waypoints that keep the TCP on the line, collision-checked, Ruckig-timed)."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from tiptop_warp.errors import InputError, MotionPlanningError, NoPathError, StartInCollisionError
+from tiptop_warp.planning.motion import reference
+from tiptop_warp.planning.motion.api import MotionResult, _endpoint, _samples_valid, tcp_length
+from tiptop_warp.planning.motion.checker import CollisionChecker
+from tiptop_warp.planning.timing import time_parameterize
+from tiptop_warp.planning.motion.problem import path_length
+from tiptop_warp.planning.world import PlanningWorld
+
+
+def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, direction="tcp_z", *,
+                     towards_q: bool = False, step: float = 0.005, tolerance: float = 0.002,
+                     speed_scale: float = 1.0, dt: float = 0.002, margin: float = 0.0,
+                     checker: CollisionChecker | None = None, label: str = "approach") -> MotionResult:
+    """A straight-line TCP segment of `distance` [m] from the TCP pose at q, orientation kept.
+
+    IK runs at every `step` [m] along the line, each seeded with the previous answer (q_init chaining), and the
+    joint path is then reduced to the fewest waypoints whose joint-space segments keep the TCP within
+    `tolerance` [m] of the line; every segment is collision-checked at the checker's resolution.
+
+    Args:
+        q: configuration [rad] at the line's start (or its end when `towards_q`).
+        distance: signed length [m] along `direction`.
+        direction: "tcp_z" (the gripper axis, towards the fingertips), "-tcp_z", "world_z", "-world_z", or a
+            world-frame 3-vector.
+        towards_q: return the motion that ends at q (an approach), i.e. the retreat reversed.
+
+    Raises:
+        NoPathError: IK fails or jumps branches along the line, or the line is in collision (the message says
+            where and with what). StartInCollisionError: q itself is in collision.
+    """
+    t0 = time.perf_counter()
+    q = _endpoint(robot, q, "start")
+    if checker is None:
+        checker = CollisionChecker(robot, world, margin=margin)
+    if not checker.valid(q)[0]:
+        raise StartInCollisionError(f"{label}: q is in collision ({reference.explain(robot, world, q, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)})")
+    T0 = robot.tcp_pose(q)[0]
+    axis = _direction(direction, T0)
+    n = max(1, int(np.ceil(abs(distance) / step)))
+    offsets = np.linspace(0.0, distance, n + 1)
+    targets = np.repeat(T0[None], n + 1, axis=0)
+    targets[:, :3, 3] += offsets[:, None] * axis
+    qs = [q]
+    for k in range(1, n + 1):
+        res = robot.ik(targets[k], q_init=qs[-1], num_seeds=1, seed=k)
+        if not res.success[0]:
+            res = robot.ik(targets[k], q_init=qs[-1], num_seeds=16, seed=k)
+        if not res.success[0]:
+            raise NoPathError(f"{label}: no IK solution {abs(offsets[k]) * 1000:.0f} mm along the line "
+                              f"(error {res.pos_err[0] * 1000:.1f} mm)")
+        jump = np.abs(res.q[0] - qs[-1]).max()
+        if jump > max(0.1, 20 * step):
+            raise NoPathError(f"{label}: IK jumps {jump:.2f} rad between {abs(offsets[k - 1]) * 1000:.0f} and "
+                              f"{abs(offsets[k]) * 1000:.0f} mm along the line (a branch switch or singularity)")
+        qs.append(res.q[0])
+    qs = np.asarray(qs)
+    path = _fewest_waypoints(robot, qs, T0[:3, 3], axis, tolerance, checker)
+    ok = checker.edges_valid(path[:-1], path[1:])
+    if not ok.all():
+        bad = int(np.flatnonzero(~ok)[0])
+        dense = checker.interpolate(path[bad], path[bad + 1])[0]
+        worst = dense[np.argmin(checker.clearance(dense))]
+        raise NoPathError(f"{label}: the straight line is in collision near waypoint {bad + 1} of {len(path)} "
+                          f"({reference.explain(robot, world, worst, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)})")
+    planning_time = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    traj = time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label)
+    if not _samples_valid(checker, traj.positions):
+        raise MotionPlanningError(f"{label}: the timed trajectory failed validation")
+    result = MotionResult(path, traj, "cartesian", planning_time, time.perf_counter() - t1,
+                          path_length(traj.positions), tcp_length(robot, traj.positions), checker.path_clearance(path),
+                          stats={"ik_points": n + 1, "waypoints": len(path)})
+    return result.reversed() if towards_q else result
+
+
+def _direction(direction, T0: np.ndarray) -> np.ndarray:
+    named = {"tcp_z": T0[:3, 2], "-tcp_z": -T0[:3, 2], "world_z": np.array([0.0, 0.0, 1.0]),
+             "-world_z": np.array([0.0, 0.0, -1.0])}
+    if isinstance(direction, str):
+        if direction not in named:
+            raise InputError(f"direction must be one of {sorted(named)} or a 3-vector, got {direction!r}")
+        return named[direction]
+    v = np.asarray(direction, dtype=np.float64)
+    if v.shape != (3,) or not np.isfinite(v).all() or np.linalg.norm(v) < 1e-9:
+        raise InputError(f"direction vector must be 3 finite numbers, not all zero, got {direction!r}")
+    return v / np.linalg.norm(v)
+
+
+def _fewest_waypoints(robot, qs: np.ndarray, origin: np.ndarray, axis: np.ndarray, tol: float,
+                      checker: CollisionChecker) -> np.ndarray:
+    """Greedy: from each kept waypoint, jump to the farthest IK point whose joint-space segment keeps the TCP
+    within `tol` [m] of the line (checked on the segment's validation samples)."""
+    keep, i = [0], 0
+    while i < len(qs) - 1:
+        j = len(qs) - 1
+        while j > i + 1:
+            dense = checker.interpolate(qs[i], qs[j])[0]
+            p = robot.tcp_pose(dense, check_limits=False)[:, :3, 3] - origin
+            off_line = np.linalg.norm(p - (p @ axis)[:, None] * axis, axis=1).max()
+            if off_line <= tol:
+                break
+            j = i + 1 + (j - i - 1) // 2
+        keep.append(j)
+        i = j
+    return qs[keep]

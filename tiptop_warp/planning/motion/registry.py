@@ -1,0 +1,108 @@
+"""Planner registry: name -> planner function `plan(problem: MotionProblem) -> PlannerOutput`.
+
+Built in: "rrtc" (RRT-Connect), "rrtstar" (RRT*), "prm" (lazy PRM). "trajopt" is looked up lazily in
+tiptop_warp.planning.motion.trajopt (a module-level `PLANNER` PlannerSpec, or a function `plan_trajopt(problem)`),
+so it plugs in once that module exists; `register_planner` adds or replaces any other. "auto" tries the
+planners of AUTO_ORDER that are available, in order, each on the time left.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+from collections.abc import Callable
+
+from tiptop_warp.errors import PlannerUnavailableError
+
+AUTO_ORDER = ("trajopt", "rrtc")
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannerSpec:
+    """A registered planner: `fn(problem) -> PlannerOutput`, and a one-line description."""
+
+    name: str
+    fn: Callable
+    description: str = ""
+
+
+_PLANNERS: dict[str, PlannerSpec] = {}
+_LAZY: dict[str, tuple[str, str]] = {"trajopt": ("tiptop_warp.planning.motion.trajopt", "plan_trajopt")}
+
+
+def register_planner(name: str, fn: Callable, *, description: str = "", replace: bool = False) -> PlannerSpec:
+    """Register `fn(problem: MotionProblem) -> PlannerOutput` under `name` (not "auto")."""
+    if name == "auto":
+        raise ValueError('"auto" is reserved: it tries AUTO_ORDER')
+    if name in _PLANNERS and not replace:
+        raise ValueError(f"planner {name!r} is already registered (pass replace=True)")
+    spec = PlannerSpec(name, fn, description)
+    _PLANNERS[name] = spec
+    return spec
+
+
+def get_planner(name: str) -> PlannerSpec:
+    """The planner registered as `name`, importing lazily registered ones; PlannerUnavailableError if none."""
+    if name in _PLANNERS:
+        return _PLANNERS[name]
+    if name in _LAZY:
+        module_name, attr = _LAZY[name]
+        try:
+            module = importlib.import_module(module_name)
+        except Exception as e:  # noqa: BLE001 - any import failure means "not available"
+            raise PlannerUnavailableError(
+                f"planner {name!r} is not available: importing {module_name} failed ({type(e).__name__}: {e})"
+            ) from e
+        if name in _PLANNERS:  # the module registered itself on import
+            return _PLANNERS[name]
+        spec = getattr(module, "PLANNER", None)
+        if isinstance(spec, PlannerSpec):
+            _PLANNERS[name] = spec
+            return spec
+        fn = getattr(module, attr, None)
+        if fn is None and hasattr(module, "TrajectoryOptimizer"):
+            fn = _trajopt_adapter(module)
+        if not callable(fn):
+            raise PlannerUnavailableError(
+                f"planner {name!r} is not available: {module_name} defines neither PLANNER nor {attr}(problem)")
+        return register_planner(name, fn, description=f"{module_name}.{attr}")
+    raise PlannerUnavailableError(f"unknown planner {name!r}; known: {sorted(set(_PLANNERS) | set(_LAZY))} "
+                                  "and 'auto'")
+
+
+def _trajopt_adapter(module) -> Callable:
+    """`plan(problem)` over module.TrajectoryOptimizer(robot).optimize(q_start, q_goal, seed=) (one optimizer,
+    with its buffers, per robot); the optimized waypoints are timed with blending and validated like any path."""
+    from tiptop_warp.errors import NoPathError
+    from tiptop_warp.planning.motion.problem import PlannerOutput
+
+    optimizers: dict[int, object] = {}
+
+    def plan(problem):
+        opt = optimizers.get(id(problem.robot))
+        if opt is None:
+            opt = optimizers[id(problem.robot)] = module.TrajectoryOptimizer(problem.robot)
+        opt.set_world(problem.checker.collision_world)
+        res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed)
+        if not res.success:
+            raise NoPathError(f"trajopt: no collision-free seed (best clearance {1000 * res.min_clearance:.1f} mm)")
+        return PlannerOutput(res.path, smooth=False, blend=True,
+                             stats={"iterations": int(res.iterations), "cost": float(res.cost)})
+
+    return plan
+
+
+def planner_names() -> list[str]:
+    """Names that `get_planner` may resolve (lazy ones may still fail to import), plus "auto"."""
+    return sorted(set(_PLANNERS) | set(_LAZY)) + ["auto"]
+
+
+def _register_builtin() -> None:
+    from tiptop_warp.planning.motion import prm, rrt
+
+    register_planner("rrtc", rrt.rrt_connect, description="RRT-Connect, batched extensions")
+    register_planner("rrtstar", rrt.rrt_star, description="RRT*, k-nearest, batched edge checks")
+    register_planner("prm", prm.lazy_prm, description="lazy PRM, batched samples and edge checks")
+
+
+_register_builtin()

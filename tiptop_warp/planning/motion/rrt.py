@@ -1,0 +1,233 @@
+"""RRT-Connect (the fallback planner) and RRT*, with batched collision checks.
+
+Both grow trees of joint configurations on the host (NumPy) and hand every edge check to the batched
+CollisionChecker: RRT-Connect extends `batch` random samples per iteration (one kernel pass for all the
+extensions, one for all the connect attempts towards them, each connect a chain of `range`-long edges
+checked in order); RRT* (bidirectional, RRT*-Connect) checks all the edges to a new node's k nearest
+neighbours in one pass and rewires with them (a straight joint-space edge is valid in both directions).
+Deterministic for a seed.
+
+Options (MotionProblem.options): range [rad] (longest tree edge, default 0.6), batch (RRT-Connect samples
+per iteration, default 4 on the CPU and 64 on a GPU), max_nodes; RRT* also k_max (neighbours, 12) and
+refine_iterations after the first solution (200).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tiptop_warp.errors import NoPathError
+from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch, uniform_samples
+
+RANGE = 0.6  # [rad] longest tree edge
+
+
+class Tree:
+    """Configurations [n, dof] with parent indices (-1 for the root), growable."""
+
+    def __init__(self, root: np.ndarray, capacity: int = 1024):
+        self.nodes = np.empty((capacity, len(root)))
+        self.parent = np.empty(capacity, np.int64)
+        self.nodes[0], self.parent[0], self.n = root, -1, 1
+
+    def add(self, q: np.ndarray, parents: np.ndarray) -> np.ndarray:
+        q = np.atleast_2d(q)
+        k = len(q)
+        if self.n + k > len(self.nodes):
+            cap = max(2 * len(self.nodes), self.n + k)
+            self.nodes = np.concatenate([self.nodes, np.empty((cap - len(self.nodes), self.nodes.shape[1]))])
+            self.parent = np.concatenate([self.parent, np.empty(cap - len(self.parent), np.int64)])
+        idx = np.arange(self.n, self.n + k)
+        self.nodes[idx], self.parent[idx] = q, parents
+        self.n += k
+        return idx
+
+    def nearest(self, q: np.ndarray) -> np.ndarray:
+        """Index of the nearest node (Euclidean in joint space) to each row of q [K, dof]."""
+        nodes = self.nodes[:self.n]
+        d = (q * q).sum(1)[:, None] - 2.0 * q @ nodes.T + (nodes * nodes).sum(1)[None]
+        return d.argmin(axis=1)
+
+    def path_to(self, i: int) -> np.ndarray:
+        """Nodes from the root to node i, shape [k, dof]."""
+        chain = []
+        while i >= 0:
+            chain.append(i)
+            i = int(self.parent[i])
+        return self.nodes[chain[::-1]]
+
+
+def steer(a: np.ndarray, b: np.ndarray, step: float) -> np.ndarray:
+    """Move from rows of a towards rows of b by at most `step` [rad] (Euclidean)."""
+    d = b - a
+    length = np.linalg.norm(d, axis=1, keepdims=True)
+    return np.where(length > step, a + d * (step / np.maximum(length, 1e-12)), b)
+
+
+def direct_path(problem: MotionProblem) -> np.ndarray | None:
+    """[q_start, q_goal] if the straight edge between them is valid, else None."""
+    ok = problem.checker.edges_valid(problem.q_start[None], problem.q_goal[None])[0]
+    return np.stack([problem.q_start, problem.q_goal]) if ok else None
+
+
+def rrt_connect(problem: MotionProblem) -> PlannerOutput:
+    """Bidirectional RRT-Connect (Kuffner and LaValle 2000), `batch` extensions per iteration."""
+    path = direct_path(problem)
+    if path is not None:
+        return PlannerOutput(path, stats={"iterations": 0, "nodes": 2, "direct": True})
+    step = float(problem.option("range", RANGE))
+    batch = int(problem.option("batch", default_batch(problem.robot.device, 4, 64)))
+    max_nodes = int(problem.option("max_nodes", 200_000))
+    rng = problem.rng(1)
+    trees = [Tree(problem.q_start), Tree(problem.q_goal)]  # trees[0] grows from the start
+    a = 0  # the tree that extends this iteration; the other connects towards its new nodes
+    it = 0
+    while True:
+        it += 1
+        problem.check_deadline("rrtc", f"{it} iterations, {trees[0].n} + {trees[1].n} nodes")
+        if trees[0].n + trees[1].n > max_nodes:
+            raise NoPathError(f"rrtc: no path within {max_nodes} tree nodes ({it} iterations)")
+        ta, tb = trees[a], trees[1 - a]
+        q_rand = uniform_samples(problem.robot, rng, batch)
+        near = ta.nearest(q_rand)
+        q_new = steer(ta.nodes[near], q_rand, step)
+        ok = problem.checker.edges_valid(ta.nodes[near], q_new)
+        if ok.any():
+            new_idx = ta.add(q_new[ok], near[ok])
+            hit = _connect(problem, tb, ta.nodes[new_idx], step)
+            if hit is not None:
+                k, tip = hit
+                pa, pb = ta.path_to(int(new_idx[k])), tb.path_to(tip)
+                path = np.concatenate([pa, pb[::-1][1:]]) if a == 0 else np.concatenate([pb, pa[::-1][1:]])
+                return PlannerOutput(path, stats={"iterations": it, "nodes": trees[0].n + trees[1].n})
+        a = 1 - a
+
+
+def _connect(problem: MotionProblem, tree: Tree, targets: np.ndarray, step: float):
+    """Grow `tree` greedily towards each target along straight chains of `step`-long edges, all chains
+    checked in one pass. Returns (target index, tree node at that target) for the first target reached."""
+    near = tree.nearest(targets)
+    starts, ends, groups, chains = [], [], [], []
+    for k, (i, t) in enumerate(zip(near, targets)):
+        a = tree.nodes[i]
+        n = max(1, int(np.ceil(np.linalg.norm(t - a) / step)))
+        pts = a + np.linspace(0.0, 1.0, n + 1)[:, None] * (t - a)
+        pts[-1] = t
+        starts.append(pts[:-1])
+        ends.append(pts[1:])
+        groups.append(np.full(n, k))
+        chains.append(pts)
+    ok = problem.checker.edges_valid(np.concatenate(starts), np.concatenate(ends), groups=np.concatenate(groups))
+    pos, hit = 0, None
+    for k, (i, pts) in enumerate(zip(near, chains)):
+        n = len(pts) - 1
+        good = int(ok[pos:pos + n].sum())  # chains are checked in order: the valid edges are a prefix
+        pos += n
+        if good:
+            idx = tree.add(pts[1:good + 1], np.concatenate([[i], np.arange(tree.n, tree.n + good - 1)]))
+            if good == n and hit is None:
+                hit = (k, int(idx[-1]))
+    return hit
+
+
+class StarTree(Tree):
+    """A tree with path costs [rad] and child lists, grown by RRT* insertion (choose parent, rewire)."""
+
+    def __init__(self, root: np.ndarray):
+        super().__init__(root)
+        self.cost = np.zeros(len(self.nodes))
+        self.children: list[list[int]] = [[]]
+
+    def insert(self, problem: MotionProblem, target: np.ndarray, step: float, k_max: int) -> int | None:
+        """Steer from the nearest node towards `target`, link the new node to the cheapest of its k nearest
+        neighbours whose edge is valid (all checked in one pass) and rewire the others through it."""
+        nn = int(self.nearest(target[None])[0])
+        q_new = steer(self.nodes[nn][None], target[None], step)[0]
+        nodes = self.nodes[:self.n]
+        dist = np.linalg.norm(nodes - q_new, axis=1)
+        if dist[nn] <= 1e-9:
+            return None
+        dof = len(q_new)
+        k = min(self.n, k_max, int(np.ceil(np.e * (1.0 + 1.0 / dof) * np.log(self.n + 1))) + 1)
+        near = np.argsort(dist, kind="stable")[:k]
+        near = near[dist[near] <= 2.0 * step]
+        if nn not in near:
+            near = np.concatenate([[nn], near])
+        ok = problem.checker.edges_valid(nodes[near], np.repeat(q_new[None], len(near), 0))
+        if not ok.any():
+            return None
+        via = self.cost[near] + dist[near]
+        via[~ok] = np.inf
+        parent = int(near[np.argmin(via)])
+        i = int(self.add(q_new, np.array([parent]))[0])
+        if i >= len(self.cost):
+            self.cost = np.concatenate([self.cost, np.zeros(len(self.nodes) - len(self.cost))])
+        self.cost[i] = via.min()
+        self.children.append([])
+        self.children[parent].append(i)
+        for j, d, good in zip(near, dist[near], ok):  # an edge is valid both ways: rewire needs no check
+            j = int(j)
+            if good and j != parent and self.cost[i] + d < self.cost[j] - 1e-12:
+                self.children[int(self.parent[j])].remove(j)
+                self.parent[j] = i
+                self.children[i].append(j)
+                self._propagate(j, self.cost[i] + d - self.cost[j])
+        return i
+
+    def _propagate(self, root: int, delta: float) -> None:
+        """Add `delta` to the cost of `root` and of its whole subtree."""
+        stack = [root]
+        while stack:
+            j = stack.pop()
+            self.cost[j] += delta
+            stack.extend(self.children[j])
+
+
+def rrt_star(problem: MotionProblem) -> PlannerOutput:
+    """RRT*-Connect (Klemm et al. 2015): two RRT* trees (k-nearest choose-parent and rewiring), the start tree
+    extending towards a random sample and the goal tree towards the new node, then swapping roles; a valid
+    edge between the two new nodes joins the trees. Returns the cheapest joined path after
+    `refine_iterations` iterations past the first one (or at the deadline, once one exists)."""
+    path = direct_path(problem)
+    if path is not None:
+        return PlannerOutput(path, stats={"iterations": 0, "nodes": 2, "direct": True})
+    step = float(problem.option("range", RANGE))
+    k_max = int(problem.option("k_max", 12))
+    refine = int(problem.option("refine_iterations", 200))
+    max_nodes = int(problem.option("max_nodes", 50_000))
+    rng = problem.rng(2)
+    trees = [StarTree(problem.q_start), StarTree(problem.q_goal)]
+    joins: list[tuple[int, int]] = []  # (start-tree node, goal-tree node) with a valid edge between them
+    first, it, a = None, 0, 0
+    samples = np.zeros((0, problem.robot.dof))
+    while first is None or it - first < refine:
+        it += 1
+        if problem.time_left() < 0 or trees[0].n + trees[1].n >= max_nodes:
+            if joins:
+                break
+            problem.check_deadline("rrtstar", f"{it} iterations, {trees[0].n} + {trees[1].n} nodes")
+            raise NoPathError(f"rrtstar: no path within {max_nodes} tree nodes")
+        if len(samples) == 0:
+            samples = uniform_samples(problem.robot, rng, 256)
+        q_rand, samples = samples[0], samples[1:]
+        ta, tb = trees[a], trees[1 - a]
+        i = ta.insert(problem, q_rand, step, k_max)
+        if i is not None:
+            j = tb.insert(problem, ta.nodes[i], step, k_max)
+            if j is not None:
+                gap = np.linalg.norm(ta.nodes[i] - tb.nodes[j])
+                if gap <= 1e-9 or problem.checker.edges_valid(ta.nodes[i][None], tb.nodes[j][None])[0]:
+                    joins.append((i, j) if a == 0 else (j, i))
+                    first = it if first is None else first
+        a = 1 - a
+    costs = [trees[0].cost[i] + trees[1].cost[j] + np.linalg.norm(trees[0].nodes[i] - trees[1].nodes[j])
+             for i, j in joins]
+    i, j = joins[int(np.argmin(costs))]
+    path = _dedupe_rows(np.concatenate([trees[0].path_to(i), trees[1].path_to(j)[::-1]]))
+    return PlannerOutput(path, stats={"iterations": it, "nodes": trees[0].n + trees[1].n, "cost": float(min(costs)),
+                                      "first_solution_iteration": first, "joins": len(joins)})
+
+
+def _dedupe_rows(path: np.ndarray) -> np.ndarray:
+    keep = np.concatenate([[True], np.abs(np.diff(path, axis=0)).max(axis=1) > 1e-12])
+    return path[keep]
