@@ -147,7 +147,7 @@ def ik_kernels(dof: int):
         best_q, best_e, best_J = q, e, J
         best_cost = wp.dot(e, e)
         lam = float(1e-3)
-        for it in range(max_iters):
+        for _ in range(max_iters):
             ep = wp.vec3(best_e[0], best_e[1], best_e[2])
             er = wp.vec3(best_e[3], best_e[4], best_e[5])
             if wp.length(ep) < 0.1 * pos_tol and wp.length(er) < 0.1 * rot_tol:

@@ -69,10 +69,10 @@ class Robot:
     # ---------------------------------------------------------------- construction
     def _actuated_columns(self) -> np.ndarray:
         q_index = np.full(len(self.link_names), -1, np.int32)
-        for col, name in enumerate(self.joint_names):
+        for column, name in enumerate(self.joint_names):
             if name not in self.tree.joint_names:
                 raise RobotModelError(f"{self.name}: arm joint {name!r} is not in the URDF")
-            q_index[self.tree.joint_names.index(name)] = col
+            q_index[self.tree.joint_names.index(name)] = column
         return q_index
 
     def _load_spheres(self, path: str) -> None:
@@ -80,7 +80,8 @@ class Robot:
             with open(path) as f:
                 data = json.load(f)
         except FileNotFoundError:
-            raise RobotModelError(f"sphere model {path} is missing: run robots/{self.name}/generate_spheres.py")
+            raise RobotModelError(
+                f"sphere model {path} is missing: run robots/{self.name}/generate_spheres.py") from None
         links, local, radius = [], [], []
         for link, spheres in data["links"].items():
             li = self.tree.link_index(link)

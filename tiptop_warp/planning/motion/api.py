@@ -18,7 +18,6 @@ from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitErro
                                 PlanningTimeoutError, StartInCollisionError)
 from tiptop_warp.planning.motion import reference
 from tiptop_warp.planning.motion.checker import CollisionChecker
-from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
 from tiptop_warp.planning.motion.registry import AUTO_ORDER, get_planner
 from tiptop_warp.planning.motion.shortcut import smooth as smooth_path
