@@ -8,14 +8,16 @@ the world and hands plain arrays to the planner.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import time
 
 import numpy as np
 
 from tiptop_warp.control import ImpedanceController, execute_plan
-from tiptop_warp.control.tracker import ExecutionReport, TrackingError
+from tiptop_warp.control.tracker import ExecutionReport
 from tiptop_warp.errors import TiptopError
 from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan, top_down_tcp
+from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, box_spheres
 from tiptop_warp.robot import Robot, load_robot
 from tiptop_warp.sim import SceneSpec, SimWorld, displacement, on
 from tiptop_warp.types import GoalAtom, Outcome, Plan
@@ -88,15 +90,52 @@ def place_pose(scene: SceneSpec, world: SimWorld, obj: str, support: str, grasp:
     return top_down_tcp([xy[0], xy[1], top + below + PLACE_CLEARANCE], yaw)
 
 
+def planning_world(scene: SceneSpec, poses: dict[str, np.ndarray]) -> PlanningWorld:
+    """The scene as planning obstacles: the table, and every object at `poses` (boxes and trays as their
+    part boxes, named "name" or "name/k"; cylinders and spheres exact)."""
+    t = scene.table
+    table = np.eye(4)
+    table[:3, 3] = (*t.centre_xy, t.top_z - 0.5 * t.size[2])
+    obstacles = [Box("table", table, t.size)]
+    for spec in scene.objects:
+        T = poses[spec.name]
+        if spec.shape == "cylinder":
+            obstacles.append(Cylinder(spec.name, T, spec.size[0], spec.size[1]))
+        elif spec.shape == "sphere":
+            obstacles.append(Sphere(spec.name, T[:3, 3], spec.size[0]))
+        else:
+            parts = spec.parts()
+            for k, part in enumerate(parts):
+                P = np.eye(4)
+                P[:3, :3], P[:3, 3] = part.rotation, part.centre
+                obstacles.append(Box(spec.name if len(parts) == 1 else f"{spec.name}/{k}", T @ P, 2 * part.half))
+    return PlanningWorld(tuple(obstacles))
+
+
+def held_spheres(scene: SceneSpec, name: str, world_from_object: np.ndarray, grasp: np.ndarray):
+    """The object as spheres in the TCP frame at the grasp (its bounding box, covered)."""
+    lo, hi = scene.object(name).local_bounds()
+    centre = np.eye(4)
+    centre[:3, 3] = 0.5 * (lo + hi)
+    return box_spheres(name, hi - lo, np.linalg.solve(grasp, world_from_object @ centre))
+
+
 def scripted_plan(robot: Robot, scene: SceneSpec, world: SimWorld, goal: tuple[GoalAtom, ...],
-                  settings: PickPlaceSettings = PickPlaceSettings()) -> Plan:
-    """One known-pose pick-and-place per goal atom, chained."""
+                  settings: PickPlaceSettings = PickPlaceSettings(), *, collision_free: bool = True) -> Plan:
+    """One known-pose pick-and-place per goal atom, chained; with `collision_free`, the free-space moves
+    avoid the table and the other objects (where earlier atoms put them) and carry the object."""
     q, steps = world.q(), []
+    poses = {name: world.object_pose(name) for name in world.objects}
     for atom in goal:
         grasp = grasp_pose(scene, world, atom.obj)
-        sub = pick_and_place_plan(robot, q, grasp, place_pose(scene, world, atom.obj, atom.support, grasp), settings)
+        place = place_pose(scene, world, atom.obj, atom.support, grasp)
+        obstacles = planning_world(scene, poses) if collision_free else None
+        held = held_spheres(scene, atom.obj, poses[atom.obj], grasp) if collision_free else None
+        support = () if atom.support == "table" else (atom.support,)
+        sub = pick_and_place_plan(robot, q, grasp, place, settings, world=obstacles, held=held, support=support)
         steps.extend(sub.steps)
         q = sub.trajectories[-1].positions[-1]
+        poses[atom.obj] = place @ np.linalg.solve(grasp, poses[atom.obj])  # where the release leaves it
     return Plan(world.q(), tuple(steps))
 
 
@@ -127,15 +166,19 @@ def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
         t = time.perf_counter()
         plan = plan or scripted_plan(robot, scene, world, atoms, settings)
         timings["planning_s"] = time.perf_counter() - t
-        t = time.perf_counter()
-        controller = ImpedanceController.from_config(robot.config)
-        report = execute_plan(plan, world, controller, robot.tcp_pose, on_cycle=lambda tt: recording.sample(world, tt))
-        timings["execution_wall_s"] = time.perf_counter() - t
-        outcome.tracking = report.summary()
-    except TrackingError as e:
-        outcome.failure_stage, outcome.failure_reason = "execution", str(e)
     except TiptopError as e:
         outcome.failure_stage, outcome.failure_reason = "planning", str(e)
+    if plan is not None and not outcome.failure_stage:
+        try:
+            t = time.perf_counter()
+            controller = ImpedanceController.from_config(robot.config)
+            # desired states interpolated between plan samples may overshoot a limit by a hair: FK them anyway
+            tcp_fk = functools.partial(robot.tcp_pose, check_limits=False)
+            report = execute_plan(plan, world, controller, tcp_fk, on_cycle=lambda tt: recording.sample(world, tt))
+            timings["execution_wall_s"] = time.perf_counter() - t
+            outcome.tracking = report.summary()
+        except TiptopError as e:
+            outcome.failure_stage, outcome.failure_reason = "execution", str(e)
     outcome.satisfied = tuple(on(world, a.obj, a.support) for a in atoms)
     outcome.displacement = {n: displacement(world, n) for n in world.objects}
     outcome.timings = timings

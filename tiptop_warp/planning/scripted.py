@@ -1,6 +1,11 @@
 """Known-pose pick-and-place plans: IK at a handful of top-down TCP poses, straight Cartesian approach /
 lift / lower segments, Ruckig timing. The baseline the particle planner is compared against, and the plan
-generator of the scripted scenarios until that planner lands. It does no collision checking.
+generator of the scripted scenarios until that planner lands.
+
+Given a PlanningWorld, the two free-space moves (to the pre-grasp pose, and carrying the object to the
+pre-place pose with it attached to the TCP) are collision-free motions from `plan_motion`; the short
+vertical segments next to the object and the support are straight TCP lines that are not checked (the
+fingers must come close to the object there).
 """
 
 from __future__ import annotations
@@ -11,6 +16,7 @@ import numpy as np
 
 from tiptop_warp.errors import TiptopError
 from tiptop_warp.planning.timing import time_parameterize
+from tiptop_warp.planning.world import PlanningWorld, SphereSet
 from tiptop_warp.robot import Robot
 from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
 
@@ -50,31 +56,72 @@ def _offset(T: np.ndarray, dz: float) -> np.ndarray:
 
 
 class _Planner:
-    def __init__(self, robot: Robot, q0: np.ndarray, settings: PickPlaceSettings):
-        self.robot, self.s = robot, settings
+    IK_ALTERNATIVES = 6  # pre-pose IK solutions tried until the straight segment below it is clear
+
+    def __init__(self, robot: Robot, q0: np.ndarray, settings: PickPlaceSettings, world: PlanningWorld | None):
+        self.robot, self.s, self.world = robot, settings, world
         self.q = np.asarray(q0, dtype=float)
         self.steps: list[TrajectoryStep | GripperStep] = []
 
-    def _ik(self, T: np.ndarray, what: str) -> np.ndarray:
-        res = self.robot.ik(T, q_init=self.q, num_seeds=16)
+    def _ik(self, T: np.ndarray, what: str, q_near: np.ndarray | None, seed: int = 0) -> np.ndarray:
+        res = self.robot.ik(T, q_init=q_near, num_seeds=16, seed=seed)
         if not res.success[0]:
             raise UnreachableError(f"no IK solution for the {what} pose at {np.round(T[:3, 3], 3).tolist()} m "
                                    f"(best error {res.pos_err[0] * 1e3:.1f} mm, {res.rot_err[0]:.3f} rad)")
         return res.q[0]
 
-    def move_to(self, T: np.ndarray, label: str) -> None:
-        """Joint-space move (straight line in joint space) to the IK solution nearest the current q."""
-        q = self._ik(T, label)
-        self._timed(np.stack([self.q, q]), label)
-
-    def straight(self, T_from: np.ndarray, dz: float, label: str) -> None:
-        """Vertical straight TCP segment of length |dz| [m] from T_from, as chained IK points."""
+    def _line(self, q_from: np.ndarray, T_from: np.ndarray, dz: float, label: str) -> np.ndarray:
+        """Vertical straight TCP segment of length |dz| [m] from T_from as chained IK points, from q_from."""
         n = max(2, int(np.ceil(abs(dz) / self.s.cartesian_step)) + 1)
-        path = [self.q]
+        path = [q_from]
         for z in np.linspace(0.0, dz, n)[1:]:
-            self.q = self._ik(_offset(T_from, z), label)
-            path.append(self.q)
-        self._timed(np.asarray(path), label)
+            path.append(self._ik(_offset(T_from, z), label, path[-1]))
+        return np.asarray(path)
+
+    def _clear(self, path: np.ndarray, ignore: tuple[str, ...], held: SphereSet | None = None) -> bool:
+        if self.world is None:
+            return True
+        from tiptop_warp.planning.motion import CollisionChecker
+
+        world = self.world
+        for name in ignore:
+            world = world.without_object(name)
+        return CollisionChecker(self.robot, world.with_attached(held)).path_valid(path)
+
+    def move_then_line(self, T_above: np.ndarray, dz: float, move_label: str, line_label: str, *,
+                       ignore: tuple[str, ...] = (), held: SphereSet | None = None) -> None:
+        """Move to T_above (collision-free, carrying `held`), then the straight segment dz below it. With a
+        world, the pre-pose IK solution is chosen among restarts so the segment clears all but `ignore`."""
+        for k in range(self.IK_ALTERNATIVES if self.world is not None else 1):
+            q_above = self._ik(T_above, move_label, self.q if k == 0 else None, seed=k)
+            line = self._line(q_above, T_above, dz, line_label)
+            if self._clear(line, ignore):
+                break
+        else:
+            raise UnreachableError(f"{line_label}: the straight segment below the {move_label} pose collides with "
+                                   f"the scene for all {self.IK_ALTERNATIVES} arm configurations tried")
+        self._move(q_above, move_label, held)
+        self._timed(line, line_label)
+
+    def line(self, T_from: np.ndarray, dz: float, label: str, *, ignore: tuple[str, ...] = (),
+             held: SphereSet | None = None) -> None:
+        """Straight segment dz from the current configuration; with a world it must clear all but `ignore`."""
+        path = self._line(self.q, T_from, dz, label)
+        if not self._clear(path, ignore, held):
+            raise UnreachableError(f"{label}: the straight {abs(dz) * 100:.0f} cm segment collides with the scene")
+        self._timed(path, label)
+
+    def _move(self, q: np.ndarray, label: str, held: SphereSet | None) -> None:
+        """Free-space move to q: collision-free with a world, else the straight joint-space line."""
+        if self.world is None:
+            self._timed(np.stack([self.q, q]), label)
+            return
+        from tiptop_warp.planning.motion import plan_motion
+
+        res = plan_motion(self.robot, self.world.with_attached(held), self.q, q, planner="rrtc",
+                          speed_scale=self.s.speed_scale, dt=self.s.dt, label=label)
+        self.steps.append(res.trajectory)
+        self.q = res.trajectory.positions[-1]
 
     def gripper(self, action: str, label: str) -> None:
         self.steps.append(GripperStep(label, action))
@@ -87,22 +134,28 @@ class _Planner:
 
 
 def pick_and_place_plan(robot: Robot, q0, grasp: np.ndarray, place: np.ndarray,
-                        settings: PickPlaceSettings = PickPlaceSettings()) -> Plan:
+                        settings: PickPlaceSettings = PickPlaceSettings(), *, world: PlanningWorld | None = None,
+                        held: SphereSet | None = None, support: tuple[str, ...] = ()) -> Plan:
     """Plan: approach above `grasp`, descend, close, lift, carry above `place`, lower, open, retreat.
 
     Args:
         robot: planning model; q0: start configuration [rad].
         grasp, place: world_from_tcp at the grasp and at the release, [4, 4] (top-down poses from
             `top_down_tcp`; place is where the TCP is when the gripper opens).
+        world: obstacles for the free-space moves, the object to move included; None: no checking.
+        held: the moved object as spheres in the TCP frame at the grasp, named like its obstacle in `world`;
+            it is attached to the TCP (and dropped from the obstacles) for the carry.
+        support: obstacle names the lowering and the retreat may come close to (what the object goes on).
     """
-    p = _Planner(robot, q0, settings)
+    p = _Planner(robot, q0, settings, world)
     s = settings
-    p.move_to(_offset(grasp, s.approach), "approach")
-    p.straight(_offset(grasp, s.approach), -s.approach, "descend")
+    obj = (held.name,) if held is not None else ()
+    p.move_then_line(_offset(grasp, s.approach), -s.approach, "approach", "descend", ignore=obj)
     p.gripper("close", "grasp")
-    p.straight(grasp, s.lift, "lift")
-    p.move_to(_offset(place, s.lift), "carry")
-    p.straight(_offset(place, s.lift), -s.lift, "lower")
+    p.line(grasp, s.lift, "lift", ignore=obj)  # the held object starts on its support: arm only
+    if world is not None and held is not None:
+        p.world = world.without_object(held.name)
+    p.move_then_line(_offset(place, s.lift), -s.lift, "carry", "lower", ignore=support, held=held)
     p.gripper("open", "release")
-    p.straight(place, s.approach, "retreat")
+    p.line(place, s.approach, "retreat", ignore=support)
     return Plan(np.asarray(q0, dtype=float), tuple(p.steps))

@@ -97,6 +97,20 @@ class SphereSet:
 Obstacle = Box | Sphere | Cylinder | SphereSet
 
 
+def box_spheres(name: str, size, frame: np.ndarray | None = None) -> SphereSet:
+    """Spheres covering a box of full extents `size` [m]: the box is cut into near-cubic cells and each cell
+    gets the sphere through its corners (so the union contains the box). `frame` [4, 4] places the box
+    (e.g. tcp_from_object for a held object); the identity by default."""
+    size = _positive(size, 3, name, "box size")
+    n = np.maximum(1, np.ceil(size / size.min() - 1e-9)).astype(int)
+    cell = size / n
+    axes = [(np.arange(k) + 0.5) * c - 0.5 * s for k, c, s in zip(n, cell, size)]
+    local = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    T = np.eye(4) if frame is None else np.asarray(frame, dtype=np.float64)
+    centres = local @ T[:3, :3].T + T[:3, 3]
+    return SphereSet(name, centres, np.full(len(centres), 0.5 * np.linalg.norm(cell)))
+
+
 @dataclasses.dataclass(frozen=True)
 class PlanningWorld:
     """Obstacles (world frame) and an optional held object whose spheres are given in the TCP frame."""
@@ -119,6 +133,13 @@ class PlanningWorld:
         if unknown:
             raise InputError(f"unknown obstacle(s) {sorted(unknown)}; obstacles are {[o.name for o in self.obstacles]}")
         return dataclasses.replace(self, obstacles=tuple(o for o in self.obstacles if o.name not in names))
+
+    def without_object(self, name: str) -> "PlanningWorld":
+        """Drop obstacle `name` and its parts (obstacles named "name/..."), e.g. the object being carried."""
+        keep = tuple(o for o in self.obstacles if o.name != name and not o.name.startswith(name + "/"))
+        if len(keep) == len(self.obstacles):
+            raise InputError(f"no obstacle {name!r}; obstacles are {[o.name for o in self.obstacles]}")
+        return dataclasses.replace(self, obstacles=keep)
 
     def collision_world(self, device: str = "cpu") -> CollisionWorld:
         """Device arrays for the collision kernels: boxes, spheres (sphere sets as their spheres) and exact
