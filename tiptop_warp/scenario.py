@@ -43,33 +43,22 @@ def load_scenario(name_or_path: str):
 
 
 def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, json_out: str | None = None,
-                 plan_out: str | None = None, plan_in: str | None = None) -> dict:
+                 plan_out: str | None = None) -> dict:
     """Run a scenario end to end; print and return its report (dict, JSON-ready)."""
     from tiptop_warp.pipeline import run_scripted_episode
-    from tiptop_warp.plan_json import load_plan, save_plan
+    from tiptop_warp.plan_json import save_plan
     from tiptop_warp.robot import load_robot
 
     t0 = time.perf_counter()
     module = load_scenario(name_or_path)
     scene = module.build_scene(seed)
     robot = load_robot("franka_panda")
-    plan = load_plan(plan_in, robot.dof) if plan_in else None
-    episode = run_scripted_episode(scene, module.GOAL, robot=robot, plan=plan)
+    episode = run_scripted_episode(scene, module.GOAL, robot=robot)
     report = episode_report(episode, name_or_path, seed)
     if plan_out and episode.plan is not None:
         save_plan(episode.plan, plan_out)
-    if html and episode.recording.time:
-        from tiptop_warp.viz.replay import write_episode_html
-
-        _ensure_dir(html)
-        report["html_bytes"] = write_episode_html(robot, scene, episode.recording, html)
     report["wall_s"] = time.perf_counter() - t0
-    print_report(report, html)
-    if json_out:
-        _ensure_dir(json_out)
-        with open(json_out, "w") as f:
-            json.dump(report, f, indent=2)
-    return report
+    return _publish(report, robot, episode, html, json_out)
 
 
 def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json_out: str | None = None,
@@ -89,13 +78,16 @@ def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json
     episode = run_scripted_episode(spec, goal, robot=robot, plan=plan)
     rep = episode_report(episode, scene or "empty table", seed)
     rep["plan"] = plan_path
-    if episode.report is not None:
-        rep["final_objects"] = {n: {"position_m": s[-1][:3, 3].tolist()} for n, s in episode.recording.objects.items()}
+    return _publish(rep, robot, episode, html, json_out)
+
+
+def _publish(rep: dict, robot, episode, html: str | None, json_out: str | None) -> dict:
+    """Write the HTML replay and the JSON report where asked, print the report, return it."""
     if html and episode.recording.time:
         from tiptop_warp.viz.replay import write_episode_html
 
         _ensure_dir(html)
-        rep["html_bytes"] = write_episode_html(robot, spec, episode.recording, html)
+        rep["html_bytes"] = write_episode_html(robot, episode.scene, episode.recording, html)
     print_report(rep, html)
     if json_out:
         _ensure_dir(json_out)
@@ -111,6 +103,9 @@ def episode_report(episode, name: str, seed: int) -> dict:
            "failure_stage": o.failure_stage, "failure_reason": o.failure_reason,
            "timings": o.timings, "tracking": o.tracking,
            "displacement_m": {k: float(v) for k, v in o.displacement.items()}}
+    if episode.recording.time:
+        rep["final_objects"] = {n: {"position_m": series[-1][:3, 3].tolist()}
+                                for n, series in episode.recording.objects.items()}
     if episode.plan is not None:
         rep["plan_duration_s"] = episode.plan.duration
         rep["plan_steps"] = [s.label for s in episode.plan.steps]
