@@ -66,6 +66,8 @@ class RobotConfig:
     q_home: np.ndarray
     limits: JointLimits
     finger_joints: list[str]
+    finger_links: list[str]
+    hand_link: str
     gripper_max_opening: float
     gripper_default_opening: float
     gripper_max_speed: float
@@ -120,7 +122,8 @@ def load_config(name: str) -> RobotConfig:
             name=cfg["name"], urdf_path=os.path.join(share, urdf["path"]), srdf_path=os.path.join(share, urdf["srdf"]),
             package_dirs={urdf["package"]: share}, base_link=kin["base_link"], tcp_link=kin["tcp_link"],
             arm_joints=list(kin["arm_joints"]), q_home=_array(kin, "q_home", dof, path), limits=limits,
-            finger_joints=list(grip["finger_joints"]), gripper_max_opening=float(grip["max_opening"]),
+            finger_joints=list(grip["finger_joints"]), finger_links=list(grip["finger_links"]),
+            hand_link=grip["hand_link"], gripper_max_opening=float(grip["max_opening"]),
             gripper_default_opening=float(grip["default_opening"]), gripper_max_speed=float(grip["max_speed"]),
             camera=camera, kp=_array(imp, "kp", dof, path), kd=_array(imp, "kd", dof, path),
             spheres_path=os.path.join(ROBOTS_DIR, name, cfg["collision"]["spheres"]))

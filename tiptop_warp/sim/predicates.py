@@ -10,8 +10,6 @@ import numpy as np
 
 from tiptop_warp.sim.specs import SupportSurface
 
-FINGER_LINKS = ("panda_leftfinger", "panda_rightfinger")
-HAND_LINKS = ("panda_hand", *FINGER_LINKS)
 REST_SPEED = 0.01  # [m/s] an object slower than this is at rest
 
 
@@ -51,7 +49,7 @@ def on(world, a: str, b: str, *, margin: float = 0.01, height_tolerance: float =
     face_z = (T @ np.array([0.0, 0.0, face.z, 1.0]))[2]
     resting = abs(_bottom_z(world, a) - face_z) <= height_tolerance
     contacts = world.touching(a)
-    free = b in contacts and not (contacts & set(HAND_LINKS))
+    free = b in contacts and not (contacts & {world.config.hand_link, *world.config.finger_links})
     still = np.linalg.norm(world.object_velocity(a)[:3]) < REST_SPEED
     return bool(inside and resting and free and still)
 
@@ -60,11 +58,12 @@ def holding(world, a: str, *, lifted: bool = True) -> bool:
     """Holding(a): both fingers touch a, a's centre lies between the fingers (and within the pads' reach
     along the hand's other axes), and, when `lifted`, nothing but the robot touches a."""
     contacts = world.touching(a)
-    if not all(f in contacts for f in FINGER_LINKS):
+    fingers = world.config.finger_links
+    if not all(f in contacts for f in fingers):
         return False
-    hand = world.link_pose("panda_hand")
+    hand = world.link_pose(world.config.hand_link)
     tcp_local = np.linalg.solve(world.tcp_pose(), np.append(_centre(world, a), 1.0))[:3]
-    left, right = (np.linalg.solve(hand, world.link_pose(f)[:, 3])[1] for f in FINGER_LINKS)
+    left, right = (np.linalg.solve(hand, world.link_pose(f)[:, 3])[1] for f in fingers)
     centre_y = np.linalg.solve(hand, np.append(_centre(world, a), 1.0))[1]
     between = min(left, right) - 0.005 <= centre_y <= max(left, right) + 0.005
     near = abs(tcp_local[0]) < 0.06 and abs(tcp_local[2]) < 0.08
