@@ -42,3 +42,13 @@ def test_ik_is_deterministic_and_honours_q_init(robot_cpu):
     c = robot_cpu.ik(targets, seed=3, num_seeds=8, q_init=q_true)
     assert c.success.all()
     assert np.abs(c.q - q_true).max() < 1e-2
+
+
+def test_ik_limit_margin_keeps_answers_inside(robot_cpu):
+    """Targets reached by configurations near the limits: with a margin the answers stay that far inside."""
+    lim = robot_cpu.joint_limits
+    q = random_configurations(robot_cpu, 50, seed=13)
+    q[:, 1] = lim.upper[1] - 0.005  # joint 2 almost at its limit
+    res = robot_cpu.ik(robot_cpu.tcp_pose(q), limit_margin=0.02)
+    assert (res.q >= lim.lower + 0.02 - 1e-6).all() and (res.q <= lim.upper - 0.02 + 1e-6).all()
+    assert res.success.mean() > 0.5  # most are still reachable another way

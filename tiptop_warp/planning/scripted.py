@@ -31,10 +31,12 @@ class UnreachableError(TiptopError):
 class PickPlaceSettings:
     """approach: height of the pre-grasp / pre-place pose above the grasp / place pose [m]; lift: how far
     the object is raised after the grasp [m]; cartesian_step: spacing of the IK points on straight TCP
-    segments [m]; speed_scale: fraction of the joint limits; dt: plan sample period [s] (TiPToP uses 0.02)."""
+    segments [m]; speed_scale: fraction of the joint limits; dt: plan sample period [s] (TiPToP uses 0.02);
+    limit_margin: how far inside the position limits the IK answers stay [rad]."""
 
     approach: float = 0.10
     lift: float = 0.15
+    limit_margin: float = 0.02  # [rad] IK answers stay this far inside the joint limits
     cartesian_step: float = 0.01
     speed_scale: float = 0.5
     dt: float = 0.02
@@ -64,7 +66,7 @@ class _Planner:
         self.steps: list[TrajectoryStep | GripperStep] = []
 
     def _ik(self, T: np.ndarray, what: str, q_near: np.ndarray | None, seed: int = 0) -> np.ndarray:
-        res = self.robot.ik(T, q_init=q_near, num_seeds=16, seed=seed)
+        res = self.robot.ik(T, q_init=q_near, num_seeds=16, seed=seed, limit_margin=self.s.limit_margin)
         if not res.success[0]:
             raise UnreachableError(f"no IK solution for the {what} pose at {np.round(T[:3, 3], 3).tolist()} m "
                                    f"(best error {res.pos_err[0] * 1e3:.1f} mm, {res.rot_err[0]:.3f} rad)")

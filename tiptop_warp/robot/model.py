@@ -213,7 +213,7 @@ class Robot:
 
     # ---------------------------------------------------------------- inverse kinematics
     def ik(self, target_poses, *, seed: int = 0, num_seeds: int = 32, q_init=None, max_iters: int = 100,
-           pos_tol: float = 1e-3, rot_tol: float = 1e-2) -> IKResult:
+           pos_tol: float = 1e-3, rot_tol: float = 1e-2, limit_margin: float = 0.0) -> IKResult:
         """Batched TCP inverse kinematics by damped least squares (Levenberg-Marquardt) in a Warp kernel.
 
         Args:
@@ -225,11 +225,16 @@ class Robot:
                 Without it, all restarts of a target stop as soon as one has converged.
             max_iters: LM iterations per restart.
             pos_tol [m], rot_tol [rad]: success tolerances.
+            limit_margin: keep answers this far [rad] inside the position limits (a controller tracking a
+                path that ends exactly on a limit fights the limit's stop).
         """
         T = self._check_targets(target_poses)
         n = T.shape[0]
         if num_seeds < 1 or max_iters < 1:
             raise InputError(f"num_seeds and max_iters must be >= 1, got {num_seeds}, {max_iters}")
+        lower, upper = self.joint_limits.lower + limit_margin, self.joint_limits.upper - limit_margin
+        if not 0.0 <= limit_margin or (lower >= upper).any():
+            raise InputError(f"limit_margin {limit_margin} rad must be >= 0 and leave room inside every joint range")
         if q_init is not None:
             q_init = self.check_configurations(q_init)
             if q_init.shape[0] not in (1, n):
@@ -238,7 +243,7 @@ class Robot:
         targets = wp.array([kin.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
         q, success, pos_err, rot_err = ik_kernels.solve(
             self.arrays, self._ik_chain, targets,
-            lower=self.joint_limits.lower, upper=self.joint_limits.upper, q_init=q_init,
+            lower=lower, upper=upper, q_init=None if q_init is None else np.clip(q_init, lower, upper),
             seed=seed, num_seeds=num_seeds, max_iters=max_iters, pos_tol=pos_tol, rot_tol=rot_tol,
             early_stop=q_init is None)
         return IKResult(q.astype(np.float64), success, pos_err, rot_err)
