@@ -32,3 +32,14 @@ def test_bad_input_exit_codes(tmp_path, capsys):
     assert "q_init must have shape [7]" in capsys.readouterr().err
     assert main(["run", "no_such_scene"]) == 2
     assert "box_to_tray" in capsys.readouterr().err
+
+
+def test_demo_figures(tmp_path):
+    """The kinematics demo solves its whole grid and circle and writes a replay page."""
+    from tiptop_warp.demo import run_demo
+
+    figures = run_demo(out_html=str(tmp_path / "demo.html"))
+    assert figures["ik_solved"] == figures["ik_targets"] == 36
+    assert figures["circle_solved"] == 60
+    assert 0 < figures["collision_free"] < 36  # the grid reaches into the obstacle box: the check must see it
+    assert (tmp_path / "demo.html").stat().st_size == figures["html_bytes"]
