@@ -471,3 +471,35 @@ def test_graph_path_replays_like_plain_launches_on_cpu(robot_cpu, endpoints):
             captured = dict(graph._graphs)
             assert set(captured) == {"seed", "iterate10", "evaluate"}
     assert graph._graphs["evaluate"] is not captured["evaluate"]  # 6 boxes outgrew the 4-box buffer
+
+
+def test_retry_seed_paths(robot_cpu, endpoints):
+    """Retry seeds: [K, T, dof], endpoints pinned, inside the limits, the same for the same generator."""
+    from tiptop_warp.planning.motion.trajopt.seeding import retry_seed_paths
+
+    qs, qg = endpoints
+    c = TrajOptConfig(retry_candidates=16)
+    opt = TrajectoryOptimizer(robot_cpu, c, world=make_world("cpu", OBSTACLE))
+    a = retry_seed_paths(robot_cpu, c, qs, qg, np.random.default_rng([0, 1]), opt._clearances_of)
+    b = retry_seed_paths(robot_cpu, c, qs, qg, np.random.default_rng([0, 1]), opt._clearances_of)
+    assert a.shape == (c.seeds, c.waypoints, robot_cpu.dof)
+    np.testing.assert_array_equal(a, b)
+    assert (a[:, 0] == qs).all() and (a[:, -1] == qg).all()
+    assert robot_cpu.within_limits(a.reshape(-1, robot_cpu.dof)).all()
+
+
+@pytest.mark.parametrize("use_graph", [False, True])
+def test_retry_round_rescues_a_failed_query(robot_cpu, endpoints, use_graph):
+    """Only straight-line seeds and no iterations: the first round fails on the post; a retry round from
+    clearance-chosen seeds succeeds (the same with the CPU graph path), and an independent check agrees."""
+    qs, qg = endpoints
+    world = make_world("cpu", OBSTACLE)
+    c = TrajOptConfig(seeds=2, via_home=False, seed_noise=0.0, iterations=0, straight_line_first=False, retries=0)
+    assert not TrajectoryOptimizer(robot_cpu, c, world=world).optimize(qs, qg).success
+    opt = TrajectoryOptimizer(robot_cpu, dataclasses.replace(c, retries=2), world=world)
+    opt.use_graph = use_graph
+    opt.set_world(world)
+    res = opt.optimize(qs, qg, seed=3)
+    assert res.success and res.iterations == 0
+    dense = resample(res.path, 40)
+    assert robot_cpu.world_collision(dense, world)[1].min() > 0 and robot_cpu.self_collision(dense)[1].min() > 0

@@ -1,0 +1,42 @@
+"""Certification of a densely sampled path whose samples are free but too sparse for the Lipschitz bound:
+the segments whose bound falls below the margin are subdivided, a few batched passes."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tiptop_warp.planning.motion.trajopt.seeding import ClearancesOf
+
+REFINE_ROUNDS = 3
+"""Subdivision passes of the dense check of a seed whose samples are free but too sparse to certify."""
+REFINE_MAX_PIECES = 32
+"""Most pieces one segment is split into per pass."""
+REFINE_SEEDS = 3
+"""Seeds (cheapest first) that get the refinement when no seed is certified at the first check."""
+
+
+def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: float, lipschitz: np.ndarray,
+                     clearances_of: ClearancesOf) -> float:
+    """Certified clearance [m] of one path's dense samples q [P, dof] (with their world / self clearances [P]),
+    subdividing the segments whose motion bound (`lipschitz` [dof] [m/rad]) is too coarse to certify them, up
+    to REFINE_ROUNDS times."""
+    L = lipschitz
+    for round_ in range(REFINE_ROUNDS + 1):
+        d = np.abs(np.diff(q, axis=0)) @ L
+        bound = np.minimum(0.5 * (world[:-1] + world[1:] - d), 0.5 * (own[:-1] + own[1:] - 2.0 * d))
+        raw = min(world.min(), own.min())
+        bad = bound < margin
+        if raw < margin or not bad.any() or round_ == REFINE_ROUNDS:
+            return float(min(raw, bound.min()))
+        slack = np.minimum(np.minimum(world[:-1], world[1:]), 0.5 * np.minimum(own[:-1], own[1:])) - margin
+        pieces = np.clip(np.ceil(d / np.maximum(slack, 1e-4)), 2, REFINE_MAX_PIECES).astype(int)
+        pieces[~bad] = 1
+        t = [np.arange(1, m) / m for m in pieces]
+        new = np.concatenate([q[i] + ti[:, None] * (q[i + 1] - q[i]) for i, ti in enumerate(t)])
+        new_world, new_own = clearances_of(new)
+        # merge: sample i, then the new samples of segment i
+        order = np.concatenate([[i] + [len(q) + j for j in range(o, o + len(ti))]
+                                for i, (ti, o) in enumerate(zip(t, np.cumsum([0] + [len(ti) for ti in t])))]
+                               + [[len(q) - 1]])
+        q, world, own = (np.concatenate(pair)[order] for pair in ((q, new), (world, new_world), (own, new_own)))
+    return float("nan")  # not reached

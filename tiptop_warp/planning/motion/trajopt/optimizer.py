@@ -1,0 +1,148 @@
+"""`TrajectoryOptimizer`: one query = seed, Adam iterations, certified dense check, and retry rounds with
+clearance-chosen seeds while no seed is certified."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import warp as wp
+
+from tiptop_warp.errors import InputError
+from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, refine_clearance
+from tiptop_warp.planning.motion.trajopt.config import TrajOptResult
+from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
+from tiptop_warp.planning.motion.trajopt.seeding import random_via_points, retry_seed_paths
+
+
+class TrajectoryOptimizer(TrajOptPipeline):
+    """Allocates every buffer once for a robot and a config; `set_world`, then `optimize` per query.
+
+    Args:
+        robot: the planning model (`tiptop_warp.robot.load_robot`); its device runs the kernels.
+        config: settings; None for `TrajOptConfig.for_device(robot.device)`.
+        world: obstacles on the robot's device; None for free space (self-collision only).
+    """
+
+    def _endpoint(self, q, name: str) -> np.ndarray:
+        q = np.asarray(q)
+        if q.shape != (self.robot.dof,):
+            raise InputError(f"{name} must have shape ({self.robot.dof},), got {q.shape}")
+        self.robot.check_configurations(q)  # InputError on NaN, JointLimitError outside the limits
+        return q.astype(np.float64)
+
+    def _set_query(self, qs: np.ndarray, qg: np.ndarray, offsets: np.ndarray, u: np.ndarray) -> None:
+        self.query.assign(np.concatenate([qs, qg, offsets.ravel(), u]).astype(np.float32))
+
+    def optimize(self, q_start, q_goal, *, seed: int = 0, margin: float = 0.0) -> TrajOptResult:
+        """Plan a trajectory from q_start to q_goal (each [dof] rad, inside the limits) in the current world.
+
+        Args:
+            q_start, q_goal: endpoint configurations, shape [dof].
+            seed: random seed of the via-point seeds (same seed, same answer on the CPU).
+            margin: clearance [m] the dense check requires for success (keep it below `config.eta`).
+
+        Raises:
+            InputError: wrong shape, NaN / infinite values. JointLimitError: an endpoint outside the limits.
+        """
+        t0 = time.perf_counter()
+        c, K, T = self.config, self.config.seeds, self.config.waypoints
+        qs, qg = self._endpoint(q_start, "q_start"), self._endpoint(q_goal, "q_goal")
+        if not np.isfinite(margin):
+            raise InputError(f"margin must be finite, got {margin}")
+        self._set_query(qs, qg, *random_via_points(self.robot, c, qs, qg, np.random.default_rng(seed)))
+
+        if c.straight_line_first:
+            line = qs + np.linspace(0.0, 1.0, T)[:, None] * (qg - qs)
+            line[-1] = qg
+            clearance = self._straight_line_clearance(margin)
+            if clearance >= margin:
+                nan = np.full(K, np.nan)
+                return TrajOptResult(line, True, clearance, float("nan"), 0, time.perf_counter() - t0, 0,
+                                     nan, nan.copy())
+        else:
+            self._run("seed", self._seed)
+
+        best_round, rounds = self._optimize_round(margin), 1
+        for round_ in range(1, c.retries + 1):  # between rounds only: no host sync inside a round
+            if best_round[3].any():
+                break
+            rng = np.random.default_rng([seed, round_])
+            seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of)
+            self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
+            self.x.assign(seeds.ravel().astype(np.float32))
+            candidate, rounds = self._optimize_round(margin), rounds + 1
+            if candidate[3].any() or np.nanmax(candidate[2]) > np.nanmax(best_round[2]):
+                best_round = candidate
+        x, costs, clearance, ok = best_round
+        if ok.any():
+            best = int(np.flatnonzero(ok)[np.argmin(costs[ok])])
+        else:  # nothing free: report the least penetrating seed
+            best = int(np.nanargmax(np.where(np.isfinite(clearance), clearance, -np.inf)))
+        path = x[best].copy()
+        path[0], path[-1] = qs, qg
+        return TrajOptResult(path, bool(ok[best]), float(clearance[best]), float(costs[best]),
+                             rounds * c.iterations, time.perf_counter() - t0, best, costs, clearance)
+
+    def _straight_line_clearance(self, margin: float) -> float:
+        """Seeds, then the certified clearance [m] of seed 0 (the straight line), refined where needed."""
+        def seed_and_check():
+            self._seed()
+            self._check(1)
+        self._run("seed_check", seed_and_check)
+        clearance = float(self.seed_clearance.numpy()[0])
+        if clearance < margin:  # free samples may only be too sparse to certify
+            P = self.Pc
+            world = self.check_world_min.numpy()[:P].astype(np.float64)
+            own = self.check_self_min.numpy()[:P].astype(np.float64)
+            if min(world.min(), own.min()) >= margin:
+                clearance = refine_clearance(self.qc.numpy()[:P].astype(np.float64), world, own, margin,
+                                             self._lipschitz_host, self._clearances_of)
+        return clearance
+
+    def _optimize_round(self, margin: float):
+        """Adam iterations from the seeded buffers, then the dense check of every seed.
+
+        Returns:
+            (waypoints [K, T, dof], costs [K], certified clearances [K] [m], ok [K]: finite, within limits and
+            certified with at least `margin`).
+        """
+        c, K, T, dof = self.config, self.config.seeds, self.config.waypoints, self.robot.dof
+        if c.iterations > 0:
+            chunk = max(k for k in range(1, min(c.graph_chunk, c.iterations) + 1) if c.iterations % k == 0)
+            chunk = chunk if self.use_graph else 1
+
+            def iterate_chunk():
+                for _ in range(chunk):
+                    self._iterate()
+            for _ in range(c.iterations // chunk):
+                self._run(f"iterate{chunk}", iterate_chunk)
+
+        n = K * T * dof
+
+        def evaluate():
+            self._forward()
+            self._check(K)
+            # one device-to-host copy for the answer: waypoints, costs, certified clearances
+            wp.copy(self._answer, self.x, dest_offset=0, count=n)
+            wp.copy(self._answer, self.seed_cost, dest_offset=n, count=K)
+            wp.copy(self._answer, self.seed_clearance, dest_offset=n + K, count=K)
+        self._run("evaluate", evaluate)
+        answer = self._answer.numpy().astype(np.float64)
+        x, costs, clearance = answer[:n].reshape(K, T, dof), answer[n:n + K], answer[n + K:]
+        ok = np.isfinite(costs) & np.isfinite(x).all(axis=(1, 2))
+        ok &= np.array([self.robot.within_limits(xk).all() for xk in x])
+        if not (ok & (clearance >= margin)).any():
+            # Free samples may still be too sparse to certify (e.g. next to a tight goal): refine the cheapest.
+            P = self.Pc
+            qc = self.qc.numpy()[:K * P].astype(np.float64).reshape(K, P, dof)
+            world = self.check_world_min.numpy()[:K * P].astype(np.float64).reshape(K, P)
+            own = self.check_self_min.numpy()[:K * P].astype(np.float64).reshape(K, P)
+            free = ok & (np.minimum(world, own).min(axis=1) >= margin)
+            for k in np.flatnonzero(free)[np.argsort(costs[free])][:REFINE_SEEDS]:
+                clearance[k] = refine_clearance(qc[k], world[k], own[k], margin, self._lipschitz_host,
+                                                self._clearances_of)
+                if clearance[k] >= margin:
+                    break
+        ok &= clearance >= margin
+        return x, costs, clearance, ok

@@ -1,0 +1,264 @@
+"""Buffers, launches and CUDA graphs of the trajectory optimizer (everything but the query logic).
+
+`TrajOptPipeline` allocates every device buffer once for a robot, a sphere model and a config, holds the world
+(in padded fixed-capacity buffers on CUDA, so that captured graphs survive `set_world`) and offers the
+graph-capturable launch groups that `TrajectoryOptimizer` strings together: seed, forward cost, one Adam
+iteration, dense certified check, and clearances of arbitrary configurations.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import warp as wp
+
+from kernels import collision as col
+from kernels import kinematics as kin
+from kernels import optim
+from kernels import rollout
+from tiptop_warp.errors import InputError
+from tiptop_warp.planning.motion.trajopt.buffers import Arena, alias, padded_world
+from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
+from tiptop_warp.planning.motion.trajopt.spheres import SphereModel, lipschitz_bounds, self_collision_groups
+from tiptop_warp.planning.world import PlanningWorld
+
+SELF_CHECK_EXACT_BELOW = 0.05
+"""[m] the dense self-collision check is exact wherever a clearance is below this (a lower bound above)."""
+
+
+class TrajOptPipeline:
+    """Device buffers, world and launch groups of one robot and config (`TrajectoryOptimizer` adds queries).
+
+    Args:
+        robot: the planning model (`tiptop_warp.robot.load_robot`); its device runs the kernels.
+        config: settings; None for `TrajOptConfig.for_device(robot.device)`.
+        world: obstacles on the robot's device; None for free space (self-collision only).
+    """
+
+    def __init__(self, robot, config: TrajOptConfig | None = None, *, world: col.CollisionWorld | None = None):
+        self.robot = robot
+        self.config = config if config is not None else TrajOptConfig.for_device(robot.device)
+        if not isinstance(self.config, TrajOptConfig):
+            raise InputError(f"config must be a TrajOptConfig, got {type(self.config).__name__}")
+        self.config.validate()
+        self.device = wp.get_device(robot.device)
+        self.use_graph = bool(self.config.use_graph and self.device.is_cuda)
+        self._graphs: dict[str, object] = {}
+        self._set_spheres(SphereModel.of_robot(robot))
+        self.world: col.CollisionWorld | None = None
+        self.set_world(world if world is not None else col.CollisionWorld.from_numpy(device=robot.device))
+
+    def _set_spheres(self, spheres: SphereModel) -> None:
+        """Use these robot spheres: in place when the shapes match (captured graphs stay valid), else
+        re-allocate every buffer."""
+        groups = self_collision_groups(spheres, len(self.robot.link_names))
+        tables = (spheres.link, spheres.local.astype(np.float32), spheres.radius.astype(np.float32), *groups)
+        current = getattr(self, "spheres", None)
+        if current is not None and current.count == spheres.count and all(
+                a.shape == t.shape[:1] for a, t in zip(self._sphere_tables(), tables)):
+            for a, t in zip(self._sphere_tables(), tables):
+                a.assign(t)
+            self.spheres = spheres
+            return
+        self.spheres = spheres
+        d = self.device
+        self.arrays = dataclasses.replace(
+            self.robot.arrays,  # link tables shared with the robot (gripper opening included)
+            sphere_link=wp.array(tables[0], dtype=int, device=d),
+            sphere_local=wp.array(tables[1], dtype=wp.vec3, device=d),
+            sphere_radius=wp.array(tables[2], dtype=float, device=d))
+        self.group_links, self.group_start, self.group_pairs, self.bound_centre, self.bound_radius = (
+            wp.array(a, dtype=t, device=d) for a, t in zip(groups, (wp.vec2i, int, wp.vec2i, wp.vec3, float)))
+        self._allocate()
+        self._graphs.clear()
+
+    def _sphere_tables(self) -> tuple[wp.array, ...]:
+        a = self.arrays
+        return (a.sphere_link, a.sphere_local, a.sphere_radius, self.group_links, self.group_start,
+                self.group_pairs, self.bound_centre, self.bound_radius)
+
+    def set_attached(self, centres=None, radii=None) -> None:
+        """Carry an object rigidly attached to the TCP (a held object) as extra robot spheres, or drop it.
+
+        Args:
+            centres: sphere centres in the TCP frame [m], shape [A, 3]; None detaches.
+            radii: sphere radii [m], shape [A], > 0.
+
+        The attached spheres collide with the world and with every link that does not move rigidly with the
+        TCP. Buffers are re-allocated (and CUDA graphs re-captured) when the sphere count changes.
+        """
+        base = SphereModel.of_robot(self.robot)
+        if centres is None:
+            if self.spheres.count != base.count:
+                self._set_spheres(base)
+            return
+        c = np.asarray(centres, dtype=np.float64).reshape(-1, 3) if np.size(centres) else np.zeros((0, 3))
+        r = np.asarray(radii, dtype=np.float64).reshape(-1)
+        if c.shape[0] == 0 or r.shape != (c.shape[0],) or not (np.isfinite(c).all() and np.isfinite(r).all()) \
+                or (r <= 0).any():
+            raise InputError(f"attached spheres need centres [A, 3] and positive radii [A] with A >= 1, got "
+                             f"shapes {np.shape(centres)} and {np.shape(radii)}")
+        self._set_spheres(base.with_attached(self.robot, c, r))
+
+    # ---------------------------------------------------------------- setup
+    def _allocate(self) -> None:
+        c, r, d = self.config, self.robot, self.device
+        K, T, dof, L, Sph = c.seeds, c.waypoints, r.dof, len(r.link_names), self.spheres.count
+        self.P = (T - 1) * c.substeps + 1
+        self.Pc = (T - 1) * c.check_substeps + 1
+        self.self_stride = 1 if c.self_collision_every_substep else c.substeps
+        n = K * T * dof
+        zeros = lambda shape, dtype=float, grad=False: wp.zeros(shape, dtype=dtype, device=d, requires_grad=grad)
+        # Per-query inputs, one host-to-device copy: q_start, q_goal, via offsets [K, dof], via times [K].
+        self.query = zeros(2 * dof + K * dof + K)
+        self.q_start, self.q_goal = self.query[:dof], self.query[dof:2 * dof]
+        self.via_offset = self.query[2 * dof:2 * dof + K * dof].reshape((K, dof))
+        self.via_u = self.query[2 * dof + K * dof:]
+        self.lower = wp.array(r.joint_limits.lower.astype(np.float32), dtype=float, device=d)
+        self.upper = wp.array(r.joint_limits.upper.astype(np.float32), dtype=float, device=d)
+        # Optimization state and the swept collision batch of the cost. Arrays that are differentiated get
+        # their gradients carved from one allocation (one memset zeroes them all each iteration), and
+        # seed_cost [K] / total [1] share one buffer (one memset).
+        N = K * self.P
+        self.x_lower, self.x_upper, self.adam_m, self.adam_v = zeros(n), zeros(n), zeros(n), zeros(n)
+        self.adam_step = zeros(1, dtype=int)
+        self.world_min, self.world_sphere_min = zeros(N), zeros((N, Sph))
+        specs = [(float, (n,)), (float, (N, dof)), (wp.transform, (N, L)), (wp.vec3, (N, Sph)), (float, (N,)),
+                 (float, (K,)), (float, (1,))]
+        self._values = Arena(d, specs)
+        self._grads = Arena(d, specs)
+        self.x, self.q, self.link_pose, self.centres, self.world_cost, self.seed_cost, self.total = self._values.arrays
+        for a, g in zip(self._values.arrays, self._grads.arrays):
+            a.grad = g
+        self._costs = Arena.view(self._values, 5, 7)  # seed_cost and total, adjacent
+        # Dense check batch.
+        Nc = K * self.Pc
+        self.qc = zeros((Nc, dof))
+        self.link_pose_c = zeros((Nc, L), dtype=wp.transform)
+        self.centres_c = zeros((Nc, Sph), dtype=wp.vec3)
+        self.check_world_cost, self.check_world_min = zeros(Nc), zeros(Nc)
+        self.check_world_sphere_min = zeros((Nc, Sph))
+        self.check_self_min = zeros(Nc)
+        self.seed_clearance = zeros(K)
+        self._answer = zeros(n + 2 * K)
+        self.link_pose_nograd = alias(self.link_pose)  # the broadphase reads poses without differentiating
+        self._lipschitz_host = lipschitz_bounds(r, self.spheres)
+        self.lipschitz = wp.array(self._lipschitz_host.astype(np.float32), dtype=float, device=d)
+
+    def set_world(self, world) -> None:
+        """Use `world` for the next queries: a kernels.collision.CollisionWorld on the robot's device, or a
+        tiptop_warp.planning.world.PlanningWorld (its obstacles, and its attached object via `set_attached`)."""
+        if isinstance(world, PlanningWorld):
+            attached = world.attached
+            self.set_attached(None if attached is None else attached.centres,
+                              None if attached is None else attached.radii)
+            world = world.collision_world(str(self.device))
+        if not isinstance(world, col.CollisionWorld):
+            raise InputError(f"world must be a kernels.collision.CollisionWorld, got {type(world).__name__} "
+                             "(PlanningWorld.collision_world(device) builds one)")
+        if wp.get_device(world.device) != self.device:
+            raise InputError(f"world is on {world.device} but the optimizer runs on {self.device}")
+        if not self.use_graph:
+            self.world = world
+            return
+        # CUDA graphs hold the world's arrays and lengths: copy the primitives into buffers owned here, padded
+        # up to power-of-two capacities, and re-capture only when a buffer has to grow.
+        self.world, grown = padded_world(world, self.world)
+        if grown:
+            self._graphs.clear()  # captured launches hold the old buffers
+
+    # ---------------------------------------------------------------- launches (graph-capturable)
+    def _seed(self) -> None:
+        c = self.config
+        wp.launch(rollout.seed_trajectories_kernel, dim=(c.seeds, c.waypoints, self.robot.dof), device=self.device,
+                  inputs=[self.q_start, self.q_goal, self.via_offset, self.via_u, self.lower, self.upper, c.waypoints],
+                  outputs=[self.x, self.x_lower, self.x_upper, self.adam_m, self.adam_v, self.adam_step])
+
+    def _forward(self) -> None:
+        """Cost of every seed into seed_cost [K] and their sum into total [1] (recorded when a tape is on)."""
+        c, r, d = self.config, self.robot, self.device
+        K, T = c.seeds, c.waypoints
+        self._costs.zero_()
+        rollout.interpolate(self.x, T, c.substeps, self.q)
+        kin.fk_links(self.arrays, self.q, self.link_pose)
+        kin.sphere_centres(self.arrays, self.link_pose, self.centres)
+        col.world_collision(self.centres, self.arrays.sphere_radius, self.world, eta=c.eta, cost=self.world_cost,
+                            min_clearance=self.world_min, sphere_clearance=self.world_sphere_min)
+        ds = 1.0 / ((T - 1) * c.substeps)  # normalized time of one sub-step
+        wp.launch(rollout.config_cost_kernel, dim=K * self.P, device=d,
+                  inputs=[self.world_cost, self.P, c.collision_weight * ds], outputs=[self.seed_cost, self.total])
+        if self.group_links.shape[0] > 0 and c.self_collision_weight > 0:
+            per_seed = (self.P - 1) // self.self_stride + 1
+            wp.launch(rollout.self_collision_groups_cost_kernel, dim=(K * per_seed, self.group_links.shape[0]),
+                      inputs=[self.centres, self.link_pose_nograd, self.arrays.sphere_radius, self.bound_centre,
+                              self.bound_radius, self.group_links, self.group_start, self.group_pairs, self.P,
+                              self.self_stride, c.self_eta, c.self_collision_weight * ds * self.self_stride],
+                      outputs=[self.seed_cost, self.total], device=d)
+        wp.launch(rollout.smoothness_limits_kernel, dim=(K, T, r.dof), device=d,
+                  inputs=[self.x, self.lower, self.upper, T, c.velocity_weight, c.acceleration_weight,
+                          c.jerk_weight, c.limit_weight, c.limit_margin],
+                  outputs=[self.seed_cost, self.total])
+
+    def _iterate(self) -> None:
+        """Forward, tape backward, projected Adam step (pins the endpoints, clamps to the limits)."""
+        c = self.config
+        self._grads.buffer.zero_()
+        tape = wp.Tape()
+        with tape:
+            self._forward()
+        tape.backward(loss=self.total)
+        decay = c.final_lr_ratio ** (1.0 / max(1, c.iterations - 1))
+        optim.adam_step(self.x, self.x.grad, self.adam_m, self.adam_v, self.adam_step, lr=c.learning_rate,
+                        beta1=c.beta1, beta2=c.beta2, eps=c.adam_eps, decay=decay,
+                        lower=self.x_lower, upper=self.x_upper)
+
+    def _check(self, seeds: int) -> None:
+        """Dense world + self clearance of the first `seeds` seeds, certified between the samples, into
+        seed_clearance [K] (eta = 0)."""
+        n = seeds * self.Pc
+        rollout.interpolate(self.x, self.config.waypoints, self.config.check_substeps, self.qc[:n])
+        self._clearances(n)
+        self.seed_clearance.fill_(col.CLEARANCE_INIT)
+        wp.launch(rollout.certified_seed_min_kernel, dim=n, device=self.device,
+                  inputs=[self.check_world_min[:n], self.check_self_min[:n], self.qc[:n], self.lipschitz, self.Pc],
+                  outputs=[self.seed_clearance])
+
+    def _clearances(self, n: int) -> None:
+        """World and self clearance [m] of the configurations qc[:n] into check_world_min / check_self_min."""
+        qc, lp, cc = self.qc[:n], self.link_pose_c[:n], self.centres_c[:n]
+        kin.fk_links(self.arrays, qc, lp)
+        kin.sphere_centres(self.arrays, lp, cc)
+        col.world_collision(cc, self.arrays.sphere_radius, self.world, eta=0.0, cost=self.check_world_cost[:n],
+                            min_clearance=self.check_world_min[:n],
+                            sphere_clearance=self.check_world_sphere_min[:n])
+        self_min = self.check_self_min[:n]
+        self_min.fill_(col.CLEARANCE_INIT)
+        if self.group_links.shape[0] > 0:
+            wp.launch(rollout.self_clearance_groups_kernel, dim=(n, self.group_links.shape[0]), device=self.device,
+                      inputs=[cc, lp, self.arrays.sphere_radius, self.bound_centre, self.bound_radius, self.group_links,
+                              self.group_start, self.group_pairs, SELF_CHECK_EXACT_BELOW], outputs=[self_min])
+
+    def _clearances_of(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World and self clearance [m] of arbitrary configurations q [M, dof] (batches of the check buffers)."""
+        cap = self.qc.shape[0]
+        world, own = np.empty(len(q)), np.empty(len(q))
+        for a in range(0, len(q), cap):
+            b = min(len(q), a + cap)
+            self.qc[:b - a].assign(q[a:b].astype(np.float32))
+            self._clearances(b - a)
+            world[a:b], own[a:b] = self.check_world_min.numpy()[:b - a], self.check_self_min.numpy()[:b - a]
+        return world, own
+
+    def _run(self, name: str, fn) -> None:
+        """fn() directly, or on CUDA through a graph captured on first use (per world)."""
+        if not self.use_graph:
+            fn()
+            return
+        graph = self._graphs.get(name)
+        if graph is None:
+            with wp.ScopedCapture(device=self.device) as capture:
+                fn()
+            graph = self._graphs[name] = capture.graph
+        wp.capture_launch(graph)
+
