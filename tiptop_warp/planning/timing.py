@@ -1,6 +1,6 @@
 """Jerk-limited time-parameterization of joint-space paths with Ruckig (community edition).
 
-Ruckig's `intermediate_positions` calls a cloud service, so a path is timed as a chain of state-to-state
+Ruckig's intermediate-waypoint input calls a cloud service, so a path is timed as a chain of state-to-state
 segments, one per waypoint pair:
 - `blend=False` (default): every segment is rest-to-rest and timed as a one-DoF Ruckig problem in the path
   parameter s in [0, 1] (q = a + s (b - a)) under the tightest of the joints' limits (v_s = min_j v_j /
