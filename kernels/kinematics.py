@@ -39,6 +39,30 @@ def joint_value(q: wp.array2d(dtype=float), i: int, q_index: int, q_fixed: float
     return q_fixed
 
 
+@wp.func
+def fk_tree(
+    q: wp.array2d(dtype=float),
+    i: int,
+    base_pose: wp.transform,
+    link_parent: wp.array(dtype=int),
+    link_parent_from_joint: wp.array(dtype=wp.transform),
+    link_joint_type: wp.array(dtype=int),
+    link_joint_axis: wp.array(dtype=wp.vec3),
+    link_q_index: wp.array(dtype=int),
+    link_q_fixed: wp.array(dtype=float),
+    link_pose: wp.array2d(dtype=wp.transform),
+):
+    """World pose of every link of configuration row i, written to link_pose[i, :] (parents first)."""
+    for l in range(link_parent.shape[0]):
+        value = joint_value(q, i, link_q_index[l], link_q_fixed[l])
+        local = link_parent_from_joint[l] * joint_motion(link_joint_type[l], link_joint_axis[l], value)
+        p = link_parent[l]
+        if p < 0:
+            link_pose[i, l] = base_pose * local
+        else:
+            link_pose[i, l] = link_pose[i, p] * local
+
+
 @wp.kernel
 def fk_links_kernel(
     # In:
@@ -53,15 +77,8 @@ def fk_links_kernel(
     # Out:
     link_pose: wp.array2d(dtype=wp.transform),           # [N, L] world_from_link
 ):
-    i = wp.tid()
-    for l in range(link_parent.shape[0]):
-        value = joint_value(q, i, link_q_index[l], link_q_fixed[l])
-        local = link_parent_from_joint[l] * joint_motion(link_joint_type[l], link_joint_axis[l], value)
-        p = link_parent[l]
-        if p < 0:
-            link_pose[i, l] = base_pose * local
-        else:
-            link_pose[i, l] = link_pose[i, p] * local
+    fk_tree(q, wp.tid(), base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis,
+            link_q_index, link_q_fixed, link_pose)
 
 
 @wp.kernel

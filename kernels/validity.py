@@ -26,7 +26,7 @@ from __future__ import annotations
 import warp as wp
 
 from kernels.collision import sdf_box, sdf_capsule, sdf_cylinder, sdf_plane, sdf_sphere
-from kernels.kinematics import joint_motion, joint_value
+from kernels.kinematics import fk_tree
 
 NO_FAILURE = wp.constant(2147483647)
 """group_fail value of a group without a failing edge."""
@@ -147,14 +147,8 @@ def check_configurations_kernel(
         t = float(k) / float(wp.max(n - 1, 1))
         for j in range(q.shape[1]):
             q[m, j] = edge_qa[e, j] + t * (edge_qb[e, j] - edge_qa[e, j])
-    for l in range(link_parent.shape[0]):
-        value = joint_value(q, m, link_q_index[l], link_q_fixed[l])
-        local = link_parent_from_joint[l] * joint_motion(link_joint_type[l], link_joint_axis[l], value)
-        p = link_parent[l]
-        if p < 0:
-            link_pose[m, l] = base_pose * local
-        else:
-            link_pose[m, l] = link_pose[m, p] * local
+    fk_tree(q, m, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
+            link_q_fixed, link_pose)
     counts = vec5i(box_world_from_box.shape[0], plane_normals.shape[0], sphere_centres.shape[0],
                    capsule_a.shape[0], cylinder_world_from_cylinder.shape[0])
     best = float(BIG)
