@@ -17,9 +17,8 @@ import warp as wp
 
 from kernels import kinematics as kin
 from kernels.collision import CollisionWorld
+from tiptop_warp.planning.scripted import top_down_tcp
 from tiptop_warp.robot import Robot, load_robot
-
-TOP_DOWN = np.diag([1.0, -1.0, -1.0])  # TCP z axis pointing at the table, fingers along world y
 
 
 @dataclasses.dataclass(frozen=True)
@@ -34,13 +33,6 @@ class DemoWorld:
     def collision_world(self, device: str) -> CollisionWorld:
         poses = np.array([[*self.table_centre, 0, 0, 0, 1], [*self.box_centre, 0, 0, 0, 1]], dtype=np.float32)
         return CollisionWorld.from_numpy(boxes=(poses, np.array([self.table_half, self.box_half])), device=device)
-
-
-def top_down_pose(position) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, :3] = TOP_DOWN
-    T[:3, 3] = position
-    return T
 
 
 def fk_throughput(robot: Robot, n: int = 4096, repeats: int = 10) -> float:
@@ -63,7 +55,7 @@ def fk_throughput(robot: Robot, n: int = 4096, repeats: int = 10) -> float:
 def circle_path(robot: Robot, centre, radius: float, steps: int) -> tuple[np.ndarray, np.ndarray]:
     """Chained IK along a horizontal TCP circle; each solve starts from the previous answer."""
     angles = np.linspace(0.0, 2 * np.pi, steps)
-    targets = np.stack([top_down_pose(np.add(centre, [radius * np.cos(a), radius * np.sin(a), 0.0]))
+    targets = np.stack([top_down_tcp(np.add(centre, [radius * np.cos(a), radius * np.sin(a), 0.0]))
                         for a in angles])
     q_prev, path, ok = robot.config.q_home, [], []
     for T in targets:
@@ -87,7 +79,7 @@ def run_demo(*, device: str = "cpu", out_html: str | None = "out/demo.html", see
     print(f"FK + sphere centres: {rate:,.0f} configurations/s (batch 4096)")
 
     xs, ys = np.meshgrid(np.linspace(0.35, 0.70, 6), np.linspace(-0.25, 0.25, 6))
-    targets = np.stack([top_down_pose([x, y, 0.12]) for x, y in zip(xs.ravel(), ys.ravel())])
+    targets = np.stack([top_down_tcp([x, y, 0.12]) for x, y in zip(xs.ravel(), ys.ravel())])
     t = time.perf_counter()
     q, success, pos_err, rot_err = robot.ik(targets, seed=seed, q_init=robot.config.q_home)
     t_ik = time.perf_counter() - t
