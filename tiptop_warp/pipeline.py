@@ -93,10 +93,7 @@ def place_pose(scene: SceneSpec, world: SimWorld, obj: str, support: str, grasp:
 def planning_world(scene: SceneSpec, poses: dict[str, np.ndarray]) -> PlanningWorld:
     """The scene as planning obstacles: the table, and every object at `poses` (boxes and trays as their
     part boxes, named "name" or "name/k"; cylinders and spheres exact)."""
-    t = scene.table
-    table = np.eye(4)
-    table[:3, 3] = (*t.centre_xy, t.top_z - 0.5 * t.size[2])
-    obstacles = [Box("table", table, t.size)]
+    obstacles = [Box("table", scene.table.box().pose(), scene.table.size)]
     for spec in scene.objects:
         T = poses[spec.name]
         if spec.shape == "cylinder":
@@ -106,9 +103,8 @@ def planning_world(scene: SceneSpec, poses: dict[str, np.ndarray]) -> PlanningWo
         else:
             parts = spec.parts()
             for k, part in enumerate(parts):
-                P = np.eye(4)
-                P[:3, :3], P[:3, 3] = part.rotation, part.centre
-                obstacles.append(Box(spec.name if len(parts) == 1 else f"{spec.name}/{k}", T @ P, 2 * part.half))
+                name = spec.name if len(parts) == 1 else f"{spec.name}/{k}"
+                obstacles.append(Box(name, T @ part.pose(), 2 * part.half))
     return PlanningWorld(tuple(obstacles))
 
 

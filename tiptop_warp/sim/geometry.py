@@ -38,6 +38,12 @@ class OrientedBox:
         signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
         return self.centre + (signs * self.half) @ self.rotation.T
 
+    def pose(self) -> np.ndarray:
+        """The box frame as a 4x4 transform (rotation, centre)."""
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = self.rotation, self.centre
+        return T
+
     def transformed(self, T: np.ndarray) -> "OrientedBox":
         """This box moved by the rigid transform T (4, 4)."""
         return OrientedBox(T[:3, :3] @ self.centre + T[:3, 3], T[:3, :3] @ self.rotation, self.half)

@@ -33,10 +33,8 @@ def _add_object(viewer: SceneViewer, spec: ObjectSpec) -> None:
                                 else mg.StlMeshGeometry.from_file(spec.mesh_path), material)
     else:  # box, tray: draw the parts that cover the solid
         for k, part in enumerate(spec.parts()):
-            T = np.eye(4)
-            T[:3, :3], T[:3, 3] = part.rotation, part.centre
             node[f"part{k}"].set_object(mg.Box(list(2 * np.asarray(part.half))), material)
-            node[f"part{k}"].set_transform(T)
+            node[f"part{k}"].set_transform(part.pose())
     node.set_transform(spec.world_from_object)
 
 
@@ -45,10 +43,7 @@ def write_episode_html(robot: Robot, scene: SceneSpec, recording, path: str, *, 
     with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its server URL
         viewer = SceneViewer(robot, show_spheres=show_spheres)
     try:
-        t = scene.table
-        T = np.eye(4)
-        T[:3, 3] = (t.centre_xy[0], t.centre_xy[1], t.top_z - 0.5 * t.size[2])
-        viewer.add_box("table", T, t.size, color=0x996633)
+        viewer.add_box("table", scene.table.box().pose(), scene.table.size, color=0x996633)
         for spec in scene.objects:
             _add_object(viewer, spec)
         anim = Animation(default_framerate=30)
