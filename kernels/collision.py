@@ -78,23 +78,65 @@ def penetration_cost(clearance: float, eta: float):
     return cost
 
 
+@wp.struct
+class Primitives:
+    """The arrays of a CollisionWorld as one kernel argument (see CollisionWorld for shapes and units)."""
+
+    box_world_from_box: wp.array(dtype=wp.transform)
+    box_half_extents: wp.array(dtype=wp.vec3)
+    plane_normals: wp.array(dtype=wp.vec3)
+    plane_offsets: wp.array(dtype=float)
+    sphere_centres: wp.array(dtype=wp.vec3)
+    sphere_radii: wp.array(dtype=float)
+    capsule_a: wp.array(dtype=wp.vec3)
+    capsule_b: wp.array(dtype=wp.vec3)
+    capsule_radii: wp.array(dtype=float)
+    cylinder_world_from_cylinder: wp.array(dtype=wp.transform)
+    cylinder_radii: wp.array(dtype=float)
+    cylinder_half_heights: wp.array(dtype=float)
+
+
+PRIMITIVE_KINDS = wp.constant(5)  # box, plane, sphere, capsule, cylinder
+
+
+@wp.func
+def primitive_count(world: Primitives, kind: int):
+    """Number of primitives of a kind (0 box, 1 plane, 2 sphere, 3 capsule, 4 cylinder)."""
+    if kind == 0:
+        return world.box_world_from_box.shape[0]
+    if kind == 1:
+        return world.plane_normals.shape[0]
+    if kind == 2:
+        return world.sphere_centres.shape[0]
+    if kind == 3:
+        return world.capsule_a.shape[0]
+    return world.cylinder_world_from_cylinder.shape[0]
+
+
+@wp.func
+def primitive_clearance(c: wp.vec3, r: float, world: Primitives, kind: int, k: int):
+    """Clearance [m] of sphere (c, r) to primitive k of a kind (0 box, 1 plane, 2 sphere, 3 capsule, 4 cylinder)."""
+    d = float(0.0)
+    if kind == 0:
+        d = sdf_box(c, world.box_world_from_box[k], world.box_half_extents[k])
+    elif kind == 1:
+        d = sdf_plane(c, world.plane_normals[k], world.plane_offsets[k])
+    elif kind == 2:
+        d = sdf_sphere(c, world.sphere_centres[k], world.sphere_radii[k])
+    elif kind == 3:
+        d = sdf_capsule(c, world.capsule_a[k], world.capsule_b[k], world.capsule_radii[k])
+    else:
+        d = sdf_cylinder(c, world.cylinder_world_from_cylinder[k], world.cylinder_radii[k],
+                         world.cylinder_half_heights[k])
+    return d - r
+
+
 @wp.kernel
 def world_collision_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),                # [N, S] robot sphere centres [m]
     radii: wp.array(dtype=float),                      # [S] [m]
-    box_world_from_box: wp.array(dtype=wp.transform),  # [B]
-    box_half_extents: wp.array(dtype=wp.vec3),         # [B] [m]
-    plane_normals: wp.array(dtype=wp.vec3),            # [P] unit, pointing out of the solid
-    plane_offsets: wp.array(dtype=float),              # [P] [m]
-    sphere_centres: wp.array(dtype=wp.vec3),           # [Q] [m]
-    sphere_radii: wp.array(dtype=float),               # [Q] [m]
-    capsule_a: wp.array(dtype=wp.vec3),                # [C] segment starts [m]
-    capsule_b: wp.array(dtype=wp.vec3),                # [C] segment ends [m]
-    capsule_radii: wp.array(dtype=float),              # [C] [m]
-    cylinder_world_from_cylinder: wp.array(dtype=wp.transform),  # [Y] axis = local z
-    cylinder_radii: wp.array(dtype=float),             # [Y] [m]
-    cylinder_half_heights: wp.array(dtype=float),      # [Y] [m]
+    world: Primitives,                                 # the obstacles
     eta: float,                                        # activation distance [m]
     weight: float,
     # Out:
@@ -111,26 +153,11 @@ def world_collision_kernel(
     r = radii[j]
     total = float(0.0)
     nearest = float(_CLEARANCE_INIT)
-    for k in range(box_world_from_box.shape[0]):
-        d = sdf_box(c, box_world_from_box[k], box_half_extents[k]) - r
-        total += penetration_cost(d, eta)
-        nearest = wp.min(nearest, d)
-    for k in range(plane_normals.shape[0]):
-        d = sdf_plane(c, plane_normals[k], plane_offsets[k]) - r
-        total += penetration_cost(d, eta)
-        nearest = wp.min(nearest, d)
-    for k in range(sphere_centres.shape[0]):
-        d = sdf_sphere(c, sphere_centres[k], sphere_radii[k]) - r
-        total += penetration_cost(d, eta)
-        nearest = wp.min(nearest, d)
-    for k in range(capsule_a.shape[0]):
-        d = sdf_capsule(c, capsule_a[k], capsule_b[k], capsule_radii[k]) - r
-        total += penetration_cost(d, eta)
-        nearest = wp.min(nearest, d)
-    for k in range(cylinder_world_from_cylinder.shape[0]):
-        d = sdf_cylinder(c, cylinder_world_from_cylinder[k], cylinder_radii[k], cylinder_half_heights[k]) - r
-        total += penetration_cost(d, eta)
-        nearest = wp.min(nearest, d)
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            d = primitive_clearance(c, r, world, kind, k)
+            total += penetration_cost(d, eta)
+            nearest = wp.min(nearest, d)
     # The atomics stay in the kernel body: inside a @wp.func they would run again in the adjoint's replay.
     # No `if total > 0` guard: the adjoint replays dynamic loops in reverse, so after them it sees the
     # loop-carried `total` at its initial value and a guard on it would drop every gradient.
@@ -216,6 +243,13 @@ class CollisionWorld:
     cylinder_world_from_cylinder: wp.array
     cylinder_radii: wp.array
     cylinder_half_heights: wp.array
+
+    def primitives(self) -> Primitives:
+        """The arrays as one kernel argument."""
+        p = Primitives()
+        for field in Primitives.vars:
+            setattr(p, field, getattr(self, field))
+        return p
 
     @property
     def device(self) -> wp.Device:
@@ -368,9 +402,7 @@ def world_collision(
     w = world  # the kernel writes every entry of sphere_clearance
     wp.launch(
         world_collision_kernel, dim=(n, s), device=centres.device,
-        inputs=[centres, radii, w.box_world_from_box, w.box_half_extents, w.plane_normals, w.plane_offsets,
-                w.sphere_centres, w.sphere_radii, w.capsule_a, w.capsule_b, w.capsule_radii,
-                w.cylinder_world_from_cylinder, w.cylinder_radii, w.cylinder_half_heights, eta, weight],
+        inputs=[centres, radii, w.primitives(), eta, weight],
         outputs=[cost, min_clearance, sphere_clearance],
     )  # fmt: skip
     return CollisionResult(cost, min_clearance, sphere_clearance)

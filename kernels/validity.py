@@ -25,47 +25,12 @@ from __future__ import annotations
 
 import warp as wp
 
-from kernels.collision import sdf_box, sdf_capsule, sdf_cylinder, sdf_plane, sdf_sphere
+from kernels.collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
 from kernels.kinematics import fk_tree
 
 NO_FAILURE = wp.constant(2147483647)
 """group_fail value of a group without a failing edge."""
 BIG = wp.constant(1.0e30)
-vec5i = wp.types.vector(length=5, dtype=int)
-
-
-@wp.func
-def world_distance(
-    c: wp.vec3,
-    r: float,
-    box_world_from_box: wp.array(dtype=wp.transform),
-    box_half_extents: wp.array(dtype=wp.vec3),
-    plane_normals: wp.array(dtype=wp.vec3),
-    plane_offsets: wp.array(dtype=float),
-    sphere_centres: wp.array(dtype=wp.vec3),
-    sphere_radii: wp.array(dtype=float),
-    capsule_a: wp.array(dtype=wp.vec3),
-    capsule_b: wp.array(dtype=wp.vec3),
-    capsule_radii: wp.array(dtype=float),
-    cylinder_world_from_cylinder: wp.array(dtype=wp.transform),
-    cylinder_radii: wp.array(dtype=float),
-    cylinder_half_heights: wp.array(dtype=float),
-    kind: int,
-    k: int,
-):
-    """Clearance [m] of sphere (c, r) to primitive k of a kind (0 box, 1 plane, 2 sphere, 3 capsule, 4 cylinder)."""
-    d = float(0.0)
-    if kind == 0:
-        d = sdf_box(c, box_world_from_box[k], box_half_extents[k])
-    elif kind == 1:
-        d = sdf_plane(c, plane_normals[k], plane_offsets[k])
-    elif kind == 2:
-        d = sdf_sphere(c, sphere_centres[k], sphere_radii[k])
-    elif kind == 3:
-        d = sdf_capsule(c, capsule_a[k], capsule_b[k], capsule_radii[k])
-    else:
-        d = sdf_cylinder(c, cylinder_world_from_cylinder[k], cylinder_radii[k], cylinder_half_heights[k])
-    return d - r
 
 
 @wp.kernel(enable_backward=False)
@@ -103,19 +68,8 @@ def check_configurations_kernel(
     attached_bound_local: wp.vec3,
     attached_bound_radius: float,
     attached_vs_links: wp.array(dtype=int),              # [V] links the held object must not touch
-    # In: world (kernels/collision.py CollisionWorld)
-    box_world_from_box: wp.array(dtype=wp.transform),
-    box_half_extents: wp.array(dtype=wp.vec3),
-    plane_normals: wp.array(dtype=wp.vec3),
-    plane_offsets: wp.array(dtype=float),
-    sphere_centres: wp.array(dtype=wp.vec3),
-    sphere_radii: wp.array(dtype=float),
-    capsule_a: wp.array(dtype=wp.vec3),
-    capsule_b: wp.array(dtype=wp.vec3),
-    capsule_radii: wp.array(dtype=float),
-    cylinder_world_from_cylinder: wp.array(dtype=wp.transform),
-    cylinder_radii: wp.array(dtype=float),
-    cylinder_half_heights: wp.array(dtype=float),
+    # In: world (kernels/collision.py CollisionWorld.primitives())
+    world: Primitives,
     # In: mode
     threshold: float,                                    # a clearance <= threshold fails the configuration
     cutoff: float,                                       # pruning level: threshold (validity) or BIG (exact)
@@ -149,8 +103,6 @@ def check_configurations_kernel(
             q[m, j] = edge_qa[e, j] + t * (edge_qb[e, j] - edge_qa[e, j])
     fk_tree(q, m, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
             link_q_fixed, link_pose)
-    counts = vec5i(box_world_from_box.shape[0], plane_normals.shape[0], sphere_centres.shape[0],
-                   capsule_a.shape[0], cylinder_world_from_cylinder.shape[0])
     best = float(BIG)
     failed = bool(False)
     # robot spheres against the world
@@ -161,20 +113,14 @@ def check_configurations_kernel(
             cb = wp.transform_point(T, link_bound_local[l])
             rb = link_bound_radius[l]
             s0 = link_sphere_start[l]
-            for kind in range(5):
-                for k in range(counts[kind]):
+            for kind in range(PRIMITIVE_KINDS):
+                for k in range(primitive_count(world, kind)):
                     if not failed:
-                        db = world_distance(cb, rb, box_world_from_box, box_half_extents, plane_normals,
-                                            plane_offsets, sphere_centres, sphere_radii, capsule_a, capsule_b,
-                                            capsule_radii, cylinder_world_from_cylinder, cylinder_radii,
-                                            cylinder_half_heights, kind, k)
+                        db = primitive_clearance(cb, rb, world, kind, k)
                         if db < wp.min(best, cutoff):
                             for s in range(s0, s0 + n_s):
-                                d = world_distance(wp.transform_point(T, sphere_local[s]), sphere_radius[s],
-                                                   box_world_from_box, box_half_extents, plane_normals,
-                                                   plane_offsets, sphere_centres, sphere_radii, capsule_a,
-                                                   capsule_b, capsule_radii, cylinder_world_from_cylinder,
-                                                   cylinder_radii, cylinder_half_heights, kind, k)
+                                d = primitive_clearance(wp.transform_point(T, sphere_local[s]), sphere_radius[s],
+                                                        world, kind, k)
                                 best = wp.min(best, d)
                             if best <= threshold:
                                 failed = True
@@ -206,20 +152,14 @@ def check_configurations_kernel(
     if n_a > 0 and not failed:
         Th = link_pose[m, attach_link]
         cb = wp.transform_point(Th, attached_bound_local)
-        for kind in range(5):
-            for k in range(counts[kind]):
+        for kind in range(PRIMITIVE_KINDS):
+            for k in range(primitive_count(world, kind)):
                 if not failed:
-                    db = world_distance(cb, attached_bound_radius, box_world_from_box, box_half_extents,
-                                        plane_normals, plane_offsets, sphere_centres, sphere_radii, capsule_a,
-                                        capsule_b, capsule_radii, cylinder_world_from_cylinder, cylinder_radii,
-                                        cylinder_half_heights, kind, k)
+                    db = primitive_clearance(cb, attached_bound_radius, world, kind, k)
                     if db < wp.min(best, cutoff):
                         for a in range(n_a):
-                            d = world_distance(wp.transform_point(Th, attached_local[a]), attached_radius[a],
-                                               box_world_from_box, box_half_extents, plane_normals, plane_offsets,
-                                               sphere_centres, sphere_radii, capsule_a, capsule_b, capsule_radii,
-                                               cylinder_world_from_cylinder, cylinder_radii, cylinder_half_heights,
-                                               kind, k)
+                            d = primitive_clearance(wp.transform_point(Th, attached_local[a]), attached_radius[a],
+                                                    world, kind, k)
                             best = wp.min(best, d)
                         if best <= threshold:
                             failed = True

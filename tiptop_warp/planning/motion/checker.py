@@ -189,9 +189,7 @@ class CollisionChecker:
                     t["link_bound_local"], t["link_bound_radius"], t["self_link_pairs"],
                     t["attach_link"], t["attached_local"], t["attached_radius"], t["attached_bound_local"],
                     t["attached_bound_radius"], t["attached_vs_links"],
-                    w.box_world_from_box, w.box_half_extents, w.plane_normals, w.plane_offsets, w.sphere_centres,
-                    w.sphere_radii, w.capsule_a, w.capsule_b, w.capsule_radii, w.cylinder_world_from_cylinder,
-                    w.cylinder_radii, w.cylinder_half_heights, 0.0, 0.0, b["link_pose"]],
+                    w.primitives(), 0.0, 0.0, b["link_pose"]],
             outputs=[b["clearance"], b["group_fail"]],
         )  # fmt: skip
         labels = [arg.label for arg in kv.check_configurations_kernel.adj.args]
