@@ -7,8 +7,9 @@ Scenes: "post", a top-down Franka move 60 cm across a table, left to right of a 
 line hits (so every query optimizes); "shelf", from a top-down pose over the table into a cubby (five
 walls) with a horizontal grasp. Per setting it prints the first query (kernel loading, and on CUDA
 the graph captures), the median query time, the per-iteration time ((query with M iterations - query with
-0 iterations) / M, both medians) and whether the answer is collision-free. On CUDA every setting is run
-with CUDA graphs and, unless --no-graph-compare, again with plain launches.
+0 iterations) / M, both medians) and whether the answer is collision-free. Every setting runs with the
+analytic gradient (kernels/trajopt_grad.py) and with wp.Tape through the forward kernels, side by side; on
+CUDA both with CUDA graphs and, unless --no-graph-compare, the analytic one again with plain launches.
 """
 
 import argparse
@@ -75,22 +76,22 @@ def main():
     parser.add_argument("--no-graph-compare", action="store_true", help="on CUDA, skip the plain-launch runs")
     args = parser.parse_args()
 
-    wp.config.quiet = True
+    wp.config.log_level = wp.LOG_WARNING
     robot = load_robot("franka_panda", device=args.device)
     cuda = wp.get_device(args.device).is_cuda
     settings = args.settings or (["16x24", "32x24", "32x32", "64x48"] if cuda else ["4x12", "8x12", "8x16"])
     qs, qg, world = scene(robot, args.scene)
-    graph_modes = [True] + ([False] if cuda and not args.no_graph_compare else [])
+    modes = [("analytic", True), ("tape", True)] + ([("analytic", False)] if cuda and not args.no_graph_compare else [])
     line = qs + np.linspace(0, 1, 500)[:, None] * (qg - qs)
     print(f"scene {args.scene}: straight-line clearance {1e3 * robot.world_collision(line, world)[1].min():.1f} mm")
     print(f"device {wp.get_device(args.device)}  ({robot.dof} dof, {len(robot.sphere_radius)} spheres, "
           f"{len(robot.self_collision_pairs)} self pairs)")
-    print(f"{'K x T':>8} {'S':>3} {'M':>4} {'graph':>5} {'first [ms]':>11} {'query [ms]':>11} {'iter [ms]':>10} "
+    print(f"{'K x T':>8} {'S':>3} {'M':>4} {'gradient':>8} {'graph':>5} {'first [ms]':>11} {'query [ms]':>11} {'iter [ms]':>10} "
           f"{'rest [ms]':>10} {'ok':>3} {'clear [mm]':>10}")
     for setting in settings:
         K, T = (int(v) for v in setting.lower().split("x"))
-        for graph in graph_modes:
-            over = dict(seeds=K, waypoints=T, use_graph=graph)
+        for gradient, graph in modes:
+            over = dict(seeds=K, waypoints=T, use_graph=graph, gradient=gradient)
             if args.iterations is not None:
                 over["iterations"] = args.iterations
             if args.substeps is not None:
@@ -102,7 +103,8 @@ def main():
                                        world=world)
             _, rest, _ = query_times(base, qs, qg, args.repeats)
             per_iter = (query - rest) / max(1, config.iterations)
-            print(f"{K:>3} x {T:<3} {config.substeps:>3} {config.iterations:>4} {'yes' if opt.use_graph else 'no':>5} "
+            print(f"{K:>3} x {T:<3} {config.substeps:>3} {config.iterations:>4} {gradient:>8} "
+                  f"{'yes' if opt.use_graph else 'no':>5} "
                   f"{first * 1e3:>11.1f} {query * 1e3:>11.2f} {per_iter * 1e3:>10.3f} {rest * 1e3:>10.2f} "
                   f"{'yes' if res.success else 'NO':>3} {res.min_clearance * 1e3:>10.1f}")
 

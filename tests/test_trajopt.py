@@ -336,8 +336,9 @@ def test_padded_world_collides_like_the_original(robot):
     padded, grown = padded_world(world)
     assert grown and padded.box_world_from_box.shape[0] == 8 and padded.plane_normals.shape[0] == WORLD_MIN_CAPACITY
     q = random_configurations(robot, 32, seed=5)
-    np.testing.assert_array_equal(robot.world_collision(q, padded, eta=0.02)[0],
-                                  robot.world_collision(q, world, eta=0.02)[0])
+    # costs are atomic float sums (their order varies on a GPU); clearances are atomic minima (exact)
+    np.testing.assert_allclose(robot.world_collision(q, padded, eta=0.02)[0],
+                               robot.world_collision(q, world, eta=0.02)[0], rtol=1e-6, atol=1e-7)
     np.testing.assert_array_equal(robot.world_collision(q, padded)[1], robot.world_collision(q, world)[1])
     smaller = col.CollisionWorld.from_numpy(boxes=(boxes[0][:2], boxes[1][:2]), device=device)
     again, grown = padded_world(smaller, padded)

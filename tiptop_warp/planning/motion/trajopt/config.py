@@ -34,6 +34,8 @@ class TrajOptConfig:
             chosen for their clearance among random-via and endpoint-retract paths (`seeding.retry_seed_paths`).
         retry_candidates: random via configurations among the candidates of a retry round.
         straight_line_first: return the straight line without optimizing when its dense check is free.
+        gradient: "analytic" (kernels/trajopt_grad.py, default) or "tape" (wp.Tape through the forward cost
+            kernels: the slower reference).
         use_graph: capture the iteration in a CUDA graph (ignored on the CPU).
         graph_chunk: at most this many iterations per captured graph (the largest divisor of iterations).
     """
@@ -63,6 +65,7 @@ class TrajOptConfig:
     retries: int = 3
     retry_candidates: int = 128
     straight_line_first: bool = True
+    gradient: str = "analytic"
     use_graph: bool = True
     graph_chunk: int = 10
 
@@ -89,6 +92,8 @@ class TrajOptConfig:
             if not np.isfinite(value) or value < 0 or (name in positive and value == 0):
                 raise InputError(f"TrajOptConfig.{name} must be {'> 0' if name in positive else '>= 0'}, "
                                  f"got {value!r}")
+        if self.gradient not in ("analytic", "tape"):
+            raise InputError(f"TrajOptConfig.gradient must be 'analytic' or 'tape', got {self.gradient!r}")
         for name in ("beta1", "beta2"):
             if not 0.0 <= getattr(self, name) < 1.0:
                 raise InputError(f"TrajOptConfig.{name} must be in [0, 1), got {getattr(self, name)!r}")

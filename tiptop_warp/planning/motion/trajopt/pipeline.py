@@ -17,6 +17,7 @@ from kernels import collision as col
 from kernels import kinematics as kin
 from kernels import optim
 from kernels import rollout
+from kernels import trajopt_grad
 from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.trajopt.buffers import Arena, alias, padded_world
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
@@ -143,6 +144,10 @@ class TrajOptPipeline:
         self.seed_clearance = zeros(K)
         self._answer = zeros(n + 2 * K)
         self.link_pose_nograd = alias(self.link_pose)  # the broadphase reads poses without differentiating
+        # Tape-free gradient (kernels/trajopt_grad.py): per-sphere and per-configuration gradients, scratch.
+        self.sphere_grad = zeros((N, Sph), dtype=wp.vec3)
+        self.link_force, self.link_moment = zeros((N, L), dtype=wp.vec3), zeros((N, L), dtype=wp.vec3)
+        self.q_grad = zeros((N, dof))
         self._lipschitz_host = lipschitz_bounds(r, self.spheres)
         self.lipschitz = wp.array(self._lipschitz_host.astype(np.float32), dtype=float, device=d)
 
@@ -201,17 +206,53 @@ class TrajOptPipeline:
                   outputs=[self.seed_cost, self.total])
 
     def _iterate(self) -> None:
-        """Forward, tape backward, projected Adam step (pins the endpoints, clamps to the limits)."""
+        """Gradient of the cost (analytic kernels, or wp.Tape through `_forward` when config.gradient is
+        "tape"), then a projected Adam step (pins the endpoints, clamps to the limits)."""
         c = self.config
+        if c.gradient == "tape":
+            self._tape_gradient()
+        else:
+            self._analytic_gradient()
+        decay = c.final_lr_ratio ** (1.0 / max(1, c.iterations - 1))
+        optim.adam_step(self.x, self.x.grad, self.adam_m, self.adam_v, self.adam_step, lr=c.learning_rate,
+                        beta1=c.beta1, beta2=c.beta2, eps=c.adam_eps, decay=decay,
+                        lower=self.x_lower, upper=self.x_upper)
+
+    def _tape_gradient(self) -> None:
+        """x.grad = d total / d x by wp.Tape through `_forward` (the reference for `_analytic_gradient`)."""
         self._grads.buffer.zero_()
         tape = wp.Tape()
         with tape:
             self._forward()
         tape.backward(loss=self.total)
-        decay = c.final_lr_ratio ** (1.0 / max(1, c.iterations - 1))
-        optim.adam_step(self.x, self.x.grad, self.adam_m, self.adam_v, self.adam_step, lr=c.learning_rate,
-                        beta1=c.beta1, beta2=c.beta2, eps=c.adam_eps, decay=decay,
-                        lower=self.x_lower, upper=self.x_upper)
+
+    def _analytic_gradient(self) -> None:
+        """x.grad = d total / d x by the five kernels of kernels/trajopt_grad.py (no tape, no memsets)."""
+        c, r, d, a = self.config, self.robot, self.device, self.arrays
+        K, T, S, N = c.seeds, c.waypoints, c.substeps, c.seeds * self.P
+        ds = 1.0 / ((T - 1) * S)
+        tree = [a.link_parent, a.link_parent_from_joint, a.link_joint_type, a.link_joint_axis, a.link_q_index,
+                a.link_q_fixed]
+        wp.launch(trajopt_grad.interpolate_fk_kernel, dim=N, device=d, inputs=[self.x, T, S, a.base_pose, *tree],
+                  outputs=[self.q, self.link_pose])
+        wp.launch(trajopt_grad.world_sphere_grad_kernel, dim=(N, self.spheres.count), device=d,
+                  inputs=[self.link_pose, a.sphere_link, a.sphere_local, a.sphere_radius, self.world.primitives(),
+                          c.eta, c.collision_weight * ds], outputs=[self.centres, self.sphere_grad])
+        if self.group_links.shape[0] > 0 and c.self_collision_weight > 0:
+            per_seed = (self.P - 1) // self.self_stride + 1
+            wp.launch(trajopt_grad.self_sphere_grad_kernel, dim=(K * per_seed, self.group_links.shape[0]), device=d,
+                      inputs=[self.centres, self.link_pose, a.sphere_radius, self.bound_centre, self.bound_radius,
+                              self.group_links, self.group_start, self.group_pairs, self.P, self.self_stride,
+                              c.self_eta, c.self_collision_weight * ds * self.self_stride],
+                      outputs=[self.sphere_grad])
+        wp.launch(trajopt_grad.joint_grad_kernel, dim=N, device=d,
+                  inputs=[self.link_pose, self.centres, self.sphere_grad, a.sphere_link, a.link_parent,
+                          a.link_joint_type, a.link_joint_axis, a.link_q_index, self.link_force, self.link_moment],
+                  outputs=[self.q_grad])
+        wp.launch(trajopt_grad.waypoint_grad_kernel, dim=(K, T, r.dof), device=d,
+                  inputs=[self.x, self.q_grad, self.lower, self.upper, T, S, c.velocity_weight,
+                          c.acceleration_weight, c.jerk_weight, c.limit_weight, c.limit_margin],
+                  outputs=[self.x.grad])
 
     def _check(self, seeds: int) -> None:
         """Dense world + self clearance of the first `seeds` seeds, certified between the samples, into

@@ -1,0 +1,269 @@
+"""Tape-free gradient of the trajectory optimizer's cost: five kernels, no atomics on the joint gradient.
+
+The cost is the one of rollout.py (see its module docstring for the layout of x [K * T * dof] and of the
+P = (T - 1) * S + 1 interpolated configurations of a seed); these kernels compute its gradient with respect to
+the waypoints directly, in the order the work falls apart:
+
+1. `interpolate_fk_kernel` (one thread per configuration): interpolate, then the link poses (kinematics.fk_tree).
+2. `world_sphere_grad_kernel` (configuration x sphere): the sphere's centre and the gradient of its world
+   penetration cost with respect to that centre (sdf_grad's analytic SDF gradients).
+3. `self_sphere_grad_kernel` (configuration x link pair, with the link-level broadphase of rollout.py): adds
+   the self-collision cost's gradient to both spheres of every penetrating pair.
+4. `joint_grad_kernel` (configuration): Jacobian-transpose by spatial-force accumulation. With f_s the
+   gradient on sphere centre c_s, a revolute joint j with world axis w_j through o_j receives
+   sum over the spheres below it of f_s . (w_j x (c_s - o_j)) = w_j . (M - o_j x F), where F = sum f_s and
+   M = sum c_s x f_s over its subtree: both are summed per link, then pushed from children to parents once,
+   so the cost is O(spheres + links) per configuration instead of O(spheres x joints).
+5. `waypoint_grad_kernel` (seed x waypoint x joint): gathers the configurations' gradients back onto the
+   waypoints by the interpolation weights, and adds the analytic gradient of the smoothness and joint-limit
+   terms.
+
+Checked against wp.Tape on the rollout.py forward pass and against finite differences in
+tests/test_trajopt_grad.py.
+"""
+
+from __future__ import annotations
+
+import warp as wp
+
+from kernels.collision import PRIMITIVE_KINDS, Primitives, primitive_count
+from kernels.kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
+from kernels.rollout import xat
+from kernels.sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
+
+
+@wp.kernel(enable_backward=False)
+def interpolate_fk_kernel(
+    # In:
+    x: wp.array(dtype=float),                            # [K * T * dof] waypoints [rad]
+    T: int,
+    S: int,                                              # sub-steps per interval
+    base_pose: wp.transform,
+    link_parent: wp.array(dtype=int),                    # [L] kinematics tables (kinematics.KinematicArrays)
+    link_parent_from_joint: wp.array(dtype=wp.transform),
+    link_joint_type: wp.array(dtype=int),
+    link_joint_axis: wp.array(dtype=wp.vec3),
+    link_q_index: wp.array(dtype=int),
+    link_q_fixed: wp.array(dtype=float),
+    # Out:
+    q: wp.array2d(dtype=float),                          # [K * P, dof] interpolated configurations [rad]
+    link_pose: wp.array2d(dtype=wp.transform),           # [K * P, L] world_from_link
+):
+    """Row i of the interpolated batch (rollout.interpolate_kernel's formula) and its link poses; dim K * P."""
+    i = wp.tid()
+    dof = q.shape[1]
+    P = (T - 1) * S + 1
+    k = i // P
+    r = i - k * P
+    t = wp.min(r // S, T - 2)
+    a = float(r - t * S) / float(S)
+    for j in range(dof):
+        q[i, j] = (1.0 - a) * xat(x, T, dof, k, t, j) + a * xat(x, T, dof, k, t + 1, j)
+    fk_tree(q, i, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
+            link_q_fixed, link_pose)
+
+
+@wp.kernel(enable_backward=False)
+def world_sphere_grad_kernel(
+    # In:
+    link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
+    sphere_link: wp.array(dtype=int),            # [Sph]
+    sphere_local: wp.array(dtype=wp.vec3),       # [Sph] centre in its link frame [m]
+    radii: wp.array(dtype=float),                # [Sph] [m]
+    world: Primitives,
+    eta: float,                                  # activation distance [m]
+    weight: float,                               # cost weight (collision weight x normalized time of a sub-step)
+    # Out:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] world centres [m]
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre [1] (overwritten)
+):
+    """World-frame centre of sphere s of configuration i and the gradient of its world cost; dim (N, Sph)."""
+    i, s = wp.tid()
+    c = wp.transform_point(link_pose[i, sphere_link[s]], sphere_local[s])
+    r = radii[s]
+    g = wp.vec3(0.0)
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            d, n = primitive_clearance_grad(c, r, world, kind, k)
+            g += penetration_slope(d, eta) * n
+    centres[i, s] = c
+    sphere_grad[i, s] = weight * g
+
+
+@wp.kernel(enable_backward=False)
+def self_sphere_grad_kernel(
+    # In:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
+    link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
+    radii: wp.array(dtype=float),                # [Sph] [m]
+    bound_centre: wp.array(dtype=wp.vec3),       # [L] link bounding-sphere centres, link frame [m]
+    bound_radius: wp.array(dtype=float),         # [L] [m]
+    group_links: wp.array(dtype=wp.vec2i),       # [G] link pair of each group
+    group_start: wp.array(dtype=int),            # [G + 1]
+    pairs: wp.array(dtype=wp.vec2i),             # [Q] sphere pairs sorted by group
+    P: int,                                      # configurations per seed
+    stride: int,                                 # every stride-th configuration of a seed is costed
+    eta: float,                                  # activation distance [m]
+    weight: float,
+    # In/Out:
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] gradients of the world cost, plus these
+):
+    """Gradient of rollout.self_collision_groups_cost_kernel's cost, added to both spheres of each pair;
+    dim (K * ((P - 1) / stride + 1), G)."""
+    w, g = wp.tid()
+    per_seed = (P - 1) // stride + 1
+    k = w // per_seed
+    i = k * P + (w - k * per_seed) * stride
+    la = group_links[g][0]
+    lb = group_links[g][1]
+    ca = wp.transform_point(link_pose[i, la], bound_centre[la])
+    cb = wp.transform_point(link_pose[i, lb], bound_centre[lb])
+    if wp.length(ca - cb) - bound_radius[la] - bound_radius[lb] < eta:
+        for p in range(group_start[g], group_start[g + 1]):
+            a = pairs[p][0]
+            b = pairs[p][1]
+            v = centres[i, a] - centres[i, b]
+            slope = penetration_slope(wp.length(v) - radii[a] - radii[b], eta)
+            if slope != 0.0:
+                f = (weight * slope) * unit_or_zero(v)
+                wp.atomic_add(sphere_grad, i, a, f)
+                wp.atomic_sub(sphere_grad, i, b, f)
+
+
+@wp.kernel(enable_backward=False)
+def joint_grad_kernel(
+    # In:
+    link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
+    sphere_link: wp.array(dtype=int),            # [Sph]
+    link_parent: wp.array(dtype=int),            # [L] parents before children
+    link_joint_type: wp.array(dtype=int),        # [L]
+    link_joint_axis: wp.array(dtype=wp.vec3),    # [L] joint axis in the joint (= child link) frame
+    link_q_index: wp.array(dtype=int),           # [L] column of q, -1 if not actuated
+    # Scratch:
+    force: wp.array2d(dtype=wp.vec3),            # [N, L] subtree sums of sphere gradients
+    moment: wp.array2d(dtype=wp.vec3),           # [N, L] subtree sums of c x gradient [m]
+    # Out:
+    q_grad: wp.array2d(dtype=float),             # [N, dof] d cost / d q [1/rad]
+):
+    """d cost / d q of configuration i from its sphere gradients (module docstring, step 4); dim N."""
+    i = wp.tid()
+    L = link_parent.shape[0]
+    for l in range(L):
+        force[i, l] = wp.vec3(0.0)
+        moment[i, l] = wp.vec3(0.0)
+    for s in range(sphere_link.shape[0]):
+        f = sphere_grad[i, s]
+        l = sphere_link[s]
+        force[i, l] = force[i, l] + f
+        moment[i, l] = moment[i, l] + wp.cross(centres[i, s], f)
+    for l in range(L - 1, -1, -1):  # children first: push each subtree sum to the parent
+        p = link_parent[l]
+        if p >= 0:
+            force[i, p] = force[i, p] + force[i, l]
+            moment[i, p] = moment[i, p] + moment[i, l]
+    for l in range(L):
+        j = link_q_index[l]
+        if j >= 0:
+            pose = link_pose[i, l]
+            axis = wp.quat_rotate(wp.transform_get_rotation(pose), link_joint_axis[l])
+            value = float(0.0)
+            if link_joint_type[l] == JOINT_REVOLUTE:
+                value = wp.dot(axis, moment[i, l] - wp.cross(wp.transform_get_translation(pose), force[i, l]))
+            elif link_joint_type[l] == JOINT_PRISMATIC:
+                value = wp.dot(axis, force[i, l])
+            q_grad[i, j] = value
+
+
+@wp.func
+def second_difference(x: wp.array(dtype=float), T: int, dof: int, k: int, c: int, j: int):
+    """x_{c+1} - 2 x_c + x_{c-1} of joint j, seed k."""
+    return xat(x, T, dof, k, c + 1, j) - 2.0 * xat(x, T, dof, k, c, j) + xat(x, T, dof, k, c - 1, j)
+
+
+@wp.func
+def third_difference(x: wp.array(dtype=float), T: int, dof: int, k: int, c: int, j: int):
+    """x_{c+2} - 3 x_{c+1} + 3 x_c - x_{c-1} of joint j, seed k."""
+    return (xat(x, T, dof, k, c + 2, j) - 3.0 * xat(x, T, dof, k, c + 1, j) + 3.0 * xat(x, T, dof, k, c, j)
+            - xat(x, T, dof, k, c - 1, j))
+
+
+@wp.func
+def smoothness_limits_grad(x: wp.array(dtype=float), lower: float, upper: float, T: int, dof: int, k: int,
+                           t: int, j: int, w_vel: float, w_acc: float, w_jerk: float, w_limit: float,
+                           limit_margin: float):
+    """d / d x[k, t, j] of rollout.smoothness_limits_kernel's cost (every term in which the element appears)."""
+    inv_dt = float(T - 1)
+    x0 = xat(x, T, dof, k, t, j)
+    g = float(0.0)
+    # velocity terms w (x_{c+1} - x_c)^2 / dt for c = 0 .. T - 2
+    if t >= 1:
+        g += 2.0 * w_vel * (x0 - xat(x, T, dof, k, t - 1, j)) * inv_dt
+    if t <= T - 2:
+        g -= 2.0 * w_vel * (xat(x, T, dof, k, t + 1, j) - x0) * inv_dt
+    # acceleration terms w A_c^2 / dt^3 for c = 1 .. T - 2; x_t has coefficient 1 in A_{t +- 1}, -2 in A_t
+    acc_scale = 2.0 * w_acc * inv_dt * inv_dt * inv_dt
+    for c in range(wp.max(1, t - 1), wp.min(T - 2, t + 1) + 1):
+        coef = 1.0
+        if c == t:
+            coef = -2.0
+        g += acc_scale * coef * second_difference(x, T, dof, k, c, j)
+    # jerk terms w J_c^2 / dt^5 for c = 1 .. T - 3; x_t has coefficients 1, -3, 3, -1 in J_{t-2} .. J_{t+1}
+    if w_jerk > 0.0:
+        jerk_scale = 2.0 * w_jerk * inv_dt * inv_dt * inv_dt * inv_dt * inv_dt
+        for c in range(wp.max(1, t - 2), wp.min(T - 3, t + 1) + 1):
+            coef = -1.0
+            if c == t - 2:
+                coef = 1.0
+            elif c == t - 1:
+                coef = -3.0
+            elif c == t:
+                coef = 3.0
+            g += jerk_scale * coef * third_difference(x, T, dof, k, c, j)
+    lo = lower + limit_margin
+    hi = upper - limit_margin
+    if x0 < lo:
+        g -= 2.0 * w_limit * (lo - x0)
+    elif x0 > hi:
+        g += 2.0 * w_limit * (x0 - hi)
+    return g
+
+
+@wp.kernel(enable_backward=False)
+def waypoint_grad_kernel(
+    # In:
+    x: wp.array(dtype=float),                # [K * T * dof]
+    q_grad: wp.array2d(dtype=float),         # [K * P, dof] d cost / d configuration
+    lower: wp.array(dtype=float),            # [dof] joint limits [rad]
+    upper: wp.array(dtype=float),            # [dof]
+    T: int,
+    S: int,
+    w_vel: float,
+    w_acc: float,
+    w_jerk: float,
+    w_limit: float,
+    limit_margin: float,                     # [rad]
+    # Out:
+    x_grad: wp.array(dtype=float),           # [K * T * dof] d cost / d waypoint (overwritten)
+):
+    """Configuration gradients gathered onto waypoint t by the interpolation weights (rollout.interpolate_kernel:
+    row t S + s is (1 - s / S) x_t + (s / S) x_{t+1}; the seed's last row is x_{T-1}) plus the smoothness / limit
+    gradient; dim (K, T, dof)."""
+    k, t, j = wp.tid()
+    dof = lower.shape[0]
+    P = (T - 1) * S + 1
+    base = k * P
+    inv_S = 1.0 / float(S)
+    g = float(0.0)
+    if t >= 1:  # rows (t - 1) S + s, s = 1 .. S - 1, put s / S on waypoint t
+        for s in range(1, S):
+            g += float(s) * inv_S * q_grad[base + (t - 1) * S + s, j]
+    if t <= T - 2:  # rows t S + s, s = 0 .. S - 1, put 1 - s / S on it
+        for s in range(S):
+            g += (1.0 - float(s) * inv_S) * q_grad[base + t * S + s, j]
+    else:  # the seed's last row is the final waypoint itself
+        g += q_grad[base + P - 1, j]
+    g += smoothness_limits_grad(x, lower[j], upper[j], T, dof, k, t, j, w_vel, w_acc, w_jerk, w_limit, limit_margin)
+    x_grad[(k * T + t) * dof + j] = g
+
