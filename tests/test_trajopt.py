@@ -235,7 +235,8 @@ def test_obstacle_query_is_collision_free(robot, endpoints):
     assert robot.world_collision(line, world)[1].min() < 0  # the straight line collides
     opt = TrajectoryOptimizer(robot, TrajOptConfig.for_device(robot.device), world=world)
     res = opt.optimize(qs, qg, seed=0)
-    assert res.success and res.iterations == opt.config.iterations
+    c = opt.config  # rounds stop at the first block of check_every iterations after which a seed is certified
+    assert res.success and 0 < res.iterations <= c.iterations and res.iterations % c.check_every == 0
     assert res.path.shape == (opt.config.waypoints, robot.dof)
     dense = resample(res.path, 10 * opt.config.substeps)
     _, world_clearance = robot.world_collision(dense, world)
@@ -263,7 +264,7 @@ def test_free_space_returns_straight_line(robot_cpu, endpoints, straight_line_fi
         assert res.iterations == 0
         np.testing.assert_allclose(res.path, line, atol=1e-12)
     else:
-        assert res.best_seed == 0 and res.iterations == c.iterations
+        assert res.best_seed == 0 and res.iterations == c.check_every  # certified after the first block
         assert np.abs(res.path - line).max() < 0.02  # [rad]: Adam noise only
 
 
@@ -387,7 +388,8 @@ def test_registry_entry_point(robot_cpu, endpoints):
     world = PlanningWorld(obstacles=(Box("table", table, 2 * TABLE[1]), Box("post", post, 2 * OBSTACLE[1])))
     checker = types.SimpleNamespace(margin=0.005, collision_world=world.collision_world("cpu"))
     problem = types.SimpleNamespace(robot=robot_cpu, world=world, checker=checker, q_start=qs, q_goal=qg, seed=0,
-                                    options={"iterations": 30, "rrt_range": 0.3}, check_deadline=lambda name: None)
+                                    options={"iterations": 30, "check_every": 30, "rrt_range": 0.3},
+                                    check_deadline=lambda name: None)
     try:
         out = plan_trajopt(problem)
     except ImportError:

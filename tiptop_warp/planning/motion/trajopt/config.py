@@ -17,7 +17,9 @@ class TrajOptConfig:
     Attributes:
         seeds: trajectories optimized in parallel (K); seed 0 starts on the straight joint-space line.
         waypoints: waypoints per trajectory (T), endpoints included.
-        iterations: Adam iterations (M).
+        iterations: Adam iterations (M) per round, at most.
+        check_every: the dense check runs after every block of this many iterations, and a round stops as soon
+            as a seed is certified (one device-to-host copy per block).
         substeps: linear sub-steps per interval in the optimized collision cost (S).
         check_substeps: sub-steps per interval of the final dense collision check.
         learning_rate: Adam step size [rad]; final_lr_ratio: the rate decays geometrically to this fraction.
@@ -37,12 +39,13 @@ class TrajOptConfig:
         gradient: "analytic" (kernels/trajopt_grad.py, default) or "tape" (wp.Tape through the forward cost
             kernels: the slower reference).
         use_graph: capture the iteration in a CUDA graph (ignored on the CPU).
-        graph_chunk: at most this many iterations per captured graph (the largest divisor of iterations).
+        graph_chunk: at most this many iterations per captured graph (the largest divisor of a block).
     """
 
     seeds: int = 8
     waypoints: int = 12
     iterations: int = 40
+    check_every: int = 20
     substeps: int = 4
     check_substeps: int = 16
     learning_rate: float = 0.05
@@ -73,12 +76,13 @@ class TrajOptConfig:
     def for_device(cls, device: str, **overrides) -> "TrajOptConfig":
         """Defaults for a device: the CPU defaults, or more seeds / waypoints / iterations on CUDA."""
         if wp.get_device(device).is_cuda:
-            overrides = {"seeds": 32, "waypoints": 24, "iterations": 60, "check_substeps": 8, **overrides}
+            overrides = {"seeds": 32, "waypoints": 24, "iterations": 60, "check_every": 15, "graph_chunk": 15,
+                         "check_substeps": 8, **overrides}
         return cls(**overrides)
 
     def validate(self) -> None:
         """Raises InputError naming the first setting out of range."""
-        ints = {"seeds": 1, "waypoints": 3, "iterations": 0, "substeps": 1, "check_substeps": 1, "graph_chunk": 1,
+        ints = {"seeds": 1, "waypoints": 3, "iterations": 0, "substeps": 1, "check_substeps": 1, "graph_chunk": 1, "check_every": 1,
                 "retries": 0, "retry_candidates": 1}
         for name, least in ints.items():
             value = getattr(self, name)

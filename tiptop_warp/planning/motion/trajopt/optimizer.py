@@ -63,18 +63,20 @@ class TrajectoryOptimizer(TrajOptPipeline):
         else:
             self._run("seed", self._seed)
 
-        best_round, rounds = self._optimize_round(margin), 1
-        for round_ in range(1, c.retries + 1):  # between rounds only: no host sync inside a round
+        best_round = self._optimize_round(margin)
+        iterations = best_round[4]
+        for round_ in range(1, c.retries + 1):  # between rounds only
             if best_round[3].any():
                 break
             rng = np.random.default_rng([seed, round_])
             seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of)
             self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
             self.x.assign(seeds.ravel().astype(np.float32))
-            candidate, rounds = self._optimize_round(margin), rounds + 1
+            candidate = self._optimize_round(margin)
+            iterations += candidate[4]
             if candidate[3].any() or np.nanmax(candidate[2]) > np.nanmax(best_round[2]):
                 best_round = candidate
-        x, costs, clearance, ok = best_round
+        x, costs, clearance, ok, _ = best_round
         if ok.any():
             best = int(np.flatnonzero(ok)[np.argmin(costs[ok])])
         else:  # nothing free: report the least penetrating seed
@@ -82,7 +84,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
         path = x[best].copy()
         path[0], path[-1] = qs, qg
         return TrajOptResult(path, bool(ok[best]), float(clearance[best]), float(costs[best]),
-                             rounds * c.iterations, time.perf_counter() - t0, best, costs, clearance)
+                             iterations, time.perf_counter() - t0, best, costs, clearance)
 
     def _straight_line_clearance(self, margin: float) -> float:
         """Seeds, then the certified clearance [m] of seed 0 (the straight line), refined where needed."""
@@ -101,29 +103,45 @@ class TrajectoryOptimizer(TrajOptPipeline):
         return clearance
 
     def _optimize_round(self, margin: float):
-        """Adam iterations from the seeded buffers, then the dense check of every seed.
+        """Adam iterations from the seeded buffers in blocks of `config.check_every`, each followed by the
+        dense check of every seed; stops at the first block after which a seed is certified.
 
         Returns:
             (waypoints [K, T, dof], costs [K], certified clearances [K] [m], ok [K]: finite, within limits and
-            certified with at least `margin`).
+            certified with at least `margin`, iterations run).
         """
+        c = self.config
+        done = 0
+        while True:
+            block = min(c.check_every, c.iterations - done)
+            self._iterations(block)
+            done += block
+            last = done >= c.iterations
+            x, costs, clearance, ok = self._evaluate(margin, refine=last)
+            if ok.any() or last:
+                return x, costs, clearance, ok, done
+
+    def _iterations(self, n: int) -> None:
+        """n Adam iterations, on CUDA as replays of a captured graph of the largest chunk dividing n."""
+        if n <= 0:
+            return
+        chunk = max(k for k in range(1, min(self.config.graph_chunk, n) + 1) if n % k == 0) if self.use_graph else 1
+
+        def iterate_chunk():
+            for _ in range(chunk):
+                self._iterate()
+        for _ in range(n // chunk):
+            self._run(f"iterate{chunk}", iterate_chunk)
+
+    def _evaluate(self, margin: float, *, refine: bool):
+        """Costs and certified dense-check clearances of every seed (one device-to-host copy); with `refine`,
+        free but uncertified seeds are re-checked more finely (`certify.refine_clearance`)."""
         c, K, T, dof = self.config, self.config.seeds, self.config.waypoints, self.robot.dof
-        if c.iterations > 0:
-            chunk = max(k for k in range(1, min(c.graph_chunk, c.iterations) + 1) if c.iterations % k == 0)
-            chunk = chunk if self.use_graph else 1
-
-            def iterate_chunk():
-                for _ in range(chunk):
-                    self._iterate()
-            for _ in range(c.iterations // chunk):
-                self._run(f"iterate{chunk}", iterate_chunk)
-
         n = K * T * dof
 
         def evaluate():
             self._forward()
             self._check(K)
-            # one device-to-host copy for the answer: waypoints, costs, certified clearances
             wp.copy(self._answer, self.x, dest_offset=0, count=n)
             wp.copy(self._answer, self.seed_cost, dest_offset=n, count=K)
             wp.copy(self._answer, self.seed_clearance, dest_offset=n + K, count=K)
@@ -131,8 +149,8 @@ class TrajectoryOptimizer(TrajOptPipeline):
         answer = self._answer.numpy().astype(np.float64)
         x, costs, clearance = answer[:n].reshape(K, T, dof), answer[n:n + K], answer[n + K:]
         ok = np.isfinite(costs) & np.isfinite(x).all(axis=(1, 2))
-        ok &= np.array([self.robot.within_limits(xk).all() for xk in x])
-        if not (ok & (clearance >= margin)).any():
+        ok &= self.robot.within_limits(x.reshape(-1, dof)).reshape(K, T).all(axis=1)
+        if refine and not (ok & (clearance >= margin)).any():
             # Free samples may still be too sparse to certify (e.g. next to a tight goal): refine the cheapest.
             P = self.Pc
             qc = self.qc.numpy()[:K * P].astype(np.float64).reshape(K, P, dof)
