@@ -10,7 +10,12 @@ One query (q_start, q_goal, world) optimizes K seed trajectories of T waypoints 
 * smoothness: finite-difference velocity, acceleration and jerk energies over normalized time [0, 1];
 * joint limits: a squared hinge `limit_margin` inside the limits (the Adam step also clamps to them);
 
-differentiated by wp.Tape. Seeds (`seeding`): seed 0 is the straight joint-space line, seed 1 bends through
+differentiated in closed form by the kernels of kernels/trajopt_grad.py (analytic SDF gradients and a
+spatial-force Jacobian transpose; `gradient="tape"` differentiates the same forward kernels with wp.Tape
+instead, the slower reference). Rounds run Adam in blocks of `check_every` iterations and stop after the first
+block that certifies a seed. Retry rounds (or every round, with `sampling="always"`) first apply a few
+gradient-free sampling updates (kernels/sampling.py: smooth noisy rollouts of every seed and their
+exponentially cost-weighted mean, STOMP style), which can move a seed across an obstacle. Seeds (`seeding`): seed 0 is the straight joint-space line, seed 1 bends through
 the robot's home configuration, the others through random via configurations blended in with a smooth bump.
 
 Success is certified, not sampled: every seed is checked at `check_substeps` configurations per interval
@@ -21,10 +26,10 @@ samples are all free get their too-coarse segments subdivided (`certify`). When 
 answer is the cheapest certified seed. With `straight_line_first` the straight line is checked first and
 returned as is when it is certified.
 
-On CUDA each iteration (forward, tape backward, Adam) is captured into a CUDA graph and replayed; the world
+On CUDA each iteration (gradient kernels, Adam) is captured into a CUDA graph and replayed; the world
 is copied into padded fixed-capacity buffers so that graphs survive `set_world` (re-captured only when a
-primitive type outgrows its buffer, or when the robot's sphere count changes with `set_attached`). Nothing
-crosses between host and device inside a round; retry rounds replay the same graphs. On the CPU the same
+primitive type outgrows its buffer, or when the robot's sphere count changes with `set_attached`). Inside a
+round only the block checks cross between host and device; retry rounds replay the same graphs. On the CPU the same
 launches run directly.
 
 Modules: `config` (TrajOptConfig, TrajOptResult), `spheres` (sphere model, self-collision groups, Lipschitz

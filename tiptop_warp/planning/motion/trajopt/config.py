@@ -36,6 +36,11 @@ class TrajOptConfig:
             chosen for their clearance among random-via and endpoint-retract paths (`seeding.retry_seed_paths`).
         retry_candidates: random via configurations among the candidates of a retry round.
         straight_line_first: return the straight line without optimizing when its dense check is free.
+        sampling: when the sampling update (kernels/sampling.py, STOMP-like noisy rollouts) runs before a
+            round's Adam iterations: "off", "retry" (retry rounds only) or "always".
+        sampling_iterations: sampling updates per round; sampling_rollouts: rollouts per seed (R, the first
+            noise-free); sampling_noise: noise scale [rad]; sampling_modes: sine modes of the noise;
+            sampling_sharpness: h of the exponential weighting (best over worst rollout weight is e^h).
         gradient: "analytic" (kernels/trajopt_grad.py, default) or "tape" (wp.Tape through the forward cost
             kernels: the slower reference).
         use_graph: capture the iteration in a CUDA graph (ignored on the CPU).
@@ -68,6 +73,12 @@ class TrajOptConfig:
     retries: int = 3
     retry_candidates: int = 128
     straight_line_first: bool = True
+    sampling: str = "retry"
+    sampling_iterations: int = 8
+    sampling_rollouts: int = 16
+    sampling_noise: float = 0.3
+    sampling_modes: int = 3
+    sampling_sharpness: float = 10.0
     gradient: str = "analytic"
     use_graph: bool = True
     graph_chunk: int = 10
@@ -82,20 +93,24 @@ class TrajOptConfig:
 
     def validate(self) -> None:
         """Raises InputError naming the first setting out of range."""
-        ints = {"seeds": 1, "waypoints": 3, "iterations": 0, "substeps": 1, "check_substeps": 1, "graph_chunk": 1, "check_every": 1,
+        ints = {"seeds": 1, "waypoints": 3, "iterations": 0, "substeps": 1, "check_substeps": 1, "graph_chunk": 1,
+                "check_every": 1, "sampling_iterations": 0, "sampling_rollouts": 2, "sampling_modes": 1,
                 "retries": 0, "retry_candidates": 1}
         for name, least in ints.items():
             value = getattr(self, name)
             if not isinstance(value, (int, np.integer)) or value < least:
                 raise InputError(f"TrajOptConfig.{name} must be an integer >= {least}, got {value!r}")
-        positive = ("learning_rate", "final_lr_ratio", "adam_eps")
+        positive = ("learning_rate", "final_lr_ratio", "adam_eps", "sampling_sharpness")
         nonneg = ("eta", "self_eta", "collision_weight", "self_collision_weight", "velocity_weight",
-                  "acceleration_weight", "jerk_weight", "limit_weight", "limit_margin", "seed_noise")
+                  "acceleration_weight", "jerk_weight", "limit_weight", "limit_margin", "seed_noise",
+                  "sampling_noise")
         for name in positive + nonneg:
             value = getattr(self, name)
             if not np.isfinite(value) or value < 0 or (name in positive and value == 0):
                 raise InputError(f"TrajOptConfig.{name} must be {'> 0' if name in positive else '>= 0'}, "
                                  f"got {value!r}")
+        if self.sampling not in ("off", "retry", "always"):
+            raise InputError(f"TrajOptConfig.sampling must be 'off', 'retry' or 'always', got {self.sampling!r}")
         if self.gradient not in ("analytic", "tape"):
             raise InputError(f"TrajOptConfig.gradient must be 'analytic' or 'tape', got {self.gradient!r}")
         for name in ("beta1", "beta2"):

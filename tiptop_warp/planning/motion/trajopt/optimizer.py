@@ -51,6 +51,8 @@ class TrajectoryOptimizer(TrajOptPipeline):
         if not np.isfinite(margin):
             raise InputError(f"margin must be finite, got {margin}")
         self._set_query(qs, qg, *random_via_points(self.robot, c, qs, qg, np.random.default_rng(seed)))
+        if c.sampling != "off" and c.sampling_iterations > 0:
+            self.sample_counter.assign(np.array([seed % (1 << 31), 0], np.int32))  # this query's noise
 
         if c.straight_line_first:
             line = qs + np.linspace(0.0, 1.0, T)[:, None] * (qg - qs)
@@ -63,7 +65,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
         else:
             self._run("seed", self._seed)
 
-        best_round = self._optimize_round(margin)
+        best_round = self._optimize_round(margin, sample=c.sampling == "always")
         iterations = best_round[4]
         for round_ in range(1, c.retries + 1):  # between rounds only
             if best_round[3].any():
@@ -72,7 +74,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
             seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of)
             self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
             self.x.assign(seeds.ravel().astype(np.float32))
-            candidate = self._optimize_round(margin)
+            candidate = self._optimize_round(margin, sample=c.sampling != "off")
             iterations += candidate[4]
             if candidate[3].any() or np.nanmax(candidate[2]) > np.nanmax(best_round[2]):
                 best_round = candidate
@@ -102,15 +104,19 @@ class TrajectoryOptimizer(TrajOptPipeline):
                                              self._lipschitz_host, self._clearances_of)
         return clearance
 
-    def _optimize_round(self, margin: float):
-        """Adam iterations from the seeded buffers in blocks of `config.check_every`, each followed by the
-        dense check of every seed; stops at the first block after which a seed is certified.
+    def _optimize_round(self, margin: float, *, sample: bool = False):
+        """With `sample`, `config.sampling_iterations` sampling updates first; then Adam iterations from the
+        seeded buffers in blocks of `config.check_every`, each followed by the dense check of every seed; stops
+        at the first block after which a seed is certified.
 
         Returns:
             (waypoints [K, T, dof], costs [K], certified clearances [K] [m], ok [K]: finite, within limits and
             certified with at least `margin`, iterations run).
         """
         c = self.config
+        if sample and c.sampling_iterations > 0:
+            for _ in range(c.sampling_iterations):
+                self._run("sample", self._sample)
         done = 0
         while True:
             block = min(c.check_every, c.iterations - done)

@@ -17,6 +17,7 @@ from kernels import collision as col
 from kernels import kinematics as kin
 from kernels import optim
 from kernels import rollout
+from kernels import sampling
 from kernels import trajopt_grad
 from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.trajopt.buffers import Arena, alias, padded_world
@@ -61,8 +62,11 @@ class TrajOptPipeline:
             for a, t in zip(self._sphere_tables(), tables):
                 a.assign(t)
             self.spheres = spheres
+            if self._sampler_pipeline is not None:
+                self._sampler_pipeline._set_spheres(spheres)
             return
         self.spheres = spheres
+        self._sampler_pipeline = None  # re-created with the new sphere model on first use
         d = self.device
         self.arrays = dataclasses.replace(
             self.robot.arrays,  # link tables shared with the robot (gripper opening included)
@@ -148,6 +152,11 @@ class TrajOptPipeline:
         self.sphere_grad = zeros((N, Sph), dtype=wp.vec3)
         self.link_force, self.link_moment = zeros((N, L), dtype=wp.vec3), zeros((N, L), dtype=wp.vec3)
         self.q_grad = zeros((N, dof))
+        # Sampling update (kernels/sampling.py): [seed, step] of the query's noise, noise scale per joint.
+        self.sample_counter = zeros(2, dtype=int)
+        self.sample_seed, self.sample_step = self.sample_counter[:1], self.sample_counter[1:]
+        self.sample_sigma = wp.array(np.full(dof, c.sampling_noise, np.float32), dtype=float, device=d)
+        self._sampler_pipeline = None
         self._lipschitz_host = lipschitz_bounds(r, self.spheres)
         self.lipschitz = wp.array(self._lipschitz_host.astype(np.float32), dtype=float, device=d)
 
@@ -164,6 +173,9 @@ class TrajOptPipeline:
                              "(PlanningWorld.collision_world(device) builds one)")
         if wp.get_device(world.device) != self.device:
             raise InputError(f"world is on {world.device} but the optimizer runs on {self.device}")
+        sampler = getattr(self, "_sampler_pipeline", None)
+        if sampler is not None:
+            sampler.set_world(world)
         if not self.use_graph:
             self.world = world
             return
@@ -253,6 +265,28 @@ class TrajOptPipeline:
                   inputs=[self.x, self.q_grad, self.lower, self.upper, T, S, c.velocity_weight,
                           c.acceleration_weight, c.jerk_weight, c.limit_weight, c.limit_margin],
                   outputs=[self.x.grad])
+
+    def _sampler(self) -> "TrajOptPipeline":
+        """The pipeline that costs the rollouts: same robot spheres and world, K * R seeds (made on first use)."""
+        if self._sampler_pipeline is None:
+            c = self.config
+            config = dataclasses.replace(c, seeds=c.seeds * c.sampling_rollouts, sampling="off")
+            sub = TrajOptPipeline(self.robot, config, world=self.world)
+            sub._set_spheres(self.spheres)  # an attached object included
+            self._sampler_pipeline = sub
+        return self._sampler_pipeline
+
+    def _sample(self) -> None:
+        """One sampling update of every seed: R noisy rollouts, their costs, the weighted mean (graph-capturable)."""
+        c, sub = self.config, self._sampler()
+        R = c.sampling_rollouts
+        wp.launch(sampling.noisy_rollouts_kernel, dim=(c.seeds * R, c.waypoints, self.robot.dof), device=self.device,
+                  inputs=[self.x, self.x_lower, self.x_upper, self.sample_sigma, self.sample_seed, self.sample_step,
+                          c.waypoints, R, c.sampling_modes], outputs=[sub.x])
+        sub._forward()
+        wp.launch(sampling.weighted_update_kernel, dim=(c.seeds, c.waypoints, self.robot.dof), device=self.device,
+                  inputs=[sub.x, sub.seed_cost, c.waypoints, R, c.sampling_sharpness], outputs=[self.x])
+        wp.launch(optim.adam_advance_kernel, dim=1, inputs=[self.sample_step], device=self.device)
 
     def _check(self, seeds: int) -> None:
         """Dense world + self clearance of the first `seeds` seeds, certified between the samples, into
