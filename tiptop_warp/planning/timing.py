@@ -14,6 +14,15 @@ segments, one per waypoint pair:
 - `blend=True`: interior waypoints are passed with a non-zero velocity (faster, smoother), which leaves
   the polyline; the caller must collision-check the timed samples.
 Speed scale s scales velocity, acceleration and jerk limits by s, s^2 and s^3: the same motion in 1/s the time.
+
+Sampling evaluates the Ruckig profiles in closed form, vectorized over all samples: every profile is a chain of
+constant-jerk phases (a 2-phase brake pre-trajectory, the 7 phases, then a hold at the final acceleration),
+laid out as one table of phase start times and states per coordinate; a sample finds its phase with one
+searchsorted and integrates p + v tau + a tau^2 / 2 + j tau^3 / 6 from the phase start. The rest-to-rest
+segments are solved in one Ruckig call, one independent DoF (Synchronization.No) per segment, which gives
+each segment the profile a one-DoF solve gives it. `time_parameterize(..., reference=True)` keeps the
+original per-segment solves and the per-sample `Trajectory.at_time` loop (`sample_reference`), the ground
+truth for the tests and `benchmarks/timing.py`.
 """
 
 from __future__ import annotations
@@ -26,10 +35,12 @@ from tiptop_warp.robot.config import JointLimits
 from tiptop_warp.types import TrajectoryStep
 
 COLLINEAR_TOL = 1e-6  # [rad] distance from the neighbours' line under which a waypoint is dropped
+ROWS_PER_PROFILE = 10  # phase-table rows of one profile: 2 brake phases, the 7 phases, the hold after them
+_SOLVED = (Result.Working, Result.Finished)
 
 
 def time_parameterize(waypoints, limits: JointLimits, *, speed_scale: float = 1.0, dt: float = 0.002,
-                      label: str = "", blend: bool = False) -> TrajectoryStep:
+                      label: str = "", blend: bool = False, reference: bool = False) -> TrajectoryStep:
     """Time a joint path under velocity, acceleration and jerk limits and sample it every dt.
 
     Args:
@@ -39,6 +50,8 @@ def time_parameterize(waypoints, limits: JointLimits, *, speed_scale: float = 1.
         dt: sample period [s] of the returned trajectory.
         label: label of the returned TrajectoryStep.
         blend: pass interior waypoints without stopping (see the module docstring).
+        reference: one Ruckig solve per segment and one `Trajectory.at_time` call per sample (the original
+            implementation: the same samples to ~1e-12, several times slower; for tests and benchmarks).
 
     Returns:
         TrajectoryStep starting and ending at rest on the first and last waypoint.
@@ -52,15 +65,21 @@ def time_parameterize(waypoints, limits: JointLimits, *, speed_scale: float = 1.
     vmax = limits.velocity * speed_scale
     amax = limits.acceleration * speed_scale**2
     jmax = limits.jerk * speed_scale**3
-    segments = _blended(path, vmax, amax, jmax, limits) if blend else None
-    if segments is None:  # rest-to-rest (also when a blended segment has no solution)
-        segments = [LineSegment(a, b, vmax, amax, jmax) for a, b in zip(path[:-1], path[1:])]
-    return _sample(segments, path[-1], dt, label)
+    segments = _blended(path, vmax, amax, jmax, limits) if blend else None  # None: rest-to-rest
+    if reference:
+        if segments is None:
+            segments = [LineSegment(a, b, vmax, amax, jmax) for a, b in zip(path[:-1], path[1:])]
+        return sample_reference(segments, path[-1], dt, label)
+    if segments is not None:
+        return sample_trajectories(segments, path[-1], dt, label)
+    profiles, durations = line_profiles(path, vmax, amax, jmax)
+    return sample_lines(path, profiles, durations, dt, label)
 
 
 class LineSegment:
     """Rest-to-rest motion along the straight joint-space line a -> b: a one-DoF jerk-limited profile s(t)
-    in [0, 1] under the tightest joint limits. Same `duration` / `at_time` interface as ruckig.Trajectory."""
+    in [0, 1] under the tightest joint limits. Same `duration` / `at_time` interface as ruckig.Trajectory.
+    The reference path's segment; `line_profiles` solves the same profiles for all segments at once."""
 
     def __init__(self, a: np.ndarray, b: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray):
         self.a, self.d = a, b - a
@@ -77,19 +96,67 @@ class LineSegment:
             inp.max_jerk = [float((jmax[moving] / scale).min())]
             self.traj = Trajectory(1)
             result = Ruckig(1).calculate(inp, self.traj)
-            if result not in (Result.Working, Result.Finished):
+            if result not in _SOLVED:
                 raise TimingError(f"Ruckig could not time the segment {np.round(a, 4)} -> {np.round(b, 4)}: {result}")
             self.duration = self.traj.duration
 
     def at_time(self, t: float):
+        """Joint position [rad], velocity [rad/s] and acceleration [rad/s^2] at time t [s] into the segment."""
         if self.traj is None:
             return self.a, np.zeros_like(self.a), np.zeros_like(self.a)
         s, sd, sdd = self.traj.at_time(t)
         return self.a + s[0] * self.d, sd[0] * self.d, sdd[0] * self.d
 
 
+def line_profiles(path: np.ndarray, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray):
+    """The `LineSegment` profiles s(t), 0 -> 1 at rest, of every segment path[k] -> path[k + 1], solved in one
+    Ruckig call with one independent DoF (Synchronization.No) per moving segment.
+
+    Args:
+        path: waypoints [rad], shape [M, dof].
+        vmax, amax, jmax: joint limits [rad/s], [rad/s^2], [rad/s^3], shape [dof].
+
+    Returns:
+        profiles: a ruckig.Profile of s per segment, None where the segment does not move.
+        durations: segment durations [s], shape [M - 1].
+    """
+    dist = np.abs(np.diff(path, axis=0))
+    moving = dist > 1e-12
+    seg = np.flatnonzero(moving.any(axis=1))
+    profiles, durations = [None] * len(dist), np.zeros(len(dist))
+    if len(seg) == 0:
+        return profiles, durations
+    m = moving[seg]
+    d = np.where(m, dist[seg], 1.0)  # joints that do not move get no limit (inf below), not a division by 0
+    n = len(seg)
+    inp = InputParameter(n)
+    zeros = [0.0] * n
+    inp.current_position, inp.current_velocity, inp.current_acceleration = zeros, zeros, zeros
+    inp.target_position, inp.target_velocity, inp.target_acceleration = [1.0] * n, zeros, zeros
+    inp.max_velocity = np.where(m, vmax / d, np.inf).min(axis=1).tolist()
+    inp.max_acceleration = np.where(m, amax / d, np.inf).min(axis=1).tolist()
+    inp.max_jerk = np.where(m, jmax / d, np.inf).min(axis=1).tolist()
+    inp.synchronization = Synchronization.No
+    traj = Trajectory(n)
+    if Ruckig(n).calculate(inp, traj) not in _SOLVED:
+        for k in seg:  # raises the one-segment error that names the segment
+            LineSegment(path[k], path[k + 1], vmax, amax, jmax)
+        raise TimingError(f"Ruckig could not time the {n} rest-to-rest segments together")
+    for k, profile, duration in zip(seg, traj.profiles[0], traj.independent_min_durations):
+        profiles[k], durations[k] = profile, duration
+    return profiles, durations
+
+
 def drop_collinear(path: np.ndarray, tol: float = COLLINEAR_TOL) -> np.ndarray:
-    """Remove repeated waypoints and waypoints lying on the segment between their kept neighbours."""
+    """Remove repeated waypoints and waypoints lying on the segment between their kept neighbours (within
+    tol [rad]). A vectorized test first returns paths that lose nothing without running the loop."""
+    if len(path) >= 2 and not _may_drop(path, tol):
+        return path.copy()
+    return drop_collinear_loop(path, tol)
+
+
+def drop_collinear_loop(path: np.ndarray, tol: float = COLLINEAR_TOL) -> np.ndarray:
+    """`drop_collinear` one waypoint at a time: each one is tested against the last kept ones."""
     keep = [path[0]]
     for p in path[1:]:
         if np.abs(p - keep[-1]).max() <= tol:
@@ -101,6 +168,18 @@ def drop_collinear(path: np.ndarray, tol: float = COLLINEAR_TOL) -> np.ndarray:
     if len(keep) == 1:
         keep.append(keep[0])
     return np.asarray(keep)
+
+
+def _may_drop(path: np.ndarray, tol: float) -> bool:
+    """False only if drop_collinear keeps every waypoint: no step of max-norm <= tol [rad] and no interior
+    waypoint within 2 tol of the line through its neighbours (twice the loop's own test, so rounding in this
+    vectorized version can only send a path to the exact loop, never past it)."""
+    if (np.abs(np.diff(path, axis=0)).max(axis=1) <= tol).any():
+        return True
+    a, x, b = path[:-2], path[1:-1], path[2:]
+    d = b - a
+    t = np.einsum("ij,ij->i", x - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+    return bool((np.linalg.norm(a + t[:, None] * d - x, axis=1) <= 2.0 * tol).any())
 
 
 def _on_segment(x: np.ndarray, a: np.ndarray, b: np.ndarray, tol: float) -> bool:
@@ -117,43 +196,49 @@ def pass_through_velocities(path: np.ndarray, vmax: np.ndarray, amax: np.ndarray
     reverses and otherwise the smaller neighbouring segment's mean speed, capped so the joint can still stop
     within the shorter neighbouring segment."""
     v = np.zeros_like(path)
-    for k in range(1, len(path) - 1):
-        d0, d1 = path[k] - path[k - 1], path[k + 1] - path[k]
-        t0 = np.max(np.abs(d0) / vmax)
-        t1 = np.max(np.abs(d1) / vmax)
-        same = np.sign(d0) == np.sign(d1)
-        speed = np.minimum(np.abs(d0) / max(t0, 1e-9), np.abs(d1) / max(t1, 1e-9))
-        stop_cap = np.sqrt(amax * np.minimum(np.abs(d0), np.abs(d1)))
-        v[k] = np.where(same, np.sign(d1) * np.minimum(0.5 * speed, np.minimum(stop_cap, vmax)), 0.0)
+    if len(path) < 3:
+        return v
+    d0, d1 = path[1:-1] - path[:-2], path[2:] - path[1:-1]
+    t0 = np.maximum(np.max(np.abs(d0) / vmax, axis=1), 1e-9)[:, None]
+    t1 = np.maximum(np.max(np.abs(d1) / vmax, axis=1), 1e-9)[:, None]
+    same = np.sign(d0) == np.sign(d1)
+    speed = np.minimum(np.abs(d0) / t0, np.abs(d1) / t1)
+    stop_cap = np.sqrt(amax * np.minimum(np.abs(d0), np.abs(d1)))
+    v[1:-1] = np.where(same, np.sign(d1) * np.minimum(0.5 * speed, np.minimum(stop_cap, vmax)), 0.0)
     return v
 
 
 def _blended(path, vmax, amax, jmax, limits: JointLimits) -> list[Trajectory] | None:
     """Segments passing the interior waypoints at `pass_through_velocities`; None if one has no solution."""
     through = pass_through_velocities(path, vmax, amax)
+    dof = path.shape[1]
+    otg, inp = Ruckig(dof), InputParameter(dof)
+    inp.current_acceleration, inp.target_acceleration = np.zeros(dof), np.zeros(dof)
+    inp.max_velocity, inp.max_acceleration, inp.max_jerk = vmax, amax, jmax
+    inp.min_position, inp.max_position = limits.lower, limits.upper
+    inp.synchronization = Synchronization.TimeIfNecessary
     segments = []
     for k in range(len(path) - 1):
-        traj = _segment(path[k], through[k], path[k + 1], through[k + 1], vmax, amax, jmax, limits)
-        if traj is None:
+        inp.current_position, inp.current_velocity = path[k], through[k]
+        inp.target_position, inp.target_velocity = path[k + 1], through[k + 1]
+        traj = Trajectory(dof)
+        if otg.calculate(inp, traj) not in _SOLVED:
             return None
         segments.append(traj)
     return segments
 
 
-def _segment(p0, v0, p1, v1, vmax, amax, jmax, limits: JointLimits) -> Trajectory | None:
-    dof = len(p0)
-    inp = InputParameter(dof)
-    inp.current_position, inp.current_velocity, inp.current_acceleration = p0, v0, np.zeros(dof)
-    inp.target_position, inp.target_velocity, inp.target_acceleration = p1, v1, np.zeros(dof)
-    inp.max_velocity, inp.max_acceleration, inp.max_jerk = vmax, amax, jmax
-    inp.min_position, inp.max_position = limits.lower, limits.upper
-    inp.synchronization = Synchronization.TimeIfNecessary
-    traj = Trajectory(dof)
-    result = Ruckig(dof).calculate(inp, traj)
-    return traj if result in (Result.Working, Result.Finished) else None
+def sample_reference(segments: list, end: np.ndarray, dt: float, label: str = "") -> TrajectoryStep:
+    """Sample chained segments every dt [s] with one `at_time` call per sample: the ground truth for the
+    vectorized samplers. Segment k starts when segment k - 1 ends; its local time is clamped to its duration.
 
-
-def _sample(segments: list, end: np.ndarray, dt: float, label: str) -> TrajectoryStep:
+    Args:
+        segments: objects with `duration` [s] and `at_time(t)` -> joint position [rad], velocity [rad/s],
+            acceleration [rad/s^2] (ruckig.Trajectory, LineSegment).
+        end: the final joint position [rad], shape [dof]; the last sample is exactly there, at rest.
+        dt: sample period [s].
+        label: label of the returned TrajectoryStep.
+    """
     dof = len(end)
     durations = np.array([s.duration for s in segments])
     starts = np.concatenate([[0.0], np.cumsum(durations)])
@@ -168,6 +253,138 @@ def _sample(segments: list, end: np.ndarray, dt: float, label: str) -> Trajector
         p, v, a = segments[i].at_time(min(t - starts[i], durations[i]))
         pos[k], vel[k], acc[k] = p, v, a
     pos[-1], vel[-1], acc[-1] = end, 0.0, 0.0
+    return TrajectoryStep(label, dt, pos, vel, acc)
+
+
+def sample_lines(path: np.ndarray, profiles: list, durations: np.ndarray, dt: float,
+                 label: str = "") -> TrajectoryStep:
+    """Sample the rest-to-rest segments path[k] -> path[k + 1] (q = path[k] + s(t) (path[k + 1] - path[k]))
+    every dt [s], all samples at once; the samples `sample_reference` gives for the `LineSegment`s.
+
+    Args:
+        path: waypoints [rad], shape [M, dof].
+        profiles, durations: `line_profiles(path, ...)`: a ruckig.Profile of s per segment (None: not moving)
+            and the segment durations [s].
+        dt: sample period [s].
+        label: label of the returned TrajectoryStep.
+    """
+    starts = np.concatenate([[0.0], np.cumsum(durations)])
+    t = _sample_times(starts[-1], dt)
+    moving = np.array([k for k, p in enumerate(profiles) if p is not None], dtype=int)
+    if len(moving) == 0:
+        pos = np.empty((len(t), path.shape[1]))
+        return _at_rest_after(starts[-1], t, path[-1], pos, np.zeros_like(pos), np.zeros_like(pos), dt, label)
+    phase_start, state = _phase_table([[profiles[k]] for k in moving], starts[moving], starts[moving + 1])
+    s, sd, sdd, row = (x[:, 0] for x in _evaluate(phase_start, state, t))
+    seg = moving.take(row // ROWS_PER_PROFILE)
+    delta = np.diff(path, axis=0).take(seg, axis=0)
+    pos = np.multiply(delta, s[:, None])
+    pos += path.take(seg, axis=0)
+    vel, acc = np.multiply(delta, sd[:, None]), np.multiply(delta, sdd[:, None])
+    return _at_rest_after(starts[-1], t, path[-1], pos, vel, acc, dt, label)
+
+
+def sample_trajectories(segments: list[Trajectory], end: np.ndarray, dt: float, label: str = "") -> TrajectoryStep:
+    """Sample chained one-section ruckig.Trajectory segments every dt [s], all samples at once per joint; the
+    samples `sample_reference` gives for them.
+
+    Args:
+        segments: ruckig.Trajectory per segment, each with end.shape[0] DoFs.
+        end: the final joint position [rad], shape [dof]; the last sample is exactly there, at rest.
+        dt: sample period [s].
+        label: label of the returned TrajectoryStep.
+    """
+    starts = np.concatenate([[0.0], np.cumsum([s.duration for s in segments])])
+    t = _sample_times(starts[-1], dt)
+    phase_start, state = _phase_table([s.profiles[0] for s in segments], starts[:-1], starts[1:])
+    pos, vel, acc, _ = _evaluate(phase_start, state, t)
+    return _at_rest_after(starts[-1], t, end, pos, vel, acc, dt, label)
+
+
+def _sample_times(duration: float, dt: float) -> np.ndarray:
+    """Sample times k dt [s], k = 0 .. ceil(duration / dt): the last one at or just past the duration [s]."""
+    return np.arange(int(np.ceil(duration / dt - 1e-9)) + 1) * dt
+
+
+def _phase_table(profiles: list[list], seg_start: np.ndarray, seg_end: np.ndarray):
+    """Constant-jerk phases of chained profiles as one time-sorted table per coordinate.
+
+    Profile profiles[k][c] moves coordinate c from seg_start[k] [s]: its brake pre-trajectory (2 phases, zero
+    length without one), its 7 phases, then a hold at its final acceleration (jerk 0) until seg_end[k] [s],
+    as `Trajectory.at_time` evaluates it (which also ignores the `accel` post-trajectory: the hold covers
+    that time). Row starts are clipped to seg_end[k], so at equal starts the last row is the one that runs.
+
+    Returns:
+        start: row start times [s], shape [C, K], K = ROWS_PER_PROFILE * len(profiles), sorted along K.
+        state: position, velocity, acceleration at the row start and the row's jerk, shape [4, C, K].
+    """
+    S, C, R = len(profiles), len(profiles[0]), ROWS_PER_PROFILE
+    flat = [p for seg in profiles for p in seg]
+    # per profile: t [7] (phase durations [s]), j [7], then p, v, a [8] (the states between the phases)
+    table = np.array([p.t + p.j + p.p + p.v + p.a for p in flat]).reshape(S, C, 38).transpose(1, 0, 2)
+    state = np.empty((4, C, S, R))
+    for q, col in enumerate((14, 22, 30)):  # p, v, a at the 7 phase starts and at the profile end (the hold)
+        state[q, :, :, 2:] = table[:, :, col:col + 8]
+    state[3, :, :, 2:9], state[3, :, :, 9] = table[:, :, 7:14], 0.0
+    state[:, :, :, 0:2] = state[:, :, :, 2:3]  # without a brake: two zero-length rows
+    start = np.empty((C, S, R))
+    start[:, :, 0:3] = seg_start[None, :, None]
+    start[:, :, 3:] = np.cumsum(table[:, :, 0:7], axis=-1)
+    start[:, :, 3:] += seg_start[None, :, None]
+    for i, p in enumerate(flat):
+        if p.brake.duration > 0.0:
+            _brake_rows(p, *divmod(i, C), seg_start, start, state)
+    np.minimum(start, seg_end[None, :, None], out=start)
+    return start.reshape(C, S * R), state.reshape(4, C, S * R)
+
+
+def _brake_rows(profile, k: int, c: int, seg_start: np.ndarray, start: np.ndarray, state: np.ndarray) -> None:
+    """Fill the two brake rows of profile k of coordinate c and delay its 7 phases by the brake duration [s]."""
+    brake = profile.brake
+    base = seg_start[k] + brake.duration
+    start[c, k, 1] = seg_start[k] + brake.t[0]
+    start[c, k, 2] = base
+    start[c, k, 3:] = base + np.cumsum(profile.t)
+    state[:, c, k, 0:2] = np.array([brake.p, brake.v, brake.a, brake.j])
+
+
+def _evaluate(start: np.ndarray, state: np.ndarray, t: np.ndarray):
+    """Evaluate phase tables (`_phase_table`: start [C, K] [s], state [4, C, K]) at the sorted times t [s],
+    t[0] >= start[:, 0].
+
+    Returns:
+        position, velocity, acceleration of each coordinate, shape [n, C], and the row each time falls in (the
+        last one starting at or before it) plus K c for coordinate c, shape [n, C].
+    """
+    C, K = start.shape
+    n = len(t)
+    first = np.searchsorted(t, start, side="left")  # the first sample in or after each row
+    first += (n + 1) * np.arange(C)[:, None]  # rows of coordinate c counted in block c of n + 1 bins
+    begun = np.bincount(first.ravel(), minlength=C * (n + 1)).cumsum()  # K c + rows of c begun, up to a bin
+    row = np.ascontiguousarray(begun.reshape(C, n + 1)[:, :n].T) - 1
+    tau = t[:, None] - start.take(row)
+    p0, v0, a0, jerk = (x.take(row) for x in state.reshape(4, C * K))
+    tj = tau * jerk
+    acc = a0 + tj
+    vel = 0.5 * tj
+    vel += a0
+    vel *= tau
+    vel += v0
+    pos = tj
+    pos /= 6.0
+    a0 *= 0.5
+    pos += a0
+    pos *= tau
+    pos += v0
+    pos *= tau
+    pos += p0
+    return pos, vel, acc, row
+
+
+def _at_rest_after(duration, t, end, pos, vel, acc, dt, label) -> TrajectoryStep:
+    """The samples at or after the duration [s] (the last one at least) at rest on `end` [rad]."""
+    after = min(int(np.searchsorted(t, duration, side="left")), len(t) - 1)
+    pos[after:], vel[after:], acc[after:] = end, 0.0, 0.0
     return TrajectoryStep(label, dt, pos, vel, acc)
 
 
