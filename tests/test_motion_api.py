@@ -107,9 +107,18 @@ def test_unknown_planner(robot_cpu, pair):
         plan_motion(robot_cpu, PlanningWorld((TABLE,)), *pair, planner="magic")
 
 
+def test_auto_order_depends_on_the_device(robot_cpu, pair):
+    assert registry.auto_order("cuda:0") == registry.auto_order("cuda") == ("trajopt", "rrtc")
+    assert registry.auto_order("cpu") == ("rrtc", "trajopt")  # trajopt is the slow one on the CPU
+    world = PlanningWorld((TABLE, box("post", [0.45, -0.05, 0.0], [0.55, 0.05, 0.6])))
+    res = plan_motion(robot_cpu, world, *pair, planner="auto", time_budget=5.0)
+    assert res.planner == "rrtc" and [a.planner for a in res.attempts] == ["rrtc"]
+
+
 def test_custom_planners_and_auto_fallback(robot_cpu, pair, monkeypatch):
     monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
     monkeypatch.setattr(registry, "_LAZY", {"trajopt": ("tiptop_warp.planning.motion.no_such_module", "plan")})
+    monkeypatch.setattr(registry, "AUTO_ORDER_CPU", registry.AUTO_ORDER)  # trajopt first, as on a GPU
     qs, qg = pair
     world = PlanningWorld((TABLE, box("post", [0.45, -0.05, 0.0], [0.55, 0.05, 0.6])))
     with pytest.raises(PlannerUnavailableError, match="'trajopt' is not available: importing"):
@@ -129,6 +138,34 @@ def test_custom_planners_and_auto_fallback(robot_cpu, pair, monkeypatch):
     assert res.planner == "rrtc" and "failed validation" in res.attempts[0].message
     with pytest.raises(ValueError, match="already registered"):
         register_planner("rrtc", straight)
+
+
+# ---------------------------------------------------------------------------- passes and figures
+def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
+    from tiptop_warp.planning.motion.shortcut import SmoothSettings
+
+    world = PlanningWorld((TABLE, box("post", [0.45, -0.05, 0.0], [0.55, 0.05, 0.6])))
+    checker = CollisionChecker(robot_cpu, world)
+    res = plan_motion(robot_cpu, world, *pair, planner="rrtc", checker=checker)
+    s = res.stats
+    assert s["transfers"] == 2 * s["launches"]  # every pass: one upload, one download
+    # endpoints, one pass per rrtc iteration, the planner's path, shortcut rounds, path + timed samples
+    assert s["launches"] <= 1 + max(1, s["iterations"]) + 1 + SmoothSettings.for_device("cpu").rounds + 1
+    p = res.trajectory.positions
+    tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK; tcp_length runs on the host
+    assert res.tcp_path_length == pytest.approx(np.linalg.norm(np.diff(tcp, axis=0), axis=1).sum(), abs=1e-5)
+    final = checker.check_paths([res.path, p], exact=True)
+    assert final.valid.all() and res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-9)
+
+    monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
+    register_planner("direct", lambda problem: PlannerOutput(np.stack([problem.q_start, problem.q_goal]),
+                                                             smooth=False))
+    free = PlanningWorld((TABLE,))
+    checker = CollisionChecker(robot_cpu, free)
+    res = plan_motion(robot_cpu, free, *pair, planner="direct", checker=checker)
+    assert res.stats["launches"] == 3  # endpoints, the path (exact: it is final), the timed samples
+    final = checker.check_paths([res.path, res.trajectory.positions], exact=True)
+    assert res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-9)
 
 
 # ---------------------------------------------------------------------------- approach / retreat

@@ -27,10 +27,14 @@ def test_motion_bench_cli(tmp_path, capsys):
     assert main(["motion-bench", PROBLEMS, "--limit", "3", "--json", str(out)]) == 0
     text = capsys.readouterr().out
     assert "3/3 solved (100.0 %)" in text and "time per timed trajectory" in text and "max jerk" in text
+    assert "world setup [ms]" in text and "collision-checker passes per query" in text
     result = json.loads(out.read_text())
     assert result["total"]["success_rate"] == 1.0 and len(result["problems"]) == 3
+    assert result["total"]["world_setup_time"]["median"] > 0
     for p in result["problems"]:
         assert p["success"] and p["start_error"] < 1e-6 and p["goal_error"] < 1e-6
+        assert 0 < p["world_setup_time"] < p["wall_time"] and p["total_time"] < p["wall_time"]
+        assert p["checker_transfers"] == 2 * p["checker_launches"] > 0
         assert p["max_jerk_ratio"] <= 1.001 and p["max_acceleration_ratio"] <= 1.001 and p["min_clearance"] > 0
 
 

@@ -149,3 +149,63 @@ def test_path_helpers(robot, checker):
     assert checker.path_clearance(path) == pytest.approx(checker.clearance(dense).min(), abs=1e-7)
     j = int(np.flatnonzero(~ok)[0])
     assert not checker.path_valid(np.stack([qa[i], qb[i], qa[i], qa[j], qb[j]]))
+
+
+def test_check_paths_is_one_pass_and_matches_the_per_path_checks(robot, checker):
+    qa, qb = valid_edges(robot, checker, 30, seed=8, spread=0.2)
+    ok = slow_edges_valid(checker, qa, qb)
+    i, j = int(np.flatnonzero(ok)[0]), int(np.flatnonzero(~ok)[0])
+    good, bad, single = np.stack([qa[i], qb[i], qa[i]]), np.stack([qa[i], qb[i], qa[j], qb[j]]), qa[i][None]
+    before = (checker.launches, checker.transfers)
+    exact = checker.check_paths([good, bad, single], exact=True)
+    assert (checker.launches, checker.transfers) == (before[0] + 1, before[1] + 2)  # one launch, up and down
+    np.testing.assert_array_equal(exact.valid, [True, False, True])
+    for k, p in enumerate([good, bad, single]):
+        dense = checker.dense_samples(p)
+        assert exact.samples[k] == len(dense)
+        assert exact.clearance[k] == pytest.approx(checker.clearance(dense).min(), abs=1e-7)
+        assert checker.path_valid(p) == bool(exact.valid[k]) == bool(checker.valid(dense).all())
+    cheap = checker.check_paths([good, bad, single])
+    np.testing.assert_array_equal(cheap.valid, exact.valid)
+    assert cheap.clearance[0] == pytest.approx(exact.clearance[0], abs=1e-7)  # valid: exact either way
+    # the samples are the edges' samples, each shared waypoint once
+    edges = checker.interpolate(bad[:-1], bad[1:])
+    np.testing.assert_array_equal(checker.dense_samples(bad), np.concatenate([e[:-1] for e in edges] + [bad[-1:]]))
+
+
+def test_every_query_is_one_upload_one_launch_one_download(robot, checker):
+    qa, qb = valid_edges(robot, checker, 16, seed=9, spread=0.3)
+    for query in (lambda: checker.edges_valid(qa, qb, groups=np.arange(16) // 4), lambda: checker.clearance(qa),
+                  lambda: checker.valid(qa), lambda: checker.path_valid(np.concatenate([qa, qb]))):
+        launches, transfers = checker.launches, checker.transfers
+        query()
+        assert (checker.launches - launches, checker.transfers - transfers) == (1, 2)
+    strict = checker.with_margin(0.01)  # copies share the counts
+    launches = checker.launches
+    strict.clearance(qa)
+    assert checker.launches == launches + 1
+
+
+def test_checkers_of_a_robot_share_tables_and_buffers(robot):
+    from tiptop_warp.planning.motion.checker import robot_tables
+
+    a, b = CollisionChecker(robot, WORLD), CollisionChecker(robot, WORLD.without("ball"))
+    assert a.tables is b.tables is robot_tables(robot)
+    q = random_configurations(robot, 64, seed=10)
+    want_a, want_b = a.clearance(q), b.clearance(q)
+    before = checker_module._shared_buffers(robot, 1, 1)
+    big = random_configurations(robot, before.samples + 1, seed=11)  # grows the shared buffers
+    np.testing.assert_array_equal(a.clearance(big)[:64], a.clearance(big[:64]))
+    assert checker_module._shared_buffers(robot, 1, 1).samples > before.samples
+    np.testing.assert_array_equal(b.clearance(q), want_b)  # b records its launch again over the new buffers
+    np.testing.assert_array_equal(a.clearance(q), want_a)
+    assert not np.array_equal(want_a, want_b)  # each checker keeps its own world
+
+
+def test_bare_robot_lipschitz_bound_and_host_tcp_positions(robot):
+    from tiptop_warp.planning.motion.checker import tcp_positions
+
+    bare = CollisionChecker(robot, PlanningWorld())
+    np.testing.assert_allclose(bare.lipschitz, [1.14, 1.14, 0.82, 0.74, 0.35, 0.35, 0.26], atol=0.005)
+    q = random_configurations(robot, 200, seed=12)
+    np.testing.assert_allclose(tcp_positions(robot, q), robot.tcp_pose(q)[:, :3, 3], atol=3e-6)

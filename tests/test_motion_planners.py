@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from tiptop_warp.planning.motion import plan_motion
+from tiptop_warp.planning.motion import path_length, plan_motion
 from tiptop_warp.planning.motion.reference import reference_clearance
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
 from tiptop_warp.planning.world import SphereSet
@@ -101,3 +101,69 @@ def test_speed_scale_and_held_object(robot_cpu, problems):
     res = plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=10.0, speed_scale=0.5, dt=0.004)
     assert res.trajectory.dt == 0.004
     assert_trajectory_ok(robot_cpu, world, res, qs, qg, speed_scale=0.5)
+
+
+def two_pass_rrt_connect(problem):
+    """Reference: RRT-Connect with the direct edge, the extensions and the connect attempts towards the valid
+    new nodes each checked in a pass of their own (rrt.rrt_connect checks them all in one pass)."""
+    from tiptop_warp.planning.motion import rrt
+
+    if rrt.direct_path(problem) is not None:
+        return np.stack([problem.q_start, problem.q_goal])
+    rng, trees, a = problem.rng(1), [rrt.Tree(problem.q_start), rrt.Tree(problem.q_goal)], 0
+    while True:
+        ta, tb = trees[a], trees[1 - a]
+        q_rand = rrt.uniform_samples(problem.robot, rng, int(problem.options["batch"]))
+        near = ta.nearest(q_rand)
+        q_new = rrt.steer(ta.nodes[near], q_rand, rrt.RANGE)
+        ok = problem.checker.edges_valid(ta.nodes[near], q_new)
+        if ok.any():
+            new_idx = ta.add(q_new[ok], near[ok])
+            chains = rrt._chains(tb, q_new[ok], rrt.RANGE)
+            good = [problem.checker.edges_valid(c.points[:-1], c.points[1:], groups=np.zeros(len(c.points) - 1)).sum()
+                    for c in chains]
+            hit = rrt._grow(tb, chains, np.array(good))
+            if hit is not None:
+                pa, pb = ta.path_to(int(new_idx[hit[0]])), tb.path_to(hit[1])
+                return np.concatenate([pa, pb[::-1][1:]]) if a == 0 else np.concatenate([pb, pa[::-1][1:]])
+        a = 1 - a
+
+
+@pytest.mark.parametrize("batch", [4, 64])
+def test_rrtc_one_pass_per_iteration_same_path_as_separate_passes(robot_cpu, problems, batch):
+    import time
+
+    from tiptop_warp.planning.motion import CollisionChecker, MotionProblem
+    from tiptop_warp.planning.motion.rrt import rrt_connect
+
+    for name in ["shelf/0001", "cage/0001", "cage/0002"]:
+        world, qs, qg = problems[name]
+        checker = CollisionChecker(robot_cpu, world, margin=0.002)
+        for seed in range(2):
+            problem = MotionProblem(robot_cpu, world, checker, qs, qg, time.perf_counter() + 30, seed, {"batch": batch})
+            launches = checker.launches
+            out = rrt_connect(problem)
+            assert checker.launches - launches == max(1, out.stats["iterations"])
+            np.testing.assert_array_equal(out.path, two_pass_rrt_connect(problem))
+
+
+def test_smoothing_settings_by_device(robot_cpu, problems):
+    import time
+
+    from tiptop_warp.planning.motion import CollisionChecker, MotionProblem
+    from tiptop_warp.planning.motion.rrt import rrt_connect
+    from tiptop_warp.planning.motion.shortcut import SmoothSettings, smooth
+
+    cpu, gpu = SmoothSettings.for_device("cpu"), SmoothSettings.for_device("cuda:0")
+    assert gpu.batch > cpu.batch and gpu.rounds < cpu.rounds
+    world, qs, qg = problems["cage/0001"]
+    base = CollisionChecker(robot_cpu, world)
+    checker = base.with_margin(0.002)
+    raw = rrt_connect(MotionProblem(robot_cpu, world, checker, qs, qg, time.perf_counter() + 30, 0, {"batch": 4})).path
+    for settings in (cpu, gpu):
+        launches = checker.launches
+        out = smooth(checker, raw, np.random.default_rng(0), settings=settings)
+        assert checker.launches - launches <= settings.rounds  # one pass per round, bypasses included
+        np.testing.assert_array_equal(out[[0, -1]], raw[[0, -1]])
+        assert path_length(out) < path_length(raw) and base.path_valid(out)
+        np.testing.assert_array_equal(out, smooth(checker, raw, np.random.default_rng(0), settings=settings))

@@ -41,7 +41,9 @@ def _motion_bench(args) -> int:
 
     def progress(k, n, rec):
         if args.verbose:
-            what = f"{rec['planning_time'] * 1e3:8.1f} ms" if rec["success"] else f"FAILED {rec['error']}: {rec['message']}"
+            what = (f"world setup {rec['world_setup_time'] * 1e3:6.1f} ms, planning {rec['planning_time'] * 1e3:8.1f} ms, "
+                    f"per trajectory {rec['total_time'] * 1e3:8.1f} ms" if rec["success"]
+                    else f"FAILED {rec['error']}: {rec['message']}")
             print(f"[{k + 1}/{n}] {rec['name']}: {what}", file=sys.stderr)
 
     result = bench.run_bench(args.problems, planner=args.planner, device=args.device, limit=args.limit,

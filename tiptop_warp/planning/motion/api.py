@@ -1,10 +1,15 @@
 """Motion planning entry point: `plan_motion` (joint-space goal); see cartesian.py for straight TCP segments.
 
 plan_motion: check the endpoints (repairing ones less than `repair_threshold` in collision), run the planner
-(or for "auto" the planners of registry.AUTO_ORDER in turn), shortcut the path, validate it at the checker's
-resolution, time it with Ruckig (planning.timing: rest-to-rest, exactly on the validated polyline; planners that
-ask for blending get tiptop_warp.planning.timing's blended timing when its samples validate) and validate the
-timed samples again, as consecutive edges at the same resolution.
+(or for "auto" the planners of registry.auto_order(device) in turn), shortcut the path, time it with Ruckig
+(planning.timing: rest-to-rest, exactly on the polyline; planners that ask for blending get
+tiptop_warp.planning.timing's blended timing when its samples validate), and validate the path and the timed
+samples (as consecutive edges) at the checker's resolution.
+
+Device round trips per query (each a launch plus one download; on a GPU a synchronisation): the two endpoints
+in one pass, the planner's path in one, the planner's and shortcutting's own passes, and the shortcut path
+with the timed samples in one pass, which also gives the minimum clearance; the TCP path length comes from
+forward kinematics on the host.
 """
 
 from __future__ import annotations
@@ -17,9 +22,9 @@ import numpy as np
 from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitError, MotionPlanningError,
                                 PlanningTimeoutError, StartInCollisionError)
 from tiptop_warp.planning.motion import reference
-from tiptop_warp.planning.motion.checker import CollisionChecker
+from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck, tcp_positions
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
-from tiptop_warp.planning.motion.registry import AUTO_ORDER, get_planner
+from tiptop_warp.planning.motion.registry import auto_order, get_planner
 from tiptop_warp.planning.motion.shortcut import smooth as smooth_path
 from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
@@ -67,13 +72,15 @@ class MotionResult:
         path: joint waypoints [rad], shape [M, dof] (what was timed; starts at the requested start).
         trajectory: the Ruckig-timed TrajectoryStep (positions, velocities, accelerations every dt).
         planner: the planner that produced it ("rrtc", "rrtstar", "prm", "trajopt", "cartesian", ...).
-        planning_time: seconds from the call to a validated, shortcut path [s].
-        timing_time: seconds of Ruckig timing plus validation of the timed samples [s].
+        planning_time: seconds from the call to a shortcut path [s] (the planner's own path validated).
+        timing_time: seconds of Ruckig timing plus the final validation of the path and the timed samples [s].
         path_length: joint-space length of the timed motion [rad]; tcp_path_length: TCP distance travelled [m].
-        min_clearance: smallest clearance along the path at the validation resolution [m] (the escape segment
-            of a repaired start excluded).
+        min_clearance: smallest clearance [m] over the final validation's samples: the path and the straight
+            pieces between the timed samples at the validation resolution (the escape segment of a repaired
+            start excluded).
         repairs: endpoints moved out of collision; attempts: every planner tried, in order.
-        stats: planner numbers (iterations, nodes, ...) plus the checker's launches / configurations checked.
+        stats: planner numbers (iterations, nodes, ...) plus the checker's kernel passes (launches),
+            configurations checked and host-device copies (transfers) of this call.
     """
 
     path: np.ndarray
@@ -111,7 +118,8 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
     Args:
         robot: the planning model; world: obstacles and held object.
         q_start, q_goal: joint configurations [rad], shape [dof], inside the joint limits.
-        planner: a registered name ("rrtc", "rrtstar", "prm", "trajopt") or "auto" (AUTO_ORDER in turn).
+        planner: a registered name ("rrtc", "rrtstar", "prm", "trajopt") or "auto" (registry.auto_order of the
+            robot's device in turn).
         time_budget: seconds for endpoint checks, search and shortcutting; the planner raises at the deadline.
         seed: random seed (same seed, same path on the same device).
         speed_scale: fraction of the velocity limit (acceleration and jerk scale by its square and cube).
@@ -142,31 +150,32 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
     if checker is None:
         checker = CollisionChecker(robot, world, margin=margin)
     rng = np.random.default_rng([seed, 7])
-    qs_valid, rep_s = _ensure_valid(robot, world, checker, qs, "start", repair_threshold, 2 * planning_buffer, rng)
-    qg_valid, rep_g = _ensure_valid(robot, world, checker, qg, "goal", repair_threshold, 2 * planning_buffer, rng)
+    launches0, checked0, transfers0 = checker.launches, checker.checked, checker.transfers
+    ends = checker.clearance(np.stack([qs, qg]))  # both endpoints in one pass
+    qs_valid, rep_s, cs = _ensure_valid(robot, world, checker, qs, ends[0], "start", repair_threshold,
+                                        2 * planning_buffer, rng)
+    qg_valid, rep_g, cg = _ensure_valid(robot, world, checker, qg, ends[1], "goal", repair_threshold,
+                                        2 * planning_buffer, rng)
     repairs = tuple(r for r in (rep_s, rep_g) if r is not None)
-    launches0, checked0 = checker.launches, checker.checked
-    buffer = _buffer(checker, np.stack([qs_valid, qg_valid]), planning_buffer)
+    buffer = _buffer(checker.margin, min(cs, cg), planning_buffer)
     attempts: list[Attempt] = []
     for retry in range(3):
         plan_checker = checker.with_margin(checker.margin + buffer)
-        out, used = _run_planners(robot, world, plan_checker, checker, qs_valid, qg_valid, planner, deadline,
-                                  time_budget, seed, options, attempts)
+        out, used, known = _run_planners(robot, world, plan_checker, checker, qs_valid, qg_valid, planner, deadline,
+                                         time_budget, seed, options, attempts, smooth)
         path = out.path
-        if out.smooth and smooth and len(path) > 2:
+        if _smoothed(out, smooth):
             path = smooth_path(plan_checker, path, np.random.default_rng([seed, 11]), deadline=deadline)
         planning_time = time.perf_counter() - t0
         t1 = time.perf_counter()
-        traj, why = _timed_and_validated(robot, checker, out, path, speed_scale, dt, label)
-        if traj is not None:
+        timed, why = _timed_and_validated(robot, checker, out, path, known, speed_scale, dt, label)
+        if timed is not None:
             break
         attempts.append(Attempt(used, False, time.perf_counter() - t1, f"{why} (planning buffer {1000 * buffer:.1f} mm)"))
         if time.perf_counter() > deadline or retry == 2:
             raise MotionPlanningError(f"{used}: {why}")
         buffer = max(2.0 * buffer, 0.002)
-    min_clearance = checker.path_clearance(path)  # the rest-to-rest samples lie on this polyline
-    if out.trajectory is not None or out.blend:
-        min_clearance = min(min_clearance, float(checker.clearance(traj.positions).min()))
+    traj, min_clearance = timed.trajectory, timed.min_clearance
     if rep_s is not None:  # start at the requested configuration: escape segment (not validated) first
         escape = time_parameterize(np.stack([qs, qs_valid]), robot.joint_limits, speed_scale=speed_scale, dt=dt,
                                label=label)
@@ -174,21 +183,28 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
         path = np.concatenate([qs[None], path])
     timing_time = time.perf_counter() - t1
     stats = dict(out.stats, launches=checker.launches - launches0, configurations_checked=checker.checked - checked0,
-                 planning_buffer=buffer)
+                 transfers=checker.transfers - transfers0, planning_buffer=buffer)
     return MotionResult(path, traj, used, planning_time, timing_time, path_length(traj.positions),
                         tcp_length(robot, traj.positions), min_clearance, repairs, tuple(attempts), stats)
 
 
-def _buffer(checker: CollisionChecker, endpoints: np.ndarray, buffer: float) -> float:
-    """The planning buffer [m], shrunk to half the endpoints' spare clearance so that they stay valid for it."""
-    spare = float(checker.clearance(endpoints).min()) - checker.margin
-    return max(0.0, min(buffer, 0.5 * spare))
+def _buffer(margin: float, endpoint_clearance: float, buffer: float) -> float:
+    """The planning buffer [m], shrunk to half the endpoints' spare clearance (their smaller clearance [m]
+    minus `margin` [m]) so that they stay valid for it."""
+    return max(0.0, min(buffer, 0.5 * (endpoint_clearance - margin)))
+
+
+def _smoothed(out: PlannerOutput, smooth: bool) -> bool:
+    """Whether plan_motion shortcuts this planner output."""
+    return out.smooth and smooth and len(out.path) > 2
 
 
 def _run_planners(robot, world, plan_checker, checker, qs, qg, planner, deadline, time_budget, seed, options,
-                  attempts: list) -> tuple[PlannerOutput, str]:
-    """The first planner output (of `planner`, or of AUTO_ORDER for "auto") whose path validates."""
-    names = list(AUTO_ORDER) if planner == "auto" else [planner]
+                  attempts: list, smooth: bool) -> tuple[PlannerOutput, str, PathCheck | None]:
+    """The first planner output (of `planner`, or of auto_order(device) for "auto") whose path validates, its
+    name, and the path's check with exact clearance when the path is final as it is (not shortcut, not timed
+    by the planner; else None)."""
+    names = list(auto_order(robot.device)) if planner == "auto" else [planner]
     last_error = None
     for name in names:
         ta = time.perf_counter()
@@ -197,9 +213,9 @@ def _run_planners(robot, world, plan_checker, checker, qs, qg, planner, deadline
             if time.perf_counter() > deadline:
                 raise PlanningTimeoutError(f"{name}: no time left in the {time_budget:g} s budget")
             problem = MotionProblem(robot, world, plan_checker, qs.copy(), qg.copy(), deadline, seed, dict(options or {}))
-            out = _checked_output(spec.fn(problem), problem, name, checker)
+            out, check = _checked_output(spec.fn(problem), problem, name, checker, smooth)
             attempts.append(Attempt(name, True, time.perf_counter() - ta))
-            return out, name
+            return out, name, check
         except MotionPlanningError as e:
             attempts.append(Attempt(name, False, time.perf_counter() - ta, str(e)))
             if planner != "auto":
@@ -209,19 +225,38 @@ def _run_planners(robot, world, plan_checker, checker, qs, qg, planner, deadline
                            + "; ".join(f"{a.planner}: {a.message}" for a in attempts if not a.ok)) from last_error
 
 
-def _timed_and_validated(robot, checker, out: PlannerOutput, path, speed_scale, dt, label):
-    """(trajectory, None) when the path and its timed samples validate at `checker`'s margin, else (None, why)."""
-    if out.trajectory is None and not checker.path_valid(path):
+@dataclasses.dataclass(frozen=True)
+class _Timed:
+    """A validated trajectory and the smallest clearance [m] over the path's and its samples' checks."""
+
+    trajectory: TrajectoryStep
+    min_clearance: float
+
+
+def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, path: np.ndarray,
+                         known: PathCheck | None, speed_scale, dt, label) -> tuple[_Timed | None, str | None]:
+    """(_Timed, None) when the path (unless the planner timed it) and the timed samples validate at `checker`'s
+    margin, else (None, why).
+
+    The path is timed first, then the path and the timed samples (the straight pieces between them) are
+    checked in one pass with exact clearances (the path alone is skipped when `known` already holds its
+    check). Blended samples that fail are replaced by rest-to-rest timing on the polyline, checked again."""
+    def timing(blend: bool) -> TrajectoryStep:
+        return time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label, blend=blend)
+
+    traj = out.trajectory if out.trajectory is not None else timing(out.blend)
+    check = checker.check_paths([traj.positions] if known is not None else [path, traj.positions], exact=True)
+    path_check = known if known is not None else check
+    if out.trajectory is None and not path_check.valid[0]:
         return None, "the path failed validation at the checker's resolution"
-    traj = out.trajectory
-    if traj is None and out.blend:
-        traj = time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label, blend=True)
-    if traj is None or (out.trajectory is None and not _samples_valid(checker, traj.positions)):
-        # rest-to-rest on the validated polyline (also when blending left it)
-        traj = time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label)
-    if not _samples_valid(checker, traj.positions):
+    samples_ok, samples_clearance = bool(check.valid[-1]), float(check.clearance[-1])
+    if not samples_ok and out.trajectory is None and out.blend:  # rest-to-rest on the validated polyline
+        traj = timing(False)
+        check = checker.check_paths([traj.positions], exact=True)
+        samples_ok, samples_clearance = bool(check.valid[0]), float(check.clearance[0])
+    if not samples_ok:
         return None, "the timed trajectory failed validation at the checker's resolution"
-    return traj, None
+    return _Timed(traj, min(float(path_check.clearance[0]), samples_clearance)), None
 
 
 def _endpoint(robot, q, which: str) -> np.ndarray:
@@ -237,14 +272,15 @@ def _endpoint(robot, q, which: str) -> np.ndarray:
     return np.clip(q, lim.lower, lim.upper)
 
 
-def _ensure_valid(robot, world, checker: CollisionChecker, q: np.ndarray, which: str, threshold: float,
-                  spare: float, rng: np.random.Generator) -> tuple[np.ndarray, Repair | None]:
-    """q itself if valid; else the nearest of random perturbations (growing radii, one kernel pass each) with
-    clearance > margin + spare [m], when the penetration is below `threshold`; else Start/GoalInCollisionError
-    naming what q touches."""
-    clearance = float(checker.clearance(q)[0])
+def _ensure_valid(robot, world, checker: CollisionChecker, q: np.ndarray, clearance: float, which: str,
+                  threshold: float, spare: float,
+                  rng: np.random.Generator) -> tuple[np.ndarray, Repair | None, float]:
+    """(q, None, clearance) when q's clearance [m] is > margin; else the nearest of random perturbations (growing
+    radii, one kernel pass each) with clearance > margin + spare [m] when the penetration is below `threshold`,
+    with its Repair and clearance; else Start/GoalInCollisionError naming what q touches."""
+    clearance = float(clearance)
     if clearance > checker.margin:
-        return q, None
+        return q, None, clearance
     penetration = checker.margin - clearance
     detail = reference.explain(robot, world, q, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)
     error = StartInCollisionError if which == "start" else GoalInCollisionError
@@ -259,12 +295,16 @@ def _ensure_valid(robot, world, checker: CollisionChecker, q: np.ndarray, which:
         if ok.any():
             best = np.flatnonzero(ok)[np.argmin(np.linalg.norm(cand[ok] - q, axis=1))]
             # the short escape segment itself is not validated: it starts in collision by construction
-            return cand[best], Repair(which, q.copy(), cand[best], penetration, float(c[best]), detail)
+            return cand[best], Repair(which, q.copy(), cand[best], penetration, float(c[best]), detail), float(c[best])
     raise error(f"{which} configuration is in collision by {1000 * penetration:.1f} mm ({detail}) and no "
                 f"configuration within {REPAIR_RADII[-1]} rad of it is free")
 
 
-def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionChecker) -> PlannerOutput:
+def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionChecker,
+                    smooth: bool) -> tuple[PlannerOutput, PathCheck | None]:
+    """The planner's output with its path snapped to the endpoints and validated (unless the planner timed the
+    motion itself: its samples are checked instead), and the path's check with exact clearance when the path
+    is final as it is (not shortcut), else None; MotionPlanningError if the path is malformed or invalid."""
     if isinstance(out, np.ndarray):
         out = PlannerOutput(out)
     path = np.asarray(out.path, dtype=np.float64)
@@ -273,18 +313,14 @@ def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionCh
     if np.abs(path[0] - problem.q_start).max() > 1e-5 or np.abs(path[-1] - problem.q_goal).max() > 1e-5:
         raise MotionPlanningError(f"{name}: the returned path does not join the start and goal")
     path[0], path[-1] = problem.q_start, problem.q_goal
-    if out.trajectory is None and not checker.path_valid(path):
+    out = dataclasses.replace(out, path=path)
+    if out.trajectory is not None:
+        return out, None
+    final = not _smoothed(out, smooth)  # then its exact clearance is the result's
+    check = checker.check_paths([path], exact=final)
+    if not check.valid[0]:
         raise MotionPlanningError(f"{name}: the returned path failed validation at the checker's resolution")
-    return dataclasses.replace(out, path=path)
-
-
-def _samples_valid(checker: CollisionChecker, positions: np.ndarray) -> bool:
-    """Timed samples inside the limits and every straight piece between consecutive samples valid."""
-    if not checker.robot.within_limits(positions).all():
-        return False
-    if len(positions) == 1:
-        return bool(checker.valid(positions)[0])
-    return bool(checker.edges_valid(positions[:-1], positions[1:], groups=np.zeros(len(positions) - 1)).all())
+    return out, check if final else None
 
 
 def _concat(a: TrajectoryStep, b: TrajectoryStep) -> TrajectoryStep:
@@ -294,8 +330,9 @@ def _concat(a: TrajectoryStep, b: TrajectoryStep) -> TrajectoryStep:
 
 
 def tcp_length(robot, positions: np.ndarray) -> float:
-    """Distance [m] the TCP travels through joint positions [T, dof] (sum of straight pieces)."""
+    """Distance [m] the TCP travels through joint positions [T, dof] (sum of straight pieces), from forward
+    kinematics on the host (checker.tcp_positions: no device round trip)."""
     if len(positions) < 2:
         return 0.0
-    p = robot.tcp_pose(positions, check_limits=False)[:, :3, 3]
+    p = tcp_positions(robot, positions)
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())

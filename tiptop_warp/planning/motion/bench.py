@@ -1,10 +1,17 @@
 """`tiptop-warp motion-bench`: run plan_motion on every problem of a MoveIt-format problem set and report.
 
 A problem set is a folder with index.yaml (benchmarks/generate_motion_problems.py) or, MotionBenchMaker style,
-sceneNNNN.yaml + requestNNNN.yaml pairs anywhere below it. Per problem: success, the error if any, planning
-time (search + shortcut + validation), time per timed trajectory (planning + Ruckig timing + validation of the
-timed samples), joint-space and TCP path length, minimum clearance, trajectory duration, and the largest
-velocity, acceleration and jerk (finite differences of the samples) as fractions of the limits.
+sceneNNNN.yaml + requestNNNN.yaml pairs anywhere below it. Per problem: success, the error if any, world setup
+time (building the scene's CollisionChecker: world upload, held object, recorded launch), planning time
+(endpoint checks + search + shortcut), time per timed trajectory (planning + Ruckig timing + validation of the
+path and the timed samples), joint-space and TCP path length, minimum clearance, trajectory duration, and the
+largest velocity, acceleration and jerk (finite differences of the samples) as fractions of the limits, and
+the collision checker's kernel passes and host-device copies per query (on a GPU each pass is a launch, a
+read back and a synchronisation: they predict the host overhead there).
+
+The world is set up before the timed plan_motion call and reported as its own figure, so that the time per
+timed trajectory is what a planner sees after a world update (as cuRobo reports its planning times) while
+the setup cost stays visible.
 """
 
 from __future__ import annotations
@@ -19,6 +26,7 @@ import numpy as np
 import yaml
 
 from tiptop_warp.errors import InputError, TiptopError
+from tiptop_warp.planning.motion.checker import CollisionChecker
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
 
 
@@ -59,6 +67,7 @@ def trajectory_limits(robot, traj) -> dict:
 
 
 def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed: int, margin: float) -> dict:
+    """Load one problem, set its world up (timed alone), plan and time it; the record of `summarize`."""
     from tiptop_warp.planning.motion import plan_motion
 
     rec = {"name": problem["name"], "success": False}
@@ -66,7 +75,11 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
     try:
         world = load_planning_scene(problem["scene"])
         qs, qg = load_motion_plan_request(problem["request"], robot)
-        res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=time_budget, seed=seed, margin=margin)
+        t1 = time.perf_counter()
+        checker = CollisionChecker(robot, world, margin=margin)
+        rec["world_setup_time"] = time.perf_counter() - t1
+        res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=time_budget, seed=seed,
+                          checker=checker)
     except TiptopError as e:
         rec.update(error=type(e).__name__, message=str(e), wall_time=time.perf_counter() - t0)
         return rec
@@ -76,6 +89,7 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
                min_clearance=res.min_clearance, duration=tr.duration, waypoints=len(res.path),
                start_error=float(np.abs(tr.positions[0] - qs).max()), goal_error=float(np.abs(tr.positions[-1] - qg).max()),
                repairs=[r.which for r in res.repairs], wall_time=time.perf_counter() - t0,
+               checker_launches=res.stats["launches"], checker_transfers=res.stats["transfers"],
                **trajectory_limits(robot, tr))
     return rec
 
@@ -96,9 +110,10 @@ def summarize(records: list[dict]) -> dict:
             failures[r["error"]] = failures.get(r["error"], 0) + 1
     return {"problems": len(records), "solved": len(ok), "success_rate": len(ok) / max(1, len(records)),
             "failures": failures,
-            **{k: stats(k) for k in ("planning_time", "timing_time", "total_time", "path_length", "tcp_path_length",
-                                     "min_clearance", "duration", "max_jerk", "max_jerk_ratio",
-                                     "max_acceleration_ratio", "max_velocity_ratio")}}
+            **{k: stats(k) for k in ("world_setup_time", "planning_time", "timing_time", "total_time",
+                                     "path_length", "tcp_path_length", "min_clearance", "duration", "max_jerk",
+                                     "max_jerk_ratio", "max_acceleration_ratio", "max_velocity_ratio",
+                                     "checker_launches", "checker_transfers")}}
 
 
 def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit: int | None = None,
@@ -132,12 +147,15 @@ def format_report(result: dict) -> str:
              f"{s['planner']} on {s['device']}, budget {s['time_budget']:g} s, seed {s['seed']}"]
     if t["failures"]:
         lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in sorted(t["failures"].items())))
-    rows = [("planning time [ms]", "planning_time", 1e3), ("time per timed trajectory [ms]", "total_time", 1e3),
+    rows = [("world setup [ms]", "world_setup_time", 1e3), ("planning time [ms]", "planning_time", 1e3),
+            ("time per timed trajectory [ms]", "total_time", 1e3),
             ("  of which Ruckig + validation [ms]", "timing_time", 1e3), ("path length, joints [rad]", "path_length", 1),
             ("path length, TCP [m]", "tcp_path_length", 1), ("min clearance [mm]", "min_clearance", 1e3),
             ("trajectory duration [s]", "duration", 1), ("max jerk [rad/s^3]", "max_jerk", 1),
             ("max jerk / limit", "max_jerk_ratio", 1), ("max acceleration / limit", "max_acceleration_ratio", 1),
-            ("max velocity / limit", "max_velocity_ratio", 1)]
+            ("max velocity / limit", "max_velocity_ratio", 1),
+            ("collision-checker passes per query", "checker_launches", 1),
+            ("host-device copies per query", "checker_transfers", 1)]
     lines.append(f"  {'':36s} {'median':>10s} {'p95':>10s} {'max':>10s} {'min':>10s}")
     for label, key, scale in rows:
         v = t.get(key)

@@ -9,8 +9,8 @@ import numpy as np
 
 from tiptop_warp.errors import InputError, MotionPlanningError, NoPathError, StartInCollisionError
 from tiptop_warp.planning.motion import reference
-from tiptop_warp.planning.motion.api import MotionResult, _endpoint, _samples_valid, tcp_length
-from tiptop_warp.planning.motion.checker import CollisionChecker
+from tiptop_warp.planning.motion.api import MotionResult, _endpoint, tcp_length
+from tiptop_warp.planning.motion.checker import CollisionChecker, tcp_positions
 from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.motion.problem import path_length
 from tiptop_warp.planning.world import PlanningWorld
@@ -74,10 +74,11 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
     planning_time = time.perf_counter() - t0
     t1 = time.perf_counter()
     traj = time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label)
-    if not _samples_valid(checker, traj.positions):
+    check = checker.check_paths([path, traj.positions], exact=True)  # clearance of both, samples' validity
+    if not check.valid[1]:
         raise MotionPlanningError(f"{label}: the timed trajectory failed validation")
     result = MotionResult(path, traj, "cartesian", planning_time, time.perf_counter() - t1,
-                          path_length(traj.positions), tcp_length(robot, traj.positions), checker.path_clearance(path),
+                          path_length(traj.positions), tcp_length(robot, traj.positions), float(check.clearance.min()),
                           stats={"ik_points": n + 1, "waypoints": len(path)})
     return result.reversed() if towards_q else result
 
@@ -98,13 +99,13 @@ def _direction(direction, T0: np.ndarray) -> np.ndarray:
 def _fewest_waypoints(robot, qs: np.ndarray, origin: np.ndarray, axis: np.ndarray, tol: float,
                       checker: CollisionChecker) -> np.ndarray:
     """Greedy: from each kept waypoint, jump to the farthest IK point whose joint-space segment keeps the TCP
-    within `tol` [m] of the line (checked on the segment's validation samples)."""
+    within `tol` [m] of the line (checked on the segment's validation samples, by host forward kinematics)."""
     keep, i = [0], 0
     while i < len(qs) - 1:
         j = len(qs) - 1
         while j > i + 1:
             dense = checker.interpolate(qs[i], qs[j])[0]
-            p = robot.tcp_pose(dense, check_limits=False)[:, :3, 3] - origin
+            p = tcp_positions(robot, dense) - origin
             off_line = np.linalg.norm(p - (p @ axis)[:, None] * axis, axis=1).max()
             if off_line <= tol:
                 break

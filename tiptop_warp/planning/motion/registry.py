@@ -3,7 +3,15 @@
 Built in: "rrtc" (RRT-Connect), "rrtstar" (RRT*), "prm" (lazy PRM). "trajopt" is looked up lazily in
 tiptop_warp.planning.motion.trajopt (a module-level `PLANNER` PlannerSpec, or a function `plan_trajopt(problem)`),
 so it plugs in once that module exists; `register_planner` adds or replaces any other. "auto" tries the
-planners of AUTO_ORDER that are available, in order, each on the time left.
+planners of `auto_order(device)` that are available, in order, each on the time left.
+
+Why the order depends on the device: trajectory optimization runs K seeds x T waypoints x iterations, wide
+data-parallel work that a GPU does in a few CUDA-graph launches but the CPU runs one thread after another,
+while RRT-Connect checks few configurations (a handful of short edges per pass). On the CPU rrtc is much the
+faster: on the first 20 problems of benchmarks/motion_problems, a median of 19 ms per timed trajectory against
+125 ms for trajopt (6.5 times; 15 times before trajopt's analytic gradients), so there rrtc goes first and
+trajopt is the fallback. On a GPU both took about the same time (H200: 54 ms trajopt, 58 ms rrtc, before the
+host-overhead work) and trajopt's blended motions are smoother, so trajopt goes first and rrtc is the fallback.
 """
 
 from __future__ import annotations
@@ -14,7 +22,13 @@ from collections.abc import Callable
 
 from tiptop_warp.errors import PlannerUnavailableError
 
-AUTO_ORDER = ("trajopt", "rrtc")
+AUTO_ORDER = ("trajopt", "rrtc")  # on a GPU
+AUTO_ORDER_CPU = ("rrtc", "trajopt")
+
+
+def auto_order(device) -> tuple[str, ...]:
+    """The planners "auto" tries on a Warp device, in order: AUTO_ORDER on CUDA, AUTO_ORDER_CPU on the CPU."""
+    return AUTO_ORDER if str(device).startswith("cuda") else AUTO_ORDER_CPU
 
 
 @dataclasses.dataclass(frozen=True)
@@ -33,7 +47,7 @@ _LAZY: dict[str, tuple[str, str]] = {"trajopt": ("tiptop_warp.planning.motion.tr
 def register_planner(name: str, fn: Callable, *, description: str = "", replace: bool = False) -> PlannerSpec:
     """Register `fn(problem: MotionProblem) -> PlannerOutput` under `name` (not "auto")."""
     if name == "auto":
-        raise ValueError('"auto" is reserved: it tries AUTO_ORDER')
+        raise ValueError('"auto" is reserved: it tries auto_order(device)')
     if name in _PLANNERS and not replace:
         raise ValueError(f"planner {name!r} is already registered (pass replace=True)")
     spec = PlannerSpec(name, fn, description)

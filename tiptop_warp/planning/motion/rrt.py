@@ -1,11 +1,14 @@
 """RRT-Connect (the fallback planner) and RRT*, with batched collision checks.
 
 Both grow trees of joint configurations on the host (NumPy) and hand every edge check to the batched
-CollisionChecker: RRT-Connect extends `batch` random samples per iteration (one kernel pass for all the
-extensions, one for all the connect attempts towards them, each connect a chain of `range`-long edges
-checked in order); RRT* (bidirectional, RRT*-Connect) checks all the edges to a new node's k nearest
-neighbours in one pass and rewires with them (a straight joint-space edge is valid in both directions).
-Deterministic for a seed.
+CollisionChecker. RRT-Connect extends `batch` random samples per iteration and checks, in one kernel pass,
+all the extensions together with the connect attempts of the other tree towards every new node (each a
+chain of `range`-long edges checked in order; the first iteration's pass also holds the direct edge from
+start to goal): an iteration is one launch and one read back. Connect attempts towards extensions that turn
+out invalid are checked for nothing, but the tree grows exactly as if they had been checked after the
+extensions, so the path is the same as with two passes per iteration. RRT* (bidirectional, RRT*-Connect)
+checks all the edges to a new node's k nearest neighbours in one pass and rewires with them (a straight
+joint-space edge is valid in both directions). Deterministic for a seed.
 
 Options (MotionProblem.options): range [rad] (longest tree edge, default 0.6), batch (RRT-Connect samples
 per iteration, default 4 on the CPU and 64 on a GPU), max_nodes; RRT* also k_max (neighbours, 12) and
@@ -13,6 +16,8 @@ refine_iterations after the first solution (200).
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 
@@ -71,10 +76,8 @@ def direct_path(problem: MotionProblem) -> np.ndarray | None:
 
 
 def rrt_connect(problem: MotionProblem) -> PlannerOutput:
-    """Bidirectional RRT-Connect (Kuffner and LaValle 2000), `batch` extensions per iteration."""
-    path = direct_path(problem)
-    if path is not None:
-        return PlannerOutput(path, stats={"iterations": 0, "nodes": 2, "direct": True})
+    """Bidirectional RRT-Connect (Kuffner and LaValle 2000), `batch` extensions per iteration, each iteration
+    (extensions and connect attempts, and in the first the direct edge) one kernel pass."""
     step = float(problem.option("range", RANGE))
     batch = int(problem.option("batch", default_batch(problem.robot.device, 4, 64)))
     max_nodes = int(problem.option("max_nodes", 200_000))
@@ -91,10 +94,14 @@ def rrt_connect(problem: MotionProblem) -> PlannerOutput:
         q_rand = uniform_samples(problem.robot, rng, batch)
         near = ta.nearest(q_rand)
         q_new = steer(ta.nodes[near], q_rand, step)
-        ok = problem.checker.edges_valid(ta.nodes[near], q_new)
+        chains = _chains(tb, q_new, step)
+        ok, chain_ok, direct_ok = _check_iteration(problem, ta.nodes[near], q_new, chains, direct=it == 1)
+        if direct_ok:
+            return PlannerOutput(np.stack([problem.q_start, problem.q_goal]),
+                                 stats={"iterations": 0, "nodes": 2, "direct": True})
         if ok.any():
             new_idx = ta.add(q_new[ok], near[ok])
-            hit = _connect(problem, tb, ta.nodes[new_idx], step)
+            hit = _grow(tb, [c for c, good in zip(chains, ok) if good], chain_ok[ok])
             if hit is not None:
                 k, tip = hit
                 pa, pb = ta.path_to(int(new_idx[k])), tb.path_to(tip)
@@ -103,29 +110,56 @@ def rrt_connect(problem: MotionProblem) -> PlannerOutput:
         a = 1 - a
 
 
-def _connect(problem: MotionProblem, tree: Tree, targets: np.ndarray, step: float):
-    """Grow `tree` greedily towards each target along straight chains of `step`-long edges, all chains
-    checked in one pass. Returns (target index, tree node at that target) for the first target reached."""
-    near = tree.nearest(targets)
-    starts, ends, groups, chains = [], [], [], []
-    for k, (i, t) in enumerate(zip(near, targets)):
-        a = tree.nodes[i]
-        n = max(1, int(np.ceil(np.linalg.norm(t - a) / step)))
-        pts = a + np.linspace(0.0, 1.0, n + 1)[:, None] * (t - a)
-        pts[-1] = t
-        starts.append(pts[:-1])
-        ends.append(pts[1:])
-        groups.append(np.full(n, k))
-        chains.append(pts)
+@dataclasses.dataclass(frozen=True)
+class _Chain:
+    """A connect attempt: straight edges of at most `step` [rad] from tree node `root` to a target, points
+    [n + 1, dof] (the root's configuration first, the target last)."""
+
+    root: int
+    points: np.ndarray
+
+
+def _chains(tree: Tree, targets: np.ndarray, step: float) -> list[_Chain]:
+    """From the nearest node of `tree` to each target [K, dof], n = ceil(distance / step) equal edges to it
+    (all chains built at once; point i of a chain is root + (i * (1 / n)) (target - root), the target exact)."""
+    roots = tree.nearest(targets)
+    a, d = tree.nodes[roots], targets - tree.nodes[roots]
+    n = np.maximum(1, np.ceil(np.linalg.norm(d, axis=1) / step)).astype(np.int64)
+    k = n + 1
+    c = np.repeat(np.arange(len(n)), k)
+    i = np.arange(k.sum()) - np.repeat(np.cumsum(k) - k, k)
+    pts = a[c] + (i * (1.0 / n[c]))[:, None] * d[c]
+    last = i == n[c]
+    pts[last] = targets
+    return [_Chain(int(r), p) for r, p in zip(roots, np.split(pts, np.cumsum(k)[:-1]))]
+
+
+def _check_iteration(problem: MotionProblem, qa: np.ndarray, qb: np.ndarray, chains: list[_Chain], direct: bool):
+    """One kernel pass over the extensions qa[k] -> qb[k], every chain (edges checked in order) and optionally
+    the direct edge start -> goal. Returns (extension valid [K], per chain the number of valid edges from its
+    root [K], direct edge valid)."""
+    k = len(qa)
+    starts = [qa] + [c.points[:-1] for c in chains]
+    ends = [qb] + [c.points[1:] for c in chains]
+    groups = [np.arange(k)] + [np.full(len(c.points) - 1, k + j) for j, c in enumerate(chains)]
+    if direct:
+        starts, ends = starts + [problem.q_start[None]], ends + [problem.q_goal[None]]
+        groups.append(np.array([k + len(chains)]))
     ok = problem.checker.edges_valid(np.concatenate(starts), np.concatenate(ends), groups=np.concatenate(groups))
-    pos, hit = 0, None
-    for k, (i, pts) in enumerate(zip(near, chains)):
-        n = len(pts) - 1
-        good = int(ok[pos:pos + n].sum())  # chains are checked in order: the valid edges are a prefix
-        pos += n
-        if good:
-            idx = tree.add(pts[1:good + 1], np.concatenate([[i], np.arange(tree.n, tree.n + good - 1)]))
-            if good == n and hit is None:
+    sizes = np.array([len(c.points) - 1 for c in chains], np.int64)
+    chain_ok = np.add.reduceat(ok[k:k + sizes.sum()], np.concatenate([[0], np.cumsum(sizes)[:-1]]))
+    return ok[:k], chain_ok, bool(direct and ok[-1])
+
+
+def _grow(tree: Tree, chains: list[_Chain], good: np.ndarray):
+    """Add each chain's valid prefix (good[k] edges; edges of a chain are checked in order) to `tree`.
+    Returns (chain index, tree node at its target) for the first chain that reached its target, else None."""
+    hit = None
+    for k, (chain, g) in enumerate(zip(chains, good)):
+        g, n = int(g), len(chain.points) - 1
+        if g:
+            idx = tree.add(chain.points[1:g + 1], np.concatenate([[chain.root], np.arange(tree.n, tree.n + g - 1)]))
+            if g == n and hit is None:
                 hit = (k, int(idx[-1]))
     return hit
 
