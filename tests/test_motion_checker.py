@@ -187,7 +187,7 @@ def test_every_query_is_one_upload_one_launch_one_download(robot, checker):
 
 
 def test_checkers_of_a_robot_share_tables_and_buffers(robot):
-    from tiptop_warp.planning.motion.checker import robot_tables
+    from tiptop_warp.planning.motion.checker_tables import robot_tables
 
     a, b = CollisionChecker(robot, WORLD), CollisionChecker(robot, WORLD.without("ball"))
     assert a.tables is b.tables is robot_tables(robot)
@@ -203,7 +203,7 @@ def test_checkers_of_a_robot_share_tables_and_buffers(robot):
 
 
 def test_bare_robot_lipschitz_bound_and_host_tcp_positions(robot):
-    from tiptop_warp.planning.motion.checker import tcp_positions
+    from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 
     bare = CollisionChecker(robot, PlanningWorld())
     np.testing.assert_allclose(bare.lipschitz, [1.14, 1.14, 0.82, 0.74, 0.35, 0.35, 0.26], atol=0.005)

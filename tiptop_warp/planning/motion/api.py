@@ -22,7 +22,8 @@ import numpy as np
 from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitError, MotionPlanningError,
                                 PlanningTimeoutError, StartInCollisionError)
 from tiptop_warp.planning.motion import reference
-from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck, tcp_positions
+from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck
+from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
 from tiptop_warp.planning.motion.registry import auto_order, get_planner
 from tiptop_warp.planning.motion.shortcut import smooth as smooth_path
@@ -331,7 +332,7 @@ def _concat(a: TrajectoryStep, b: TrajectoryStep) -> TrajectoryStep:
 
 def tcp_length(robot, positions: np.ndarray) -> float:
     """Distance [m] the TCP travels through joint positions [T, dof] (sum of straight pieces), from forward
-    kinematics on the host (checker.tcp_positions: no device round trip)."""
+    kinematics on the host (host_kinematics.tcp_positions: no device round trip)."""
     if len(positions) < 2:
         return 0.0
     p = tcp_positions(robot, positions)

@@ -10,7 +10,8 @@ import numpy as np
 from tiptop_warp.errors import InputError, MotionPlanningError, NoPathError, StartInCollisionError
 from tiptop_warp.planning.motion import reference
 from tiptop_warp.planning.motion.api import MotionResult, _endpoint, tcp_length
-from tiptop_warp.planning.motion.checker import CollisionChecker, tcp_positions
+from tiptop_warp.planning.motion.checker import CollisionChecker
+from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.motion.problem import path_length
 from tiptop_warp.planning.world import PlanningWorld

@@ -26,234 +26,31 @@ alone (per-link sphere tables and bounding spheres, self-collision link pairs, t
 once per robot (`robot_tables`), and the device buffers are shared by every checker of a robot and grown by
 doubling: a checker costs the world upload, the held object's spheres and one recorded launch, and checkers
 of one robot must not be used from several threads at once.
+
+Layout. This module holds CollisionChecker, its results (CheckCounts, PathCheck) and the edge helpers
+(sampling, groups, strides, batches); the per-robot tables are in checker_tables.py, the staging buffers and
+the recorded launch in checker_buffers.py, and host-side TCP forward kinematics (`tcp_positions`) in
+host_kinematics.py. RobotTables, robot_tables and tcp_positions are re-exported here.
 """
 
 from __future__ import annotations
 
 import copy
 import dataclasses
-import weakref
 
 import numpy as np
 import warp as wp
 
 from kernels import validity as kv
-from kernels.kinematics import transforms_to_matrices
 from tiptop_warp.errors import InputError
+from tiptop_warp.planning.motion.checker_buffers import _Buffers, _RecordedLaunch, _shared_buffers
+from tiptop_warp.planning.motion.checker_tables import RobotTables, _bounding_sphere, robot_tables  # noqa: F401  (RobotTables re-exported)
+from tiptop_warp.planning.motion.host_kinematics import tcp_positions  # noqa: F401  (re-exported)
 from tiptop_warp.planning.world import PlanningWorld
-from tiptop_warp.robot.urdf import JOINT_FIXED, JOINT_PRISMATIC, JOINT_REVOLUTE
 
 RESOLUTION = 0.01  # [m] largest motion of any robot point between two checked samples of an edge
 ANGULAR_RESOLUTION = 0.01  # [rad] largest joint motion between two checked samples
 MAX_BATCH = 1 << 17  # samples per kernel launch; longer edge lists are split into several launches
-MIN_SAMPLES, MIN_EDGES = 1 << 13, 1 << 10  # smallest device buffers [configurations], [edges]
-
-
-# ---------------------------------------------------------------------------- per-robot tables
-@dataclasses.dataclass(frozen=True)
-class RobotTables:
-    """What the fused kernel and the resolution need of a robot alone, built once per robot (`robot_tables`).
-
-    Attributes:
-        spheres: kernel arguments of the robot spheres, sorted by link (sphere_local [S] [m], sphere_radius
-            [S] [m], link_sphere_start / link_sphere_count [L], link_bound_local [L] [m], link_bound_radius [L]
-            [m]: each link's bounding sphere in its frame).
-        self_pairs: link pairs checked for self-collision, vec2i [K]; no_pairs: the same type, empty.
-        vs_links: links a held object is checked against (those with spheres that are not rigid with the
-            TCP), int [V]; no_links: empty.
-        no_attached: empty held-object arrays (attached_local, attached_radius).
-        rigid_with_tcp: links whose pose relative to the TCP does not depend on q.
-        reach: per link, the farthest sphere surface from the link's origin [m], shape [L] (0 without spheres).
-        ancestors: ancestors[l, a]: link a is link l or one of its ancestors, bool [L, L].
-        joint_offset: distance [m] from each link's parent frame to its joint frame, shape [L].
-        tcp_chain: links from the root to the TCP, in order.
-    """
-
-    spheres: dict
-    self_pairs: wp.array
-    no_pairs: wp.array
-    vs_links: wp.array
-    no_links: wp.array
-    no_attached: dict
-    rigid_with_tcp: frozenset
-    reach: np.ndarray
-    ancestors: np.ndarray
-    joint_offset: np.ndarray
-    tcp_chain: tuple
-
-
-_TABLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
-def robot_tables(robot) -> RobotTables:
-    """The RobotTables of `robot` (built on first use, then cached for the robot's lifetime)."""
-    tables = _TABLES.get(robot)
-    if tables is None:
-        tables = _TABLES[robot] = _build_robot_tables(robot)
-    return tables
-
-
-def _build_robot_tables(robot) -> RobotTables:
-    d, f32 = robot.device, np.float32
-    n_links = len(robot.link_names)
-    order = np.argsort(robot.sphere_link_index, kind="stable")
-    links, local, radius = robot.sphere_link_index[order], robot.sphere_local[order], robot.sphere_radius[order]
-    count = np.bincount(links, minlength=n_links)
-    start = np.concatenate([[0], np.cumsum(count)[:-1]])
-    bound_c, bound_r = _link_bounds(links, local, radius, n_links)
-    ancestors = _ancestors(robot.tree.parent)
-    rigid = _links_rigid_with(robot, ancestors, robot.tcp_index)
-    pair_links = robot.sphere_link_index[robot.self_collision_pairs]
-    pair_ids = np.unique(np.sort(pair_links, axis=1) @ np.array([n_links, 1]))  # unique (a, b), a <= b
-    pairs = np.stack([pair_ids // n_links, pair_ids % n_links], 1).astype(np.int32)
-    vs_links = np.array([l for l in range(n_links) if count[l] and l not in rigid], np.int32)
-    reach = np.zeros(n_links)
-    np.maximum.at(reach, links, np.linalg.norm(local, axis=1) + radius)
-    int_array = lambda x: wp.array(np.asarray(x, np.int32), dtype=int, device=d)
-    return RobotTables(
-        spheres=dict(sphere_local=wp.array(local.astype(f32), dtype=wp.vec3, device=d),
-                     sphere_radius=wp.array(radius.astype(f32), dtype=float, device=d),
-                     link_sphere_start=int_array(start), link_sphere_count=int_array(count),
-                     link_bound_local=wp.array(bound_c.astype(f32), dtype=wp.vec3, device=d),
-                     link_bound_radius=wp.array(bound_r.astype(f32), dtype=float, device=d)),
-        self_pairs=wp.array(pairs.reshape(-1, 2), dtype=wp.vec2i, device=d),
-        no_pairs=wp.zeros(0, dtype=wp.vec2i, device=d),
-        vs_links=int_array(vs_links), no_links=int_array([]),
-        no_attached=dict(attached_local=wp.zeros(0, dtype=wp.vec3, device=d),
-                         attached_radius=wp.zeros(0, dtype=float, device=d)),
-        rigid_with_tcp=frozenset(rigid), reach=reach, ancestors=ancestors,
-        joint_offset=np.linalg.norm(robot.tree.parent_from_joint[:, :3, 3], axis=1),
-        tcp_chain=tuple(int(a) for a in np.flatnonzero(ancestors[robot.tcp_index])),
-    )
-
-
-def _link_bounds(links: np.ndarray, local: np.ndarray, radius: np.ndarray, n_links: int):
-    """Bounding sphere (centre [L, 3] in the link frame [m], radius [L] [m]) of each link's spheres (0 if none)."""
-    centre, bound = np.zeros((n_links, 3)), np.zeros(n_links)
-    for l in np.unique(links):
-        centre[l], bound[l] = _bounding_sphere(local[links == l], radius[links == l])
-    return centre, bound
-
-
-def _ancestors(parent: np.ndarray) -> np.ndarray:
-    """ancestors[l, a]: a is l or an ancestor of l (links in topological order), bool [L, L]."""
-    n = len(parent)
-    out = np.eye(n, dtype=bool)
-    for l in range(n):
-        if parent[l] >= 0:
-            out[l] |= out[parent[l]]
-    return out
-
-
-def _links_rigid_with(robot, ancestors: np.ndarray, link: int) -> set[int]:
-    """Links whose pose relative to `link` does not depend on q (same nearest actuated ancestor joint)."""
-    actuated = robot._q_index >= 0
-    anchor = [int(np.flatnonzero(row & actuated)[-1]) if (row & actuated).any() else -1 for row in ancestors]
-    return {l for l in range(len(anchor)) if anchor[l] == anchor[link]}
-
-
-# ---------------------------------------------------------------------------- device buffers
-def _record_dtype(dof: int) -> np.dtype:
-    """One edge as the kernel reads it: ends [rad] (float32), first sample, stride, group, group failure."""
-    return np.dtype([("qa", "<f4", (dof,)), ("qb", "<f4", (dof,)), ("offset", "<i4"), ("stride", "<i4"),
-                     ("group", "<i4"), ("fail", "<i4")])
-
-
-_FIELDS = {"edge_qa": "qa", "edge_qb": "qb", "edge_offsets": "offset", "edge_strides": "stride",
-           "edge_group": "group", "group_fail": "fail"}
-
-
-class _Buffers:
-    """Device buffers for `samples` configurations and `edges` edge records, and their host side (pinned
-    staging on a GPU, the device memory itself on the CPU)."""
-
-    def __init__(self, device, dof: int, n_links: int, samples: int, edges: int):
-        self.samples, self.edges, self.dof = samples, edges, dof
-        self.record = _record_dtype(dof)
-        self.words = self.record.itemsize // 4
-        self.device = wp.get_device(device)
-        self.records = wp.zeros((edges + 1) * self.words, dtype=wp.int32, device=device)
-        self.q = wp.zeros((samples, dof), dtype=float, device=device)
-        self.clearance = wp.zeros(samples, dtype=float, device=device)
-        self.link_pose = wp.empty((samples, n_links), dtype=wp.transform, device=device)
-        self.fields = {arg: self._field(name) for arg, name in _FIELDS.items()}
-        self.staged = not self.device.is_cpu
-        self.stream = self.device.stream if self.staged else None
-        host = self._pinned if self.staged else (lambda a: a)
-        self._host = {"records": host(self.records), "q": host(self.q), "clearance": host(self.clearance)}
-        self.host_records = self._host["records"].numpy().view(self.record)
-        self.host_q = self._host["q"].numpy()
-        self.host_clearance = self._host["clearance"].numpy()
-
-    def _field(self, name: str) -> wp.array:
-        """A strided device view of one record field: [edges (+1 for offsets)] or [edges, dof]."""
-        dtype, offset = self.record.fields[name]
-        rows = self.edges + 1 if name == "offset" else self.edges
-        ptr = self.records.ptr + offset
-        if dtype.shape:
-            return wp.array(ptr=ptr, dtype=float, shape=(rows, self.dof), strides=(self.record.itemsize, 4),
-                            device=self.device)
-        return wp.array(ptr=ptr, dtype=int, shape=(rows,), strides=(self.record.itemsize,), device=self.device)
-
-    @staticmethod
-    def _pinned(a: wp.array) -> wp.array:
-        return wp.empty(a.shape, dtype=a.dtype, device="cpu", pinned=True)
-
-    def put(self, name: str, count: int) -> None:
-        """Send the first `count` entries (records or configurations) of a staging buffer to the device."""
-        if self.staged and count:
-            dev = self.records if name == "records" else self.q
-            wp.copy(dev, self._host[name], count=count * (self.words if name == "records" else self.dof))
-
-    def get(self, name: str, count: int) -> np.ndarray:
-        """The first `count` clearances [m] or records, copied to the host (waits for the device)."""
-        words = self.words if name == "records" else 1
-        if self.staged and count:
-            wp.copy(self._host[name], self.records if name == "records" else self.clearance, count=count * words)
-            wp.synchronize_stream(self.stream)
-        host = self.host_records if name == "records" else self.host_clearance
-        return host[:count].copy()
-
-
-_BUFFERS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
-def _shared_buffers(robot, samples: int, edges: int) -> _Buffers:
-    """The robot's device buffers, replaced by larger ones (capacities doubled) when too small."""
-    buf = _BUFFERS.get(robot)
-    if buf is None or buf.samples < samples or buf.edges < edges:
-        grow = lambda need, have, least: max(have, least, 1 << int(np.ceil(np.log2(max(need, 1)))))
-        have_s, have_e = (buf.samples, buf.edges) if buf is not None else (0, 0)
-        buf = _BUFFERS[robot] = _Buffers(robot.device, robot.dof, len(robot.link_names),
-                                         grow(samples, have_s, MIN_SAMPLES), grow(edges, have_e, MIN_EDGES))
-    return buf
-
-
-class _RecordedLaunch:
-    """The fused kernel recorded over one set of buffers; a launch only repacks the scalars that changed."""
-
-    SCALARS = ("mode", "edge_first", "edge_last", "threshold", "cutoff")
-
-    def __init__(self, buffers: _Buffers, args: dict):
-        self.buffers = buffers
-        labels = [a.label for a in kv.check_configurations_kernel.adj.args]
-        args = dict(args, q=buffers.q, link_pose=buffers.link_pose, clearance=buffers.clearance,
-                    mode=0, edge_first=0, edge_last=0, threshold=0.0, cutoff=0.0, **buffers.fields)
-        self.cmd = wp.launch(kv.check_configurations_kernel, dim=1, device=buffers.device, record_cmd=True,
-                             inputs=[args[k] for k in labels])
-        self.index = {k: labels.index(k) for k in self.SCALARS}
-        self.values = {k: args[k] for k in self.SCALARS}
-        self.dim = 1
-
-    def __call__(self, m: int, **scalars) -> None:
-        for k, v in scalars.items():
-            if self.values[k] != v:
-                self.cmd.set_param_at_index(self.index[k], v)
-                self.values[k] = v
-        if m != self.dim:
-            self.cmd.set_dim(m)
-            self.dim = m
-        self.cmd.launch()
 
 
 # ---------------------------------------------------------------------------- results
@@ -529,15 +326,6 @@ class CollisionChecker:
         return float(self.check_paths([path], exact=True).clearance[0])
 
 
-# ---------------------------------------------------------------------------- helpers
-def _bounding_sphere(centres: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, float]:
-    """A sphere enclosing spheres (centres [K, 3], radii [K]): centred on their bounding box."""
-    centres, radii = np.asarray(centres, np.float64).reshape(-1, 3), np.asarray(radii, np.float64)
-    c = 0.5 * ((centres - radii[:, None]).min(0) + (centres + radii[:, None]).max(0))
-    # float32 rounding in the kernel: pad by a micrometre so the bound stays a bound
-    return c, float((np.linalg.norm(centres - c, axis=1) + radii).max() + 1e-6)
-
-
 def _edge_points(qa: np.ndarray, qb: np.ndarray, steps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Every edge's steps + 1 evenly spaced configurations, edge after edge, shape [sum(steps + 1), dof], and
     which of them is its edge's last (t = 1), bool."""
@@ -590,52 +378,3 @@ def _batches(offsets: np.ndarray, cap: int) -> list[tuple[int, int]]:
         e0 = e1
     return out
 
-
-def tcp_positions(robot, q) -> np.ndarray:
-    """World TCP positions [m] of configurations q [N, dof] [rad], shape [N, 3]: forward kinematics on the host
-    (NumPy, float64; no device work, so no round trip). The TCP origin is carried from the TCP frame to the
-    world frame, joint motion by joint motion, with the fixed transforms between actuated joints merged, so
-    only points are moved (no batched matrix products). Agrees with robot.tcp_pose to float32 rounding
-    (about 1e-6 m)."""
-    q = np.atleast_2d(np.asarray(q, dtype=np.float64))
-    v = np.zeros((len(q), 3))
-    for step in _tcp_steps(robot):
-        if isinstance(step, tuple):
-            col, axis, kind = step
-            v = _rotate(v, axis, q[:, col]) if kind == JOINT_REVOLUTE else v + q[:, col, None] * axis
-        else:
-            v = v @ step[:3, :3].T + step[:3, 3]
-    return v
-
-
-def _tcp_steps(robot) -> list:
-    """The maps that take a point from the TCP frame to the world frame, in order: 4x4 matrices (the fixed
-    transforms between two actuated joints, merged) and actuated joints as (q column, axis, joint type)."""
-    tree, fixed = robot.tree, robot._joint_fixed_values()
-    steps, pending = [], np.eye(4)
-    for l in reversed(robot_tables(robot).tcp_chain):
-        col, kind, axis = int(robot._q_index[l]), int(tree.joint_type[l]), tree.joint_axis[l]
-        if col >= 0 and kind != JOINT_FIXED:
-            steps += [pending, (col, axis, kind)]
-            pending = tree.parent_from_joint[l]
-        else:
-            pending = tree.parent_from_joint[l] @ _joint_matrix(kind, axis, fixed[l]) @ pending
-    base = transforms_to_matrices(np.asarray(robot.arrays.base_pose, np.float64))
-    return steps + [base @ pending]
-
-
-def _joint_matrix(kind: int, axis: np.ndarray, value: float) -> np.ndarray:
-    """4x4 motion of a joint held at `value` [rad or m]."""
-    T = np.eye(4)
-    if kind == JOINT_REVOLUTE:
-        T[:3, :3] = _rotate(np.eye(3), axis, np.full(3, value)).T
-    elif kind == JOINT_PRISMATIC:
-        T[:3, 3] = value * axis
-    return T
-
-
-def _rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Points v [N, 3] rotated about a unit axis through the origin by angles [N] [rad] (Rodrigues)."""
-    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
-    K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return v * c + (v @ K.T) * s + np.outer(v @ axis, axis) * (1.0 - c)
