@@ -17,7 +17,8 @@ from test_trajopt import OBSTACLE, TABLE, TERMS, endpoints, make_world  # noqa: 
 
 def every_kind_world(device):
     """One primitive of each kind around the Franka's workspace (table, post, plane, ball, capsule, can)."""
-    boxes = [TABLE, OBSTACLE, (np.array([0.45, 0.25, 0.3, 0.0, 0.0, 0.3826834, 0.9238795]), np.array([0.05, 0.1, 0.04]))]
+    tilted = (np.array([0.45, 0.25, 0.3, 0.0, 0.0, 0.3826834, 0.9238795]), np.array([0.05, 0.1, 0.04]))
+    boxes = [TABLE, OBSTACLE, tilted]
     return col.CollisionWorld.from_numpy(
         boxes=(np.stack([b[0] for b in boxes]), np.stack([b[1] for b in boxes])),
         planes=(np.array([[0.0, 0.0, 1.0]]), np.array([-0.05])),

@@ -13,10 +13,13 @@ One query (q_start, q_goal, world) optimizes K seed trajectories of T waypoints 
 differentiated in closed form by the kernels of kernels/trajopt_grad.py (analytic SDF gradients and a
 spatial-force Jacobian transpose; `gradient="tape"` differentiates the same forward kernels with wp.Tape
 instead, the slower reference). Rounds run Adam in blocks of `check_every` iterations and stop after the first
-block that certifies a seed. Retry rounds (or every round, with `sampling="always"`) first apply a few
+block that certifies a seed. With `sampling="retry"` retry rounds (with "always" every round) first apply a few
 gradient-free sampling updates (kernels/sampling.py: smooth noisy rollouts of every seed and their
-exponentially cost-weighted mean, STOMP style), which can move a seed across an obstacle. Seeds (`seeding`): seed 0 is the straight joint-space line, seed 1 bends through
-the robot's home configuration, the others through random via configurations blended in with a smooth bump.
+exponentially cost-weighted mean, STOMP style), which can move a seed across an obstacle (off by default:
+on the shipped problems the retry seeds already suffice and sampling only added time).
+
+Seeds (`seeding`): seed 0 is the straight joint-space line, seed 1 bends through the robot's home
+configuration, the others through random via configurations blended in with a smooth bump.
 
 Success is certified, not sampled: every seed is checked at `check_substeps` configurations per interval
 (eta = 0, world and self), and each segment between two samples is bounded with a Lipschitz constant of
@@ -29,8 +32,8 @@ returned as is when it is certified.
 On CUDA each iteration (gradient kernels, Adam) is captured into a CUDA graph and replayed; the world
 is copied into padded fixed-capacity buffers so that graphs survive `set_world` (re-captured only when a
 primitive type outgrows its buffer, or when the robot's sphere count changes with `set_attached`). Inside a
-round only the block checks cross between host and device; retry rounds replay the same graphs. On the CPU the same
-launches run directly.
+round only the block checks cross between host and device; retry rounds replay the same graphs. On the CPU
+the same launches run directly.
 
 Modules: `config` (TrajOptConfig, TrajOptResult), `spheres` (sphere model, self-collision groups, Lipschitz
 bound), `buffers` (padded world, arenas), `pipeline` (buffers, launches, graphs), `seeding` (via points),

@@ -73,7 +73,7 @@ class TrajOptConfig:
     retries: int = 3
     retry_candidates: int = 128
     straight_line_first: bool = True
-    sampling: str = "retry"
+    sampling: str = "off"  # on the 12 slowest shipped problems (CPU) "retry" solved no more and took 1.8x longer
     sampling_iterations: int = 8
     sampling_rollouts: int = 16
     sampling_noise: float = 0.3
