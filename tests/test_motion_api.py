@@ -79,6 +79,20 @@ def test_walled_off_goal_times_out_within_budget(robot_cpu, planner):
     assert time.perf_counter() - t0 < budget + 0.5
 
 
+@pytest.mark.parametrize("budget", [0.3, 3.0])
+def test_walled_off_goal_trajopt_fails_named_within_budget(robot_cpu, budget):
+    """trajopt stops starting blocks and retry rounds at the deadline: a short budget ends in
+    PlanningTimeoutError, a long one in NoPathError once every retry round failed; neither overruns."""
+    checker = CollisionChecker(robot_cpu, WALLED)
+    t0 = time.perf_counter()
+    with pytest.raises((PlanningTimeoutError, NoPathError), match="trajopt") as err:
+        plan_motion(robot_cpu, WALLED, Q_LEFT, Q_RIGHT, planner="trajopt", time_budget=budget, checker=checker)
+    elapsed = time.perf_counter() - t0
+    assert elapsed < budget + 0.5
+    if err.type is PlanningTimeoutError:  # only once the deadline has really passed
+        assert elapsed >= budget
+
+
 def test_slightly_penetrating_start_is_repaired(robot_cpu, pair):
     qs, qg = pair
     spheres = robot_cpu.spheres(qs)[0]

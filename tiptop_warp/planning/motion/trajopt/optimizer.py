@@ -34,13 +34,16 @@ class TrajectoryOptimizer(TrajOptPipeline):
     def _set_query(self, qs: np.ndarray, qg: np.ndarray, offsets: np.ndarray, u: np.ndarray) -> None:
         self.query.assign(np.concatenate([qs, qg, offsets.ravel(), u]).astype(np.float32))
 
-    def optimize(self, q_start, q_goal, *, seed: int = 0, margin: float = 0.0) -> TrajOptResult:
+    def optimize(self, q_start, q_goal, *, seed: int = 0, margin: float = 0.0,
+                 deadline: float | None = None) -> TrajOptResult:
         """Plan a trajectory from q_start to q_goal (each [dof] rad, inside the limits) in the current world.
 
         Args:
             q_start, q_goal: endpoint configurations, shape [dof].
             seed: random seed of the via-point seeds (same seed, same answer on the CPU).
             margin: clearance [m] the dense check requires for success (keep it below `config.eta`).
+            deadline: time.perf_counter() value [s] after which no further block or retry round starts; the
+                best seed so far is returned (success False when none is certified).
 
         Raises:
             InputError: wrong shape, NaN / infinite values. JointLimitError: an endpoint outside the limits.
@@ -65,16 +68,17 @@ class TrajectoryOptimizer(TrajOptPipeline):
         else:
             self._run("seed", self._seed)
 
-        best_round = self._optimize_round(margin, sample=c.sampling == "always")
+        deadline = float("inf") if deadline is None else float(deadline)
+        best_round = self._optimize_round(margin, sample=c.sampling == "always", deadline=deadline)
         iterations = best_round[4]
         for round_ in range(1, c.retries + 1):  # between rounds only
-            if best_round[3].any():
+            if best_round[3].any() or time.perf_counter() > deadline:
                 break
             rng = np.random.default_rng([seed, round_])
             seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of)
             self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
             self.x.assign(seeds.ravel().astype(np.float32))
-            candidate = self._optimize_round(margin, sample=c.sampling != "off")
+            candidate = self._optimize_round(margin, sample=c.sampling != "off", deadline=deadline)
             iterations += candidate[4]
             if candidate[3].any() or np.nanmax(candidate[2]) > np.nanmax(best_round[2]):
                 best_round = candidate
@@ -104,10 +108,10 @@ class TrajectoryOptimizer(TrajOptPipeline):
                                              self._lipschitz_host, self._clearances_of)
         return clearance
 
-    def _optimize_round(self, margin: float, *, sample: bool = False):
+    def _optimize_round(self, margin: float, *, sample: bool = False, deadline: float = float("inf")):
         """With `sample`, `config.sampling_iterations` sampling updates first; then Adam iterations from the
         seeded buffers in blocks of `config.check_every`, each followed by the dense check of every seed; stops
-        at the first block after which a seed is certified.
+        at the first block after which a seed is certified, or once `deadline` (time.perf_counter) has passed.
 
         Returns:
             (waypoints [K, T, dof], costs [K], certified clearances [K] [m], ok [K]: finite, within limits and
@@ -122,7 +126,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
             block = min(c.check_every, c.iterations - done)
             self._iterations(block)
             done += block
-            last = done >= c.iterations
+            last = done >= c.iterations or time.perf_counter() > deadline
             x, costs, clearance, ok = self._evaluate(margin, refine=last)
             if ok.any() or last:
                 return x, costs, clearance, ok, done

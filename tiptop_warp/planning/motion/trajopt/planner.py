@@ -19,7 +19,8 @@ def plan_trajopt(problem):
     margin + 2 cm so that the cost pushes past it.
 
     Raises:
-        NoPathError: no seed is collision-free at its dense check. PlanningTimeoutError: no time left.
+        NoPathError: no seed is collision-free at its dense check after every round.
+        PlanningTimeoutError: the deadline passed before a seed was certified (no further round was started).
     """
     from tiptop_warp.errors import NoPathError
     from tiptop_warp.planning.motion.problem import PlannerOutput
@@ -40,8 +41,10 @@ def plan_trajopt(problem):
     opt.set_attached(None if attached is None else attached.centres, None if attached is None else attached.radii)
     world = getattr(problem.checker, "collision_world", None)  # already on the device
     opt.set_world(world if isinstance(world, col.CollisionWorld) else problem.world.collision_world(str(opt.device)))
-    res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed, margin=max(0.0, margin))
+    res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed, margin=max(0.0, margin),
+                       deadline=problem.deadline)
     if not res.success:
+        problem.check_deadline("trajopt", f"best clearance {1000 * res.min_clearance:.1f} mm")
         raise NoPathError(f"trajopt: no seed is collision-free at its dense check (best clearance "
                           f"{1000 * res.min_clearance:.1f} mm, margin {1000 * margin:.1f} mm)")
     return PlannerOutput(res.path, smooth=False, blend=True,
