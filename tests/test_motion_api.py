@@ -130,7 +130,8 @@ def test_auto_order_depends_on_the_device(robot_cpu, pair):
 
 
 def test_custom_planners_and_auto_fallback(robot_cpu, pair, monkeypatch):
-    monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
+    # trajopt as if never imported (other tests may have loaded it), and its module missing
+    monkeypatch.setattr(registry, "_PLANNERS", {k: v for k, v in registry._PLANNERS.items() if k != "trajopt"})
     monkeypatch.setattr(registry, "_LAZY", {"trajopt": ("tiptop_warp.planning.motion.no_such_module", "plan")})
     monkeypatch.setattr(registry, "AUTO_ORDER_CPU", registry.AUTO_ORDER)  # trajopt first, as on a GPU
     qs, qg = pair

@@ -389,7 +389,7 @@ def test_registry_entry_point(robot_cpu, endpoints):
     checker = types.SimpleNamespace(margin=0.005, collision_world=world.collision_world("cpu"))
     problem = types.SimpleNamespace(robot=robot_cpu, world=world, checker=checker, q_start=qs, q_goal=qg, seed=0,
                                     options={"iterations": 30, "check_every": 30, "rrt_range": 0.3},
-                                    check_deadline=lambda name: None)
+                                    deadline=float("inf"), check_deadline=lambda name, detail="": None)
     try:
         out = plan_trajopt(problem)
     except ImportError:
