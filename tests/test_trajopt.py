@@ -301,8 +301,10 @@ def test_bad_inputs(robot_cpu, endpoints, optimizer):
 
 
 @pytest.mark.skipif(not wp.is_cuda_available(), reason="CUDA graphs need a GPU")
-def test_cuda_graph_matches_plain_launches(endpoints):
-    """The captured iteration (graph replay) computes what the same launches compute one by one."""
+@pytest.mark.parametrize("sampling", ["off", "always"])
+def test_cuda_graph_matches_plain_launches(endpoints, sampling):
+    """The captured iteration and sampling update (graph replays) compute what the same launches compute
+    one by one."""
     from tiptop_warp.robot import load_robot
 
     robot = load_robot("franka_panda", device="cuda")
@@ -310,7 +312,8 @@ def test_cuda_graph_matches_plain_launches(endpoints):
     world = make_world("cuda", OBSTACLE)
     answers = []
     for graph in (True, False):
-        c = TrajOptConfig.for_device("cuda", iterations=3, graph_chunk=3, use_graph=graph)
+        c = TrajOptConfig.for_device("cuda", iterations=3, graph_chunk=3, use_graph=graph, sampling=sampling,
+                                     sampling_iterations=2, straight_line_first=False)
         opt = TrajectoryOptimizer(robot, c, world=world)
         assert opt.use_graph == graph
         res = opt.optimize(qs, qg, seed=1)

@@ -119,6 +119,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
         """
         c = self.config
         if sample and c.sampling_iterations > 0:
+            self._sampler()  # allocate the rollout pipeline outside any graph capture
             for _ in range(c.sampling_iterations):
                 self._run("sample", self._sample)
         done = 0
