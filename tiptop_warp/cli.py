@@ -3,6 +3,7 @@
     tiptop-warp run SCENARIO [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
     tiptop-warp replay PLAN.json [--scene SCENARIO] [--json OUT.json] [--html OUT.html]
     tiptop-warp demo [--device cpu|cuda] [--out out/demo.html]
+    tiptop-warp motion-view PROBLEMS_DIR NAME [--planner P] [--html OUT.html]
     tiptop-warp motion-bench PROBLEMS_DIR [--planner trajopt|rrtc|rrtstar|prm|auto] [--device cpu|cuda]
                              [--json OUT] [--limit N] [--time-budget S] [--seed K] [--margin M] [-v]
 """
@@ -55,6 +56,34 @@ def _motion_bench(args) -> int:
     return 0
 
 
+def _motion_view(args) -> int:
+    from tiptop_warp.errors import InputError
+    from tiptop_warp.planning.motion import bench, plan_motion
+    from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
+    from tiptop_warp.robot import load_robot
+    from tiptop_warp.viz.motion import write_motion_html
+
+    problems = {p["name"]: p for p in bench.find_problems(args.problems)}
+    if args.name not in problems:
+        first = {}  # the first problem of each family (the part of the name before "/")
+        for name in sorted(problems):
+            first.setdefault(name.split("/")[0], name)
+        raise InputError(f"no problem {args.name!r} in {args.problems} ({len(problems)} problems, e.g. "
+                         f"{', '.join(first.values())})")
+    problem = problems[args.name]
+    robot = load_robot("franka_panda", device=args.device)
+    world = load_planning_scene(problem["scene"])
+    qs, qg = load_motion_plan_request(problem["request"], robot)
+    res = plan_motion(robot, world, qs, qg, planner=args.planner, time_budget=args.time_budget, seed=args.seed)
+    traj = res.trajectory
+    print(f"{args.name}: {res.planner}, planned in {res.planning_time * 1e3:.1f} ms (+{res.timing_time * 1e3:.1f} ms "
+          f"timing and validation); {traj.duration:.2f} s long, TCP path {res.tcp_path_length:.2f} m, "
+          f"min clearance {res.min_clearance * 1e3:.1f} mm")
+    size = write_motion_html(robot, world, traj.positions, traj.dt, args.html, show_spheres=args.spheres)
+    print(f"wrote {args.html} ({size / 1e6:.1f} MB)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="tiptop-warp", description="Table-top TAMP on Warp kernels.")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -91,6 +120,17 @@ def build_parser() -> argparse.ArgumentParser:
     mb.add_argument("--margin", type=float, default=0.0, metavar="M", help="required clearance [m]")
     mb.add_argument("-v", "--verbose", action="store_true", help="one line per problem on stderr")
     mb.set_defaults(func=_motion_bench)
+
+    mv = sub.add_parser("motion-view", help="plan one MoveIt-format problem and write a Meshcat HTML replay")
+    mv.add_argument("problems", metavar="PROBLEMS_DIR", help="folder with index.yaml or sceneNNNN/requestNNNN.yaml")
+    mv.add_argument("name", metavar="NAME", help="problem name, as motion-bench -v lists them")
+    mv.add_argument("--planner", default="auto", help="trajopt, rrtc, rrtstar, prm or auto (default)")
+    mv.add_argument("--device", default="cpu", help="Warp device: cpu (default) or cuda")
+    mv.add_argument("--time-budget", type=float, default=5.0, metavar="S", help="planning budget [s]")
+    mv.add_argument("--seed", type=int, default=0)
+    mv.add_argument("--spheres", action="store_true", help="also draw the robot's collision spheres")
+    mv.add_argument("--html", default="out/motion.html", help="where to write the page (default out/motion.html)")
+    mv.set_defaults(func=_motion_view)
     return ap
 
 

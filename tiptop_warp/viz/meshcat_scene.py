@@ -80,6 +80,22 @@ class SceneViewer:
         self.vis[f"world/{name}"].set_object(mg.Sphere(float(radius)), mg.MeshLambertMaterial(color=color))
         self.vis[f"world/{name}"].set_transform(T)
 
+    def add_cylinder(self, name: str, world_from_cylinder: np.ndarray, radius: float, height: float,
+                     color: int = 0x996633):
+        """A solid cylinder along the local z axis of `world_from_cylinder` [4, 4], centred on its origin."""
+        y_to_z = np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])  # meshcat's axis is y
+        self.vis[f"world/{name}"].set_object(mg.Cylinder(float(height), float(radius)),
+                                             mg.MeshLambertMaterial(color=color))
+        self.vis[f"world/{name}"].set_transform(np.asarray(world_from_cylinder, dtype=np.float64) @ y_to_z)
+
+    def add_link_sphere(self, link: str, name: str, centre, radius: float, color: int = 0x30A030):
+        """A sphere rigidly attached to a robot link (e.g. a held object), centre [m] in the link frame."""
+        T = np.eye(4)
+        T[:3, 3] = centre
+        node = self.vis[f"robot/{link}/{name}"]
+        node.set_object(mg.Sphere(float(radius)), mg.MeshLambertMaterial(color=color))
+        node.set_transform(T)
+
     def add_path(self, name: str, points: np.ndarray, color: int = 0x00C000):
         """A polyline through points [M, 3] (e.g. the TCP path)."""
         pts = np.asarray(points, dtype=np.float32).T
