@@ -5,7 +5,7 @@ import time
 import numpy as np
 import pytest
 
-from tiptop_warp.errors import (GoalInCollisionError, JointLimitError, MotionPlanningError, NoPathError,
+from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitError, MotionPlanningError, NoPathError,
                                 PlannerUnavailableError, PlanningTimeoutError, StartInCollisionError)
 from tiptop_warp.planning.motion import (CollisionChecker, PlannerOutput, approach_retreat, plan_motion,
                                          register_planner, registry)
@@ -222,3 +222,18 @@ def test_approach_blocked_names_the_obstacle(robot_cpu):
         approach_retreat(robot_cpu, world, q, 0.1)
     with pytest.raises(StartInCollisionError):
         approach_retreat(robot_cpu, PlanningWorld((box("cage", tcp - 0.05, tcp + 0.05),)), q, 0.05)
+
+
+def test_planner_options_are_checked(robot_cpu, pair):
+    """A misspelt option is an error naming it and the planner's options, not silently ignored; 'auto'
+    accepts the options of any planner it tries."""
+    world = PlanningWorld((TABLE,))
+    with pytest.raises(InputError, match="planner 'rrtc' has no option 'rnage'; its options: batch, max_nodes"):
+        plan_motion(robot_cpu, world, *pair, planner="rrtc", options={"rnage": 0.3})
+    with pytest.raises(InputError, match="planner 'prm' has no option 'k_max'"):
+        plan_motion(robot_cpu, world, *pair, planner="prm", options={"k_max": 3})
+    with pytest.raises(InputError, match="no planner that 'auto' tries .* has option 'bogus'"):
+        plan_motion(robot_cpu, world, *pair, planner="auto", options={"bogus": 1})
+    res = plan_motion(robot_cpu, world, *pair, planner="auto", options={"range": 0.4, "iterations": 10})
+    assert res.trajectory.positions.shape[1] == robot_cpu.dof
+    assert {"iterations", "seeds", "sampling"} <= registry.get_planner("trajopt").options

@@ -54,3 +54,26 @@ def test_find_problems_without_index(tmp_path):
         (tmp_path / "a" / n).write_text("{}")
     (p,) = find_problems(str(tmp_path))
     assert p["name"] == os.path.join("a", "0007")
+
+
+def test_motion_bench_passes_planner_options(tmp_path, capsys):
+    """--option values reach the planner: trajopt with iterations=5 and check_every=5 runs 5 iterations a round."""
+    out = tmp_path / "bench.json"
+    assert main(["motion-bench", PROBLEMS, "--planner", "trajopt", "--limit", "2", "--json", str(out),
+                 "--option", "iterations=5", "--option", "check_every=5", "--option", "straight_line_first=false"]) == 0
+    assert "iterations=5" in capsys.readouterr().out
+    result = json.loads(out.read_text())
+    assert result["settings"]["options"] == {"iterations": 5, "check_every": 5, "straight_line_first": False}
+    for p in result["problems"]:
+        assert p["success"] and p["planner_stats"]["iterations"] % 5 == 0
+
+
+@pytest.mark.parametrize("planner,option,message", [
+    ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: batch, max_nodes, range"),
+    ("trajopt", "iteration=5", "planner 'trajopt' has no option 'iteration'"),
+    ("auto", "bogus=1", "no planner that 'auto' tries"),
+    ("rrtc", "range", "--option wants NAME=VALUE, got 'range'"),
+])
+def test_motion_bench_rejects_unknown_options(capsys, planner, option, message):
+    assert main(["motion-bench", PROBLEMS, "--planner", planner, "--limit", "1", "--option", option]) == 2
+    assert message in capsys.readouterr().err

@@ -79,7 +79,7 @@ def test_rrtc_trajectories_are_valid(robot_cpu, problems, name):
 def test_other_planners_trajectories_are_valid(robot_cpu, problems, planner, name):
     world, qs, qg = problems[name]
     res = plan_motion(robot_cpu, world, qs, qg, planner=planner, time_budget=10.0, seed=1,
-                      options={"refine_iterations": 50})
+                      options={"refine_iterations": 50} if planner == "rrtstar" else {})
     assert res.planner == planner
     assert_trajectory_ok(robot_cpu, world, res, qs, qg)
 
@@ -87,7 +87,7 @@ def test_other_planners_trajectories_are_valid(robot_cpu, problems, planner, nam
 @pytest.mark.parametrize("planner", ["rrtc", "rrtstar", "prm"])
 def test_same_seed_same_path(robot_cpu, problems, planner):
     world, qs, qg = problems["shelf/0001"]
-    kw = dict(planner=planner, time_budget=10.0, options={"refine_iterations": 30})
+    kw = dict(planner=planner, time_budget=10.0, options={"refine_iterations": 30} if planner == "rrtstar" else {})
     a = plan_motion(robot_cpu, world, qs, qg, seed=3, **kw)
     b = plan_motion(robot_cpu, world, qs, qg, seed=3, **kw)
     np.testing.assert_array_equal(a.path, b.path)

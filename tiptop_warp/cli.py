@@ -5,7 +5,8 @@
     tiptop-warp demo [--device cpu|cuda] [--out out/demo.html]
     tiptop-warp motion-view PROBLEMS_DIR NAME [--planner P] [--html OUT.html]
     tiptop-warp motion-bench PROBLEMS_DIR [--planner trajopt|rrtc|rrtstar|prm|auto] [--device cpu|cuda]
-                             [--json OUT] [--limit N] [--time-budget S] [--seed K] [--margin M] [-v]
+                             [--json OUT] [--limit N] [--time-budget S] [--seed K] [--margin M]
+                             [--option NAME=VALUE ...] [-v]
 """
 
 from __future__ import annotations
@@ -48,12 +49,28 @@ def _motion_bench(args) -> int:
             print(f"[{k + 1}/{n}] {rec['name']}: {what}", file=sys.stderr)
 
     result = bench.run_bench(args.problems, planner=args.planner, device=args.device, limit=args.limit,
-                             time_budget=args.time_budget, seed=args.seed, margin=args.margin, progress=progress)
+                             time_budget=args.time_budget, seed=args.seed, margin=args.margin,
+                             options=_planner_options(args.option), progress=progress)
     print(bench.format_report(result))
     if args.json:
         bench.write_json(result, args.json)
         print(f"wrote {args.json}")
     return 0
+
+
+def _planner_options(pairs: list[str] | None) -> dict:
+    """--option NAME=VALUE pairs as a dict (values read as YAML scalars: 0.3, 12, true, retry)."""
+    import yaml
+
+    from tiptop_warp.errors import InputError
+
+    options = {}
+    for pair in pairs or []:
+        name, sep, value = pair.partition("=")
+        if not sep or not name.strip():
+            raise InputError(f"--option wants NAME=VALUE, got {pair!r}")
+        options[name.strip()] = yaml.safe_load(value)
+    return options
 
 
 def _motion_view(args) -> int:
@@ -74,7 +91,8 @@ def _motion_view(args) -> int:
     robot = load_robot("franka_panda", device=args.device)
     world = load_planning_scene(problem["scene"])
     qs, qg = load_motion_plan_request(problem["request"], robot)
-    res = plan_motion(robot, world, qs, qg, planner=args.planner, time_budget=args.time_budget, seed=args.seed)
+    res = plan_motion(robot, world, qs, qg, planner=args.planner, time_budget=args.time_budget, seed=args.seed,
+                      options=_planner_options(args.option))
     traj = res.trajectory
     print(f"{args.name}: {res.planner}, planned in {res.planning_time * 1e3:.1f} ms (+{res.timing_time * 1e3:.1f} ms "
           f"timing and validation); {traj.duration:.2f} s long, TCP path {res.tcp_path_length:.2f} m, "
@@ -118,6 +136,8 @@ def build_parser() -> argparse.ArgumentParser:
     mb.add_argument("--time-budget", type=float, default=5.0, metavar="S", help="planning budget per problem [s]")
     mb.add_argument("--seed", type=int, default=0)
     mb.add_argument("--margin", type=float, default=0.0, metavar="M", help="required clearance [m]")
+    mb.add_argument("--option", action="append", metavar="NAME=VALUE",
+                    help="a planner option, e.g. iterations=30 or range=0.4 (repeatable)")
     mb.add_argument("-v", "--verbose", action="store_true", help="one line per problem on stderr")
     mb.set_defaults(func=_motion_bench)
 
@@ -128,6 +148,8 @@ def build_parser() -> argparse.ArgumentParser:
     mv.add_argument("--device", default="cpu", help="Warp device: cpu (default) or cuda")
     mv.add_argument("--time-budget", type=float, default=5.0, metavar="S", help="planning budget [s]")
     mv.add_argument("--seed", type=int, default=0)
+    mv.add_argument("--option", action="append", metavar="NAME=VALUE",
+                    help="a planner option, e.g. iterations=30 or range=0.4 (repeatable)")
     mv.add_argument("--spheres", action="store_true", help="also draw the robot's collision spheres")
     mv.add_argument("--html", default="out/motion.html", help="where to write the page (default out/motion.html)")
     mv.set_defaults(func=_motion_view)

@@ -20,7 +20,7 @@ import time
 import numpy as np
 
 from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitError, MotionPlanningError,
-                                PlanningTimeoutError, StartInCollisionError)
+                                PlannerUnavailableError, PlanningTimeoutError, StartInCollisionError)
 from tiptop_warp.planning.motion import reference
 from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
@@ -147,6 +147,7 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
     if repair_threshold < 0:
         raise InputError(f"repair_threshold must be >= 0, got {repair_threshold}")
     qs, qg = _endpoint(robot, q_start, "start"), _endpoint(robot, q_goal, "goal")
+    check_planner_options(planner, options or {}, robot.device)
     deadline = t0 + time_budget
     if checker is None:
         checker = CollisionChecker(robot, world, margin=margin)
@@ -198,6 +199,27 @@ def _buffer(margin: float, endpoint_clearance: float, buffer: float) -> float:
 def _smoothed(out: PlannerOutput, smooth: bool) -> bool:
     """Whether plan_motion shortcuts this planner output."""
     return out.smooth and smooth and len(out.path) > 2
+
+
+def check_planner_options(planner: str, options: dict, device) -> None:
+    """InputError for an option that no planner to be tried reads (PlannerUnavailableError for an unknown
+    planner); "auto" passes its options to each planner of its order, so any of theirs is accepted."""
+    if planner != "auto":
+        get_planner(planner).check_options(options)
+        return
+    accepted: set[str] = set()
+    for name in auto_order(device):
+        try:
+            spec = get_planner(name)
+        except PlannerUnavailableError:
+            continue
+        if spec.options is None:
+            return
+        accepted |= spec.options
+    unknown = sorted(set(options) - accepted)
+    if unknown:
+        raise InputError(f"no planner that 'auto' tries ({', '.join(auto_order(device))}) has option "
+                         f"{', '.join(map(repr, unknown))}")
 
 
 def _run_planners(robot, world, plan_checker, checker, qs, qg, planner, deadline, time_budget, seed, options,

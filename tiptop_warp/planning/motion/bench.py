@@ -66,7 +66,8 @@ def trajectory_limits(robot, traj) -> dict:
             "max_jerk": float(np.abs(j).max())}
 
 
-def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed: int, margin: float) -> dict:
+def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed: int, margin: float,
+                options: dict | None = None) -> dict:
     """Load one problem, set its world up (timed alone), plan and time it; the record of `summarize`."""
     from tiptop_warp.planning.motion import plan_motion
 
@@ -79,7 +80,7 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
         checker = CollisionChecker(robot, world, margin=margin)
         rec["world_setup_time"] = time.perf_counter() - t1
         res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=time_budget, seed=seed,
-                          checker=checker)
+                          checker=checker, options=options)
     except TiptopError as e:
         rec.update(error=type(e).__name__, message=str(e), wall_time=time.perf_counter() - t0)
         return rec
@@ -90,6 +91,7 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
                start_error=float(np.abs(tr.positions[0] - qs).max()), goal_error=float(np.abs(tr.positions[-1] - qg).max()),
                repairs=[r.which for r in res.repairs], wall_time=time.perf_counter() - t0,
                checker_launches=res.stats["launches"], checker_transfers=res.stats["transfers"],
+               planner_stats={k: v for k, v in res.stats.items() if isinstance(v, (bool, int, float))},
                **trajectory_limits(robot, tr))
     return rec
 
@@ -117,34 +119,38 @@ def summarize(records: list[dict]) -> dict:
 
 
 def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit: int | None = None,
-              time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, progress=None) -> dict:
-    """Run every problem (the first `limit`); returns {"settings", "total", "problems"}."""
+              time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, options: dict | None = None,
+              progress=None) -> dict:
+    """Run every problem (the first `limit`) with planner `options`; returns {"settings", "total", "problems"}."""
     from kernels.warmup import compile_all
-    from tiptop_warp.planning.motion import get_planner
+    from tiptop_warp.planning.motion.api import check_planner_options
     from tiptop_warp.robot import load_robot
 
-    if planner != "auto":
-        get_planner(planner)  # PlannerUnavailableError now, not once per problem
+    options = dict(options or {})
     problems = find_problems(folder)[:limit]
     robot = load_robot("franka_panda", device=device)
+    check_planner_options(planner, options, robot.device)  # an unknown planner or option fails now, not per problem
     compile_all(robot.device)
     if problems:  # warm-up: load every module the planner uses before anything is timed
-        run_problem(robot, problems[0], planner=planner, time_budget=time_budget, seed=seed, margin=margin)
+        run_problem(robot, problems[0], planner=planner, time_budget=time_budget, seed=seed, margin=margin,
+                    options=options)
     records = []
     for k, p in enumerate(problems):
-        rec = run_problem(robot, p, planner=planner, time_budget=time_budget, seed=seed, margin=margin)
+        rec = run_problem(robot, p, planner=planner, time_budget=time_budget, seed=seed, margin=margin,
+                          options=options)
         records.append(rec)
         if progress:
             progress(k, len(problems), rec)
     settings = {"folder": folder, "planner": planner, "device": robot.device, "time_budget": time_budget,
-                "seed": seed, "margin": margin}
+                "seed": seed, "margin": margin, "options": options}
     return {"settings": settings, "total": summarize(records), "problems": records}
 
 
 def format_report(result: dict) -> str:
     t, s = result["total"], result["settings"]
     lines = [f"motion-bench: {t['solved']}/{t['problems']} solved ({100 * t['success_rate']:.1f} %), planner "
-             f"{s['planner']} on {s['device']}, budget {s['time_budget']:g} s, seed {s['seed']}"]
+             f"{s['planner']} on {s['device']}, budget {s['time_budget']:g} s, seed {s['seed']}"
+             + "".join(f", {k}={v}" for k, v in sorted(s.get("options", {}).items()))]
     if t["failures"]:
         lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in sorted(t["failures"].items())))
     rows = [("world setup [ms]", "world_setup_time", 1e3), ("planning time [ms]", "planning_time", 1e3),

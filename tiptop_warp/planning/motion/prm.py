@@ -20,6 +20,8 @@ from tiptop_warp.errors import NoPathError
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, ValidSampler, default_batch
 from tiptop_warp.planning.motion.rrt import direct_path
 
+PRM_OPTIONS = ("samples", "grow", "k", "batch", "max_samples", "local", "sigma")  # what lazy_prm reads
+
 UNKNOWN, VALID, INVALID = 0, 1, 2
 
 

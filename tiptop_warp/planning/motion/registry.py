@@ -1,8 +1,9 @@
 """Planner registry: name -> planner function `plan(problem: MotionProblem) -> PlannerOutput`.
 
 Built in: "rrtc" (RRT-Connect), "rrtstar" (RRT*), "prm" (lazy PRM). "trajopt" is looked up lazily in
-tiptop_warp.planning.motion.trajopt (a module-level `PLANNER` PlannerSpec, or a function `plan_trajopt(problem)`),
-so it plugs in once that module exists; `register_planner` adds or replaces any other. "auto" tries the
+tiptop_warp.planning.motion.trajopt (its module-level `PLANNER` PlannerSpec, or a function `plan_trajopt(problem)`),
+so importing Warp's optimizer waits until it is asked for; `register_planner` adds or replaces any other. Each
+spec names the options it reads, and plan_motion rejects any other (`PlannerSpec.check_options`). "auto" tries the
 planners of `auto_order(device)` that are available, in order, each on the time left.
 
 Why the order depends on the device: trajectory optimization runs K seeds x T waypoints x iterations, wide
@@ -20,7 +21,7 @@ import dataclasses
 import importlib
 from collections.abc import Callable
 
-from tiptop_warp.errors import PlannerUnavailableError
+from tiptop_warp.errors import InputError, PlannerUnavailableError
 
 AUTO_ORDER = ("trajopt", "rrtc")  # on a GPU
 AUTO_ORDER_CPU = ("rrtc", "trajopt")
@@ -33,24 +34,37 @@ def auto_order(device) -> tuple[str, ...]:
 
 @dataclasses.dataclass(frozen=True)
 class PlannerSpec:
-    """A registered planner: `fn(problem) -> PlannerOutput`, and a one-line description."""
+    """A registered planner: `fn(problem) -> PlannerOutput`, a one-line description, and the names of the
+    `problem.options` it reads (None: it accepts any, e.g. a user's planner that did not declare them)."""
 
     name: str
     fn: Callable
     description: str = ""
+    options: frozenset[str] | None = None
+
+    def check_options(self, options: dict) -> None:
+        """InputError naming any option this planner does not read (a typo would otherwise be ignored)."""
+        if self.options is None:
+            return
+        unknown = sorted(set(options) - self.options)
+        if unknown:
+            raise InputError(f"planner {self.name!r} has no option {', '.join(map(repr, unknown))}; its options: "
+                             f"{', '.join(sorted(self.options))}")
 
 
 _PLANNERS: dict[str, PlannerSpec] = {}
 _LAZY: dict[str, tuple[str, str]] = {"trajopt": ("tiptop_warp.planning.motion.trajopt", "plan_trajopt")}
 
 
-def register_planner(name: str, fn: Callable, *, description: str = "", replace: bool = False) -> PlannerSpec:
-    """Register `fn(problem: MotionProblem) -> PlannerOutput` under `name` (not "auto")."""
+def register_planner(name: str, fn: Callable, *, description: str = "", options=None,
+                     replace: bool = False) -> PlannerSpec:
+    """Register `fn(problem: MotionProblem) -> PlannerOutput` under `name` (not "auto"); `options`: the names of
+    the problem options it reads (checked by plan_motion), None to accept any."""
     if name == "auto":
         raise ValueError('"auto" is reserved: it tries auto_order(device)')
     if name in _PLANNERS and not replace:
         raise ValueError(f"planner {name!r} is already registered (pass replace=True)")
-    spec = PlannerSpec(name, fn, description)
+    spec = PlannerSpec(name, fn, description, None if options is None else frozenset(options))
     _PLANNERS[name] = spec
     return spec
 
@@ -74,36 +88,12 @@ def get_planner(name: str) -> PlannerSpec:
             _PLANNERS[name] = spec
             return spec
         fn = getattr(module, attr, None)
-        if fn is None and hasattr(module, "TrajectoryOptimizer"):
-            fn = _trajopt_adapter(module)
         if not callable(fn):
             raise PlannerUnavailableError(
                 f"planner {name!r} is not available: {module_name} defines neither PLANNER nor {attr}(problem)")
         return register_planner(name, fn, description=f"{module_name}.{attr}")
     raise PlannerUnavailableError(f"unknown planner {name!r}; known: {sorted(set(_PLANNERS) | set(_LAZY))} "
                                   "and 'auto'")
-
-
-def _trajopt_adapter(module) -> Callable:
-    """`plan(problem)` over module.TrajectoryOptimizer(robot).optimize(q_start, q_goal, seed=) (one optimizer,
-    with its buffers, per robot); the optimized waypoints are timed with blending and validated like any path."""
-    from tiptop_warp.errors import NoPathError
-    from tiptop_warp.planning.motion.problem import PlannerOutput
-
-    optimizers: dict[int, object] = {}
-
-    def plan(problem):
-        opt = optimizers.get(id(problem.robot))
-        if opt is None:
-            opt = optimizers[id(problem.robot)] = module.TrajectoryOptimizer(problem.robot)
-        opt.set_world(problem.checker.collision_world)
-        res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed)
-        if not res.success:
-            raise NoPathError(f"trajopt: no collision-free seed (best clearance {1000 * res.min_clearance:.1f} mm)")
-        return PlannerOutput(res.path, smooth=False, blend=True,
-                             stats={"iterations": int(res.iterations), "cost": float(res.cost)})
-
-    return plan
 
 
 def planner_names() -> list[str]:
@@ -114,9 +104,12 @@ def planner_names() -> list[str]:
 def _register_builtin() -> None:
     from tiptop_warp.planning.motion import prm, rrt
 
-    register_planner("rrtc", rrt.rrt_connect, description="RRT-Connect, batched extensions")
-    register_planner("rrtstar", rrt.rrt_star, description="RRT*, k-nearest, batched edge checks")
-    register_planner("prm", prm.lazy_prm, description="lazy PRM, batched samples and edge checks")
+    register_planner("rrtc", rrt.rrt_connect, description="RRT-Connect, batched extensions",
+                     options=rrt.RRT_CONNECT_OPTIONS)
+    register_planner("rrtstar", rrt.rrt_star, description="RRT*, k-nearest, batched edge checks",
+                     options=rrt.RRT_STAR_OPTIONS)
+    register_planner("prm", prm.lazy_prm, description="lazy PRM, batched samples and edge checks",
+                     options=prm.PRM_OPTIONS)
 
 
 _register_builtin()

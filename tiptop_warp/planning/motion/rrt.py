@@ -24,6 +24,9 @@ import numpy as np
 from tiptop_warp.errors import NoPathError
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch, uniform_samples
 
+RRT_CONNECT_OPTIONS = ("range", "batch", "max_nodes")  # the problem options rrt_connect reads (docstring)
+RRT_STAR_OPTIONS = ("range", "k_max", "refine_iterations", "max_nodes")
+
 RANGE = 0.6  # [rad] longest tree edge
 
 

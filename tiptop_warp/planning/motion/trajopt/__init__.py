@@ -45,9 +45,9 @@ from tiptop_warp.planning.motion.trajopt.certify import REFINE_MAX_PIECES, REFIN
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig, TrajOptResult
 from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
 from tiptop_warp.planning.motion.trajopt.pipeline import SELF_CHECK_EXACT_BELOW, TrajOptPipeline
-from tiptop_warp.planning.motion.trajopt.planner import plan_trajopt
+from tiptop_warp.planning.motion.trajopt.planner import PLANNER, plan_trajopt
 from tiptop_warp.planning.motion.trajopt.spheres import SphereModel, lipschitz_bounds, self_collision_groups
 
-__all__ = ["FAR", "REFINE_MAX_PIECES", "REFINE_ROUNDS", "REFINE_SEEDS", "SELF_CHECK_EXACT_BELOW", "SphereModel",
+__all__ = ["FAR", "PLANNER", "REFINE_MAX_PIECES", "REFINE_ROUNDS", "REFINE_SEEDS", "SELF_CHECK_EXACT_BELOW", "SphereModel",
            "TrajOptConfig", "TrajOptPipeline", "TrajOptResult", "TrajectoryOptimizer", "WORLD_MIN_CAPACITY",
            "lipschitz_bounds", "padded_world", "plan_trajopt", "self_collision_groups"]

@@ -6,6 +6,7 @@ import dataclasses
 
 from kernels import collision as col
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
+from tiptop_warp.planning.motion.registry import PlannerSpec
 from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
 
 _OPTIMIZERS: dict[tuple[int, TrajOptConfig], tuple[object, TrajectoryOptimizer]] = {}
@@ -50,3 +51,8 @@ def plan_trajopt(problem):
     return PlannerOutput(res.path, smooth=False, blend=True,
                          stats={"iterations": int(res.iterations), "cost": float(res.cost),
                                 "trajopt_time": float(res.wall_time), "best_seed": int(res.best_seed)})
+
+
+PLANNER = PlannerSpec("trajopt", plan_trajopt, "batched trajectory optimization in Warp kernels",
+                      frozenset(f.name for f in dataclasses.fields(TrajOptConfig)))
+"""The registry entry (registry.get_planner finds it): its options are TrajOptConfig's fields."""
