@@ -214,6 +214,26 @@ def test_approach_retreat_straight_lines(robot_cpu):
     assert reference_clearance(robot_cpu, world, res.trajectory.positions).min() > 0
 
 
+def test_approach_falls_back_to_chained_ik(robot_cpu, monkeypatch):
+    """When the batched line IK is not usable (here: reported failed), the points are solved one by one with
+    q_init chaining and the segment is as straight."""
+    world = PlanningWorld((TABLE,))
+    q = top_down_q(robot_cpu, [0.5, 0.1, 0.15])
+    down = robot_cpu.tcp_pose(q)[0, :3, 2]
+    real_ik, calls = robot_cpu.ik, []
+
+    def ik(targets, **kw):
+        res = real_ik(targets, **kw)
+        calls.append(np.asarray(targets).reshape(-1, 4, 4).shape[0])
+        if calls[-1] > 1:
+            res = res._replace(success=np.zeros_like(res.success))  # IKResult is a NamedTuple
+        return res
+    monkeypatch.setattr(robot_cpu, "ik", ik)
+    res = approach_retreat(robot_cpu, world, q, 0.08)
+    assert calls[0] == res.stats["ik_points"] - 1 and set(calls[1:]) == {1}  # one batch, then one by one
+    _line_check(robot_cpu, res, q, down, 0.08)
+
+
 def test_approach_blocked_names_the_obstacle(robot_cpu):
     q = top_down_q(robot_cpu, [0.5, 0.1, 0.2])
     tcp = robot_cpu.tcp_pose(q)[0, :3, 3]

@@ -1,5 +1,6 @@
-"""Straight TCP segments for grasps and placements: `approach_retreat` (IK along the line with q_init chaining,
-fewest joint-space waypoints that keep the TCP on the line, collision-checked, Ruckig-timed)."""
+"""Straight TCP segments for grasps and placements: `approach_retreat` (IK along the line in one batch, or with
+q_init chaining where that fails; fewest joint-space waypoints that keep the TCP on the line, collision-checked,
+Ruckig-timed)."""
 
 from __future__ import annotations
 
@@ -23,8 +24,8 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
                      checker: CollisionChecker | None = None, label: str = "approach") -> MotionResult:
     """A straight-line TCP segment of `distance` [m] from the TCP pose at q, orientation kept.
 
-    IK runs at every `step` [m] along the line, each seeded with the previous answer (q_init chaining), and the
-    joint path is then reduced to the fewest waypoints whose joint-space segments keep the TCP within
+    IK runs at every `step` [m] along the line (one batched solve from q; per point, seeded with the previous
+    answer, where that is not continuous), and the joint path is then reduced to the fewest waypoints whose joint-space segments keep the TCP within
     `tolerance` [m] of the line; every segment is collision-checked at the checker's resolution.
 
     Args:
@@ -50,20 +51,7 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
     offsets = np.linspace(0.0, distance, n + 1)
     targets = np.repeat(T0[None], n + 1, axis=0)
     targets[:, :3, 3] += offsets[:, None] * axis
-    qs = [q]
-    for k in range(1, n + 1):
-        res = robot.ik(targets[k], q_init=qs[-1], num_seeds=1, seed=k)
-        if not res.success[0]:
-            res = robot.ik(targets[k], q_init=qs[-1], num_seeds=16, seed=k)
-        if not res.success[0]:
-            raise NoPathError(f"{label}: no IK solution {abs(offsets[k]) * 1000:.0f} mm along the line "
-                              f"(error {res.pos_err[0] * 1000:.1f} mm)")
-        jump = np.abs(res.q[0] - qs[-1]).max()
-        if jump > max(0.1, 20 * step):
-            raise NoPathError(f"{label}: IK jumps {jump:.2f} rad between {abs(offsets[k - 1]) * 1000:.0f} and "
-                              f"{abs(offsets[k]) * 1000:.0f} mm along the line (a branch switch or singularity)")
-        qs.append(res.q[0])
-    qs = np.asarray(qs)
+    qs = _line_ik(robot, q, targets, offsets, step, label)
     path = _fewest_waypoints(robot, qs, T0[:3, 3], axis, tolerance, checker)
     ok = checker.edges_valid(path[:-1], path[1:])
     if not ok.all():
@@ -82,6 +70,35 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
                           path_length(traj.positions), tcp_length(robot, traj.positions), float(check.clearance.min()),
                           stats={"ik_points": n + 1, "waypoints": len(path)})
     return result.reversed() if towards_q else result
+
+
+def _line_ik(robot, q: np.ndarray, targets: np.ndarray, offsets: np.ndarray, step: float, label: str) -> np.ndarray:
+    """IK configurations [n + 1, dof] for the line's TCP targets [n + 1, 4, 4], the first being q.
+
+    First all targets in one batched solve, each from q (the line is short, so Levenberg-Marquardt from q
+    stays on q's branch); if any fails or neighbours jump, the targets are solved one by one, each seeded with
+    the previous answer (q_init chaining), which raises NoPathError where the line has no continuous solution.
+    """
+    n = len(targets) - 1
+    jump_limit = max(0.1, 20 * step)  # [rad] between neighbouring IK points
+    batch = robot.ik(targets[1:], q_init=np.repeat(q[None], n, axis=0), num_seeds=1, seed=0)
+    qs = np.concatenate([q[None], np.asarray(batch.q, np.float64)])
+    if batch.success.all() and np.abs(np.diff(qs, axis=0)).max() <= jump_limit:
+        return qs
+    chain = [q]
+    for k in range(1, n + 1):
+        res = robot.ik(targets[k], q_init=chain[-1], num_seeds=1, seed=k)
+        if not res.success[0]:
+            res = robot.ik(targets[k], q_init=chain[-1], num_seeds=16, seed=k)
+        if not res.success[0]:
+            raise NoPathError(f"{label}: no IK solution {abs(offsets[k]) * 1000:.0f} mm along the line "
+                              f"(error {res.pos_err[0] * 1000:.1f} mm)")
+        jump = np.abs(res.q[0] - chain[-1]).max()
+        if jump > jump_limit:
+            raise NoPathError(f"{label}: IK jumps {jump:.2f} rad between {abs(offsets[k - 1]) * 1000:.0f} and "
+                              f"{abs(offsets[k]) * 1000:.0f} mm along the line (a branch switch or singularity)")
+        chain.append(res.q[0])
+    return np.asarray(chain)
 
 
 def _direction(direction, T0: np.ndarray) -> np.ndarray:
