@@ -36,6 +36,10 @@ def test_motion_bench_cli(tmp_path, capsys):
         assert 0 < p["world_setup_time"] < p["wall_time"] and p["total_time"] < p["wall_time"]
         assert p["checker_transfers"] == 2 * p["checker_launches"] > 0
         assert p["max_jerk_ratio"] <= 1.001 and p["max_acceleration_ratio"] <= 1.001 and p["min_clearance"] > 0
+        stages = [p[k] for k in ("stage_endpoints_time", "stage_planner_time", "stage_shortcut_time",
+                                 "stage_timing_validation_time")]
+        assert min(stages) >= 0 and sum(stages) <= p["total_time"] + 1e-9  # the stages add up to at most the total
+        assert p["stage_timing_validation_time"] == pytest.approx(p["timing_time"], abs=2e-3)
 
 
 def test_motion_bench_says_when_trajopt_is_missing(monkeypatch, capsys):

@@ -161,16 +161,22 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
     repairs = tuple(r for r in (rep_s, rep_g) if r is not None)
     buffer = _buffer(checker.margin, min(cs, cg), planning_buffer)
     attempts: list[Attempt] = []
+    stages = {"endpoints": time.perf_counter() - t0, "planner": 0.0, "shortcut": 0.0, "timing_validation": 0.0}
     for retry in range(3):
         plan_checker = checker.with_margin(checker.margin + buffer)
+        ta = time.perf_counter()
         out, used, known = _run_planners(robot, world, plan_checker, checker, qs_valid, qg_valid, planner, deadline,
                                          time_budget, seed, options, attempts, smooth)
+        stages["planner"] += time.perf_counter() - ta
         path = out.path
         if _smoothed(out, smooth):
+            ta = time.perf_counter()
             path = smooth_path(plan_checker, path, np.random.default_rng([seed, 11]), deadline=deadline)
+            stages["shortcut"] += time.perf_counter() - ta
         planning_time = time.perf_counter() - t0
         t1 = time.perf_counter()
         timed, why = _timed_and_validated(robot, checker, out, path, known, speed_scale, dt, label)
+        stages["timing_validation"] += time.perf_counter() - t1
         if timed is not None:
             break
         attempts.append(Attempt(used, False, time.perf_counter() - t1, f"{why} (planning buffer {1000 * buffer:.1f} mm)"))
@@ -185,7 +191,7 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
         path = np.concatenate([qs[None], path])
     timing_time = time.perf_counter() - t1
     stats = dict(out.stats, launches=checker.launches - launches0, configurations_checked=checker.checked - checked0,
-                 transfers=checker.transfers - transfers0, planning_buffer=buffer)
+                 transfers=checker.transfers - transfers0, planning_buffer=buffer, stage_times=stages)
     return MotionResult(path, traj, used, planning_time, timing_time, path_length(traj.positions),
                         tcp_length(robot, traj.positions), min_clearance, repairs, tuple(attempts), stats)
 

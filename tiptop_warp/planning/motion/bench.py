@@ -66,6 +66,10 @@ def trajectory_limits(robot, traj) -> dict:
             "max_jerk": float(np.abs(j).max())}
 
 
+STAGE_KEYS = ("stage_endpoints_time", "stage_planner_time", "stage_shortcut_time", "stage_timing_validation_time")
+"""Per-problem record keys of plan_motion's stage times (MotionResult.stats["stage_times"]) [s]."""
+
+
 def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed: int, margin: float,
                 options: dict | None = None) -> dict:
     """Load one problem, set its world up (timed alone), plan and time it; the record of `summarize`."""
@@ -92,6 +96,7 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
                repairs=[r.which for r in res.repairs], wall_time=time.perf_counter() - t0,
                checker_launches=res.stats["launches"], checker_transfers=res.stats["transfers"],
                planner_stats={k: v for k, v in res.stats.items() if isinstance(v, (bool, int, float))},
+               **{f"stage_{k}_time": v for k, v in res.stats["stage_times"].items()},
                **trajectory_limits(robot, tr))
     return rec
 
@@ -115,7 +120,7 @@ def summarize(records: list[dict]) -> dict:
             **{k: stats(k) for k in ("world_setup_time", "planning_time", "timing_time", "total_time",
                                      "path_length", "tcp_path_length", "min_clearance", "duration", "max_jerk",
                                      "max_jerk_ratio", "max_acceleration_ratio", "max_velocity_ratio",
-                                     "checker_launches", "checker_transfers")}}
+                                     "checker_launches", "checker_transfers", *STAGE_KEYS)}}
 
 
 def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit: int | None = None,
@@ -155,7 +160,9 @@ def format_report(result: dict) -> str:
         lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in sorted(t["failures"].items())))
     rows = [("world setup [ms]", "world_setup_time", 1e3), ("planning time [ms]", "planning_time", 1e3),
             ("time per timed trajectory [ms]", "total_time", 1e3),
-            ("  of which Ruckig + validation [ms]", "timing_time", 1e3), ("path length, joints [rad]", "path_length", 1),
+            ("  of which Ruckig + validation [ms]", "timing_time", 1e3),
+            *((f"  stage: {k[6:-5]} [ms]", k, 1e3) for k in STAGE_KEYS[:3]),  # the 4th is the row above
+            ("path length, joints [rad]", "path_length", 1),
             ("path length, TCP [m]", "tcp_path_length", 1), ("min clearance [mm]", "min_clearance", 1e3),
             ("trajectory duration [s]", "duration", 1), ("max jerk [rad/s^3]", "max_jerk", 1),
             ("max jerk / limit", "max_jerk_ratio", 1), ("max acceleration / limit", "max_acceleration_ratio", 1),
