@@ -30,6 +30,9 @@ def test_motion_bench_cli(tmp_path, capsys):
     assert "world setup [ms]" in text and "collision-checker passes per query" in text
     result = json.loads(out.read_text())
     assert result["total"]["success_rate"] == 1.0 and len(result["problems"]) == 3
+    fam = result["families"]  # the first three problems of the index are table_pick/0001 .. 0003
+    assert list(fam) == ["table_pick"] and fam["table_pick"]["problems"] == fam["table_pick"]["solved"] == 3
+    assert fam["table_pick"]["median_total_time"] == pytest.approx(result["total"]["total_time"]["median"])
     assert result["total"]["world_setup_time"]["median"] > 0
     for p in result["problems"]:
         assert p["success"] and p["start_error"] < 1e-6 and p["goal_error"] < 1e-6
@@ -81,3 +84,16 @@ def test_motion_bench_passes_planner_options(tmp_path, capsys):
 def test_motion_bench_rejects_unknown_options(capsys, planner, option, message):
     assert main(["motion-bench", PROBLEMS, "--planner", planner, "--limit", "1", "--option", option]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_by_family_counts_failures_and_times_only_solved():
+    from tiptop_warp.planning.motion.bench import by_family
+
+    recs = [{"name": "shelf/0001", "success": True, "total_time": 0.01},
+            {"name": "shelf/0002", "success": False},
+            {"name": "shelf/0003", "success": True, "total_time": 0.03},
+            {"name": "cage/0001", "success": False}]
+    fam = by_family(recs)
+    assert fam["shelf"] == {"problems": 3, "solved": 2, "median_total_time": pytest.approx(0.02),
+                            "p95_total_time": pytest.approx(0.029)}
+    assert fam["cage"] == {"problems": 1, "solved": 0, "median_total_time": None, "p95_total_time": None}

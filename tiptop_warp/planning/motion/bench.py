@@ -148,7 +148,22 @@ def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit:
             progress(k, len(problems), rec)
     settings = {"folder": folder, "planner": planner, "device": robot.device, "time_budget": time_budget,
                 "seed": seed, "margin": margin, "options": options}
-    return {"settings": settings, "total": summarize(records), "problems": records}
+    return {"settings": settings, "total": summarize(records), "families": by_family(records), "problems": records}
+
+
+def by_family(records: list[dict]) -> dict:
+    """Per problem family (the name before its last "/", e.g. "shelf"): problems, solved, and the median and
+    p95 time per timed trajectory [s] of the solved ones."""
+    families: dict[str, list[dict]] = {}
+    for r in records:
+        families.setdefault(r["name"].rsplit("/", 1)[0] if "/" in r["name"] else "", []).append(r)
+    out = {}
+    for name, recs in sorted(families.items()):
+        t = np.array([r["total_time"] for r in recs if r["success"]], dtype=float)
+        out[name] = {"problems": len(recs), "solved": int(len(t)),
+                     "median_total_time": float(np.median(t)) if len(t) else None,
+                     "p95_total_time": float(np.percentile(t, 95)) if len(t) else None}
+    return out
 
 
 def format_report(result: dict) -> str:
@@ -175,6 +190,12 @@ def format_report(result: dict) -> str:
         if v:
             lines.append(f"  {label:36s} {v['median'] * scale:10.3f} {v['p95'] * scale:10.3f} {v['max'] * scale:10.3f} "
                          f"{v['min'] * scale:10.3f}")
+    families = result.get("families") or {}
+    if len(families) > 1:
+        lines.append("  per family: " + "; ".join(
+            f"{name or '(top)'} {f['solved']}/{f['problems']}"
+            + (f", median {f['median_total_time'] * 1e3:.1f} ms" if f["solved"] else "")
+            for name, f in families.items()))
     return "\n".join(lines)
 
 
