@@ -167,6 +167,24 @@ def config_cost_kernel(
         wp.atomic_add(total, 0, weight * c)
 
 
+@wp.func
+def strided_row(w: int, P: int, stride: int):
+    """Row of the w-th visited configuration when every stride-th of each seed's P is visited: (seed, row)."""
+    per_seed = (P - 1) // stride + 1
+    k = w // per_seed
+    return k, k * P + (w - k * per_seed) * stride
+
+
+@wp.func
+def link_bounds_gap(link_pose: wp.array2d(dtype=wp.transform), i: int, la: int, lb: int,
+                    bound_centre: wp.array(dtype=wp.vec3), bound_radius: wp.array(dtype=float)):
+    """Distance [m] between the bounding spheres of links la and lb in configuration row i: a lower bound on
+    the clearance of every sphere pair between them (the self-collision broadphase)."""
+    ca = wp.transform_point(link_pose[i, la], bound_centre[la])
+    cb = wp.transform_point(link_pose[i, lb], bound_centre[lb])
+    return wp.length(ca - cb) - bound_radius[la] - bound_radius[lb]
+
+
 @wp.kernel
 def self_collision_groups_cost_kernel(
     # In:
@@ -191,14 +209,8 @@ def self_collision_groups_cost_kernel(
     Configurations 0, stride, 2 stride, ... of each seed; dim (K * ((P - 1) / stride + 1), G). Pass a
     `link_pose` without requires_grad: the broadphase is not differentiated."""
     w, g = wp.tid()
-    per_seed = (P - 1) // stride + 1
-    k = w // per_seed
-    i = k * P + (w - k * per_seed) * stride
-    la = group_links[g][0]
-    lb = group_links[g][1]
-    ca = wp.transform_point(link_pose[i, la], bound_centre[la])
-    cb = wp.transform_point(link_pose[i, lb], bound_centre[lb])
-    if wp.length(ca - cb) - bound_radius[la] - bound_radius[lb] < eta:
+    k, i = strided_row(w, P, stride)
+    if link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius) < eta:
         for p in range(group_start[g], group_start[g + 1]):
             a = pairs[p][0]
             b = pairs[p][1]
@@ -228,11 +240,7 @@ def self_clearance_groups_kernel(
     bounding spheres are `exact_below` or more apart contributes their distance, a lower bound of its
     pairs' clearances, so the result is exact wherever it is below `exact_below` and never above the truth."""
     i, g = wp.tid()
-    la = group_links[g][0]
-    lb = group_links[g][1]
-    ca = wp.transform_point(link_pose[i, la], bound_centre[la])
-    cb = wp.transform_point(link_pose[i, lb], bound_centre[lb])
-    m = wp.length(ca - cb) - bound_radius[la] - bound_radius[lb]
+    m = link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius)
     if m < exact_below:
         m = float(1.0e6)
         for p in range(group_start[g], group_start[g + 1]):

@@ -28,7 +28,7 @@ import warp as wp
 
 from kernels.collision import PRIMITIVE_KINDS, Primitives, primitive_count
 from kernels.kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
-from kernels.rollout import xat
+from kernels.rollout import link_bounds_gap, strided_row, xat
 from kernels.sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
 
 
@@ -111,14 +111,8 @@ def self_sphere_grad_kernel(
     """Gradient of rollout.self_collision_groups_cost_kernel's cost, added to both spheres of each pair;
     dim (K * ((P - 1) / stride + 1), G)."""
     w, g = wp.tid()
-    per_seed = (P - 1) // stride + 1
-    k = w // per_seed
-    i = k * P + (w - k * per_seed) * stride
-    la = group_links[g][0]
-    lb = group_links[g][1]
-    ca = wp.transform_point(link_pose[i, la], bound_centre[la])
-    cb = wp.transform_point(link_pose[i, lb], bound_centre[lb])
-    if wp.length(ca - cb) - bound_radius[la] - bound_radius[lb] < eta:
+    k, i = strided_row(w, P, stride)
+    if link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius) < eta:
         for p in range(group_start[g], group_start[g + 1]):
             a = pairs[p][0]
             b = pairs[p][1]
