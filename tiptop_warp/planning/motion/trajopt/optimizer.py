@@ -3,6 +3,7 @@ clearance-chosen seeds while no seed is certified."""
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
@@ -13,6 +14,18 @@ from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, refine_cle
 from tiptop_warp.planning.motion.trajopt.config import TrajOptResult
 from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
 from tiptop_warp.planning.motion.trajopt.seeding import random_via_points, retry_seed_paths
+
+
+@dataclasses.dataclass(frozen=True)
+class _Round:
+    """What one optimization round ended with: waypoints [K, T, dof] [rad], costs [K], certified clearances
+    [K] [m], ok [K] (finite, within limits, certified with the margin) and the Adam iterations it ran."""
+
+    x: np.ndarray
+    costs: np.ndarray
+    clearance: np.ndarray
+    ok: np.ndarray
+    iterations: int
 
 
 class TrajectoryOptimizer(TrajOptPipeline):
@@ -69,28 +82,27 @@ class TrajectoryOptimizer(TrajOptPipeline):
             self._run("seed", self._seed)
 
         deadline = float("inf") if deadline is None else float(deadline)
-        best_round = self._optimize_round(margin, sample=c.sampling == "always", deadline=deadline)
-        iterations = best_round[4]
+        best = self._optimize_round(margin, sample=c.sampling == "always", deadline=deadline)
+        iterations = best.iterations
         for round_ in range(1, c.retries + 1):  # between rounds only
-            if best_round[3].any() or time.perf_counter() > deadline:
+            if best.ok.any() or time.perf_counter() > deadline:
                 break
             rng = np.random.default_rng([seed, round_])
             seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of)
             self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
             self.x.assign(seeds.ravel().astype(np.float32))
             candidate = self._optimize_round(margin, sample=c.sampling != "off", deadline=deadline)
-            iterations += candidate[4]
-            if candidate[3].any() or np.nanmax(candidate[2]) > np.nanmax(best_round[2]):
-                best_round = candidate
-        x, costs, clearance, ok, _ = best_round
-        if ok.any():
-            best = int(np.flatnonzero(ok)[np.argmin(costs[ok])])
+            iterations += candidate.iterations
+            if candidate.ok.any() or np.nanmax(candidate.clearance) > np.nanmax(best.clearance):
+                best = candidate
+        if best.ok.any():
+            k = int(np.flatnonzero(best.ok)[np.argmin(best.costs[best.ok])])
         else:  # nothing free: report the least penetrating seed
-            best = int(np.nanargmax(np.where(np.isfinite(clearance), clearance, -np.inf)))
-        path = x[best].copy()
+            k = int(np.nanargmax(np.where(np.isfinite(best.clearance), best.clearance, -np.inf)))
+        path = best.x[k].copy()
         path[0], path[-1] = qs, qg
-        return TrajOptResult(path, bool(ok[best]), float(clearance[best]), float(costs[best]),
-                             iterations, time.perf_counter() - t0, best, costs, clearance)
+        return TrajOptResult(path, bool(best.ok[k]), float(best.clearance[k]), float(best.costs[k]),
+                             iterations, time.perf_counter() - t0, k, best.costs, best.clearance)
 
     def _straight_line_clearance(self, margin: float) -> float:
         """Seeds, then the certified clearance [m] of seed 0 (the straight line), refined where needed."""
@@ -108,15 +120,10 @@ class TrajectoryOptimizer(TrajOptPipeline):
                                              self._lipschitz_host, self._clearances_of)
         return clearance
 
-    def _optimize_round(self, margin: float, *, sample: bool = False, deadline: float = float("inf")):
+    def _optimize_round(self, margin: float, *, sample: bool = False, deadline: float = float("inf")) -> _Round:
         """With `sample`, `config.sampling_iterations` sampling updates first; then Adam iterations from the
         seeded buffers in blocks of `config.check_every`, each followed by the dense check of every seed; stops
-        at the first block after which a seed is certified, or once `deadline` (time.perf_counter) has passed.
-
-        Returns:
-            (waypoints [K, T, dof], costs [K], certified clearances [K] [m], ok [K]: finite, within limits and
-            certified with at least `margin`, iterations run).
-        """
+        at the first block after which a seed is certified, or once `deadline` (time.perf_counter) has passed."""
         c = self.config
         if sample and c.sampling_iterations > 0:
             self._sampler()  # allocate the rollout pipeline outside any graph capture
@@ -130,7 +137,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
             last = done >= c.iterations or time.perf_counter() > deadline
             x, costs, clearance, ok = self._evaluate(margin, refine=last)
             if ok.any() or last:
-                return x, costs, clearance, ok, done
+                return _Round(x, costs, clearance, ok, done)
 
     def _iterations(self, n: int) -> None:
         """n Adam iterations, on CUDA as replays of a captured graph of the largest chunk dividing n."""
@@ -147,7 +154,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
     def _evaluate(self, margin: float, *, refine: bool):
         """Costs and certified dense-check clearances of every seed (one device-to-host copy); with `refine`,
         free but uncertified seeds are re-checked more finely (`certify.refine_clearance`)."""
-        c, K, T, dof = self.config, self.config.seeds, self.config.waypoints, self.robot.dof
+        K, T, dof = self.config.seeds, self.config.waypoints, self.robot.dof
         n = K * T * dof
 
         def evaluate():
