@@ -5,7 +5,9 @@ import warp as wp
 
 def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
     """Load (compiling where the cache misses) all kernel modules of this package on `device`."""
-    from kernels import collision, ik, kinematics, optim, rollout, validity  # noqa: F401  (importing registers them)
+    # importing a module registers its kernels with Warp
+    from kernels import (collision, ik, kinematics, optim, rollout, sampling, sdf_grad,  # noqa: F401
+                         trajopt_grad, validity)
 
     for dof in dofs:
         ik.ik_kernels(dof)
