@@ -29,6 +29,31 @@ def xat(x: wp.array(dtype=float), T: int, dof: int, k: int, t: int, j: int):
 
 
 @wp.func
+def interpolated(x: wp.array(dtype=float), T: int, S: int, dof: int, i: int, j: int):
+    """Joint j of row i of the interpolated batch: row k * P + t * S + s is (1 - s / S) x_t + (s / S) x_{t+1} of
+    seed k, the seed's last row (t = T - 1) its final waypoint (module docstring)."""
+    P = (T - 1) * S + 1
+    k = i // P
+    r = i - k * P
+    t = wp.min(r // S, T - 2)
+    a = float(r - t * S) / float(S)
+    return (1.0 - a) * xat(x, T, dof, k, t, j) + a * xat(x, T, dof, k, t + 1, j)
+
+
+@wp.func
+def second_difference(x: wp.array(dtype=float), T: int, dof: int, k: int, c: int, j: int):
+    """x_{c+1} - 2 x_c + x_{c-1} of joint j, seed k."""
+    return xat(x, T, dof, k, c + 1, j) - 2.0 * xat(x, T, dof, k, c, j) + xat(x, T, dof, k, c - 1, j)
+
+
+@wp.func
+def third_difference(x: wp.array(dtype=float), T: int, dof: int, k: int, c: int, j: int):
+    """x_{c+2} - 3 x_{c+1} + 3 x_c - x_{c-1} of joint j, seed k."""
+    return (xat(x, T, dof, k, c + 2, j) - 3.0 * xat(x, T, dof, k, c + 1, j) + 3.0 * xat(x, T, dof, k, c, j)
+            - xat(x, T, dof, k, c - 1, j))
+
+
+@wp.func
 def via_bump(s: float, u: float):
     """Smooth bump on [0, 1]: 0 at both ends, 1 with zero slope at s = u (two half sine-squared lobes)."""
     b = float(0.0)
@@ -96,13 +121,7 @@ def interpolate_kernel(
 ):
     """Linear interpolation of every interval into S sub-steps plus the final waypoint; dim (K * P, dof)."""
     i, j = wp.tid()
-    dof = q.shape[1]
-    P = (T - 1) * S + 1
-    k = i // P
-    r = i - k * P
-    t = wp.min(r // S, T - 2)
-    a = float(r - t * S) / float(S)
-    q[i, j] = (1.0 - a) * xat(x, T, dof, k, t, j) + a * xat(x, T, dof, k, t + 1, j)
+    q[i, j] = interpolated(x, T, S, q.shape[1], i, j)
 
 
 @wp.kernel
@@ -133,11 +152,10 @@ def smoothness_limits_kernel(
         vel = (xat(x, T, dof, k, t + 1, j) - x0) * inv_dt
         c += w_vel * vel * vel * dt
     if t >= 1 and t < T - 1:
-        acc = (xat(x, T, dof, k, t + 1, j) - 2.0 * x0 + xat(x, T, dof, k, t - 1, j)) * inv_dt * inv_dt
+        acc = second_difference(x, T, dof, k, t, j) * inv_dt * inv_dt
         c += w_acc * acc * acc * dt
     if t >= 1 and t < T - 2:
-        jerk = (xat(x, T, dof, k, t + 2, j) - 3.0 * xat(x, T, dof, k, t + 1, j) + 3.0 * x0
-                - xat(x, T, dof, k, t - 1, j)) * inv_dt * inv_dt * inv_dt
+        jerk = third_difference(x, T, dof, k, t, j) * inv_dt * inv_dt * inv_dt
         c += w_jerk * jerk * jerk * dt
     lo = lower[j] + limit_margin
     hi = upper[j] - limit_margin

@@ -28,7 +28,7 @@ import warp as wp
 
 from kernels.collision import PRIMITIVE_KINDS, Primitives, primitive_count
 from kernels.kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
-from kernels.rollout import link_bounds_gap, strided_row, xat
+from kernels.rollout import interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
 from kernels.sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
 
 
@@ -49,16 +49,10 @@ def interpolate_fk_kernel(
     q: wp.array2d(dtype=float),                          # [K * P, dof] interpolated configurations [rad]
     link_pose: wp.array2d(dtype=wp.transform),           # [K * P, L] world_from_link
 ):
-    """Row i of the interpolated batch (rollout.interpolate_kernel's formula) and its link poses; dim K * P."""
+    """Row i of the interpolated batch (rollout.interpolated) and its link poses; dim K * P."""
     i = wp.tid()
-    dof = q.shape[1]
-    P = (T - 1) * S + 1
-    k = i // P
-    r = i - k * P
-    t = wp.min(r // S, T - 2)
-    a = float(r - t * S) / float(S)
-    for j in range(dof):
-        q[i, j] = (1.0 - a) * xat(x, T, dof, k, t, j) + a * xat(x, T, dof, k, t + 1, j)
+    for j in range(q.shape[1]):
+        q[i, j] = interpolated(x, T, S, q.shape[1], i, j)
     fk_tree(q, i, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
             link_q_fixed, link_pose)
 
@@ -168,19 +162,6 @@ def joint_grad_kernel(
             elif link_joint_type[l] == JOINT_PRISMATIC:
                 value = wp.dot(axis, force[i, l])
             q_grad[i, j] = value
-
-
-@wp.func
-def second_difference(x: wp.array(dtype=float), T: int, dof: int, k: int, c: int, j: int):
-    """x_{c+1} - 2 x_c + x_{c-1} of joint j, seed k."""
-    return xat(x, T, dof, k, c + 1, j) - 2.0 * xat(x, T, dof, k, c, j) + xat(x, T, dof, k, c - 1, j)
-
-
-@wp.func
-def third_difference(x: wp.array(dtype=float), T: int, dof: int, k: int, c: int, j: int):
-    """x_{c+2} - 3 x_{c+1} + 3 x_c - x_{c-1} of joint j, seed k."""
-    return (xat(x, T, dof, k, c + 2, j) - 3.0 * xat(x, T, dof, k, c + 1, j) + 3.0 * xat(x, T, dof, k, c, j)
-            - xat(x, T, dof, k, c - 1, j))
 
 
 @wp.func
