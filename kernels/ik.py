@@ -10,12 +10,13 @@ one answer per target.
 """
 
 
+import dataclasses
 import functools
 
 import numpy as np
 import warp as wp
 
-from kernels.kinematics import JOINT_REVOLUTE, KinematicArrays, joint_motion
+from kernels.kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, KinematicArrays, joint_motion, matrix_to_transform
 
 mat66 = wp.types.matrix(shape=(6, 6), dtype=float)
 vec6 = wp.types.vector(length=6, dtype=float)
@@ -63,6 +64,71 @@ def rotation_error(target: wp.quat, current: wp.quat):
     return v * (2.0 * wp.atan2(s, dq[3]) / s)
 
 
+@dataclasses.dataclass(frozen=True)
+class JointChain:
+    """The base-to-TCP chain reduced to its actuated joints, in q order (`joint_chain` builds it).
+
+    FK along it is X = base; X = X * joint_from_previous[j] * motion(joint_type[j], joint_axis[j], q[j]) for
+    j = 0..dof-1; X = X * tip. Every fixed transform (and every joint held at a fixed value) between two
+    actuated joints is folded into `joint_from_previous`, so the kernel's joint loop has a compile-time trip
+    count and indexes its 6 x dof Jacobian with constants (registers, not local memory, on a GPU).
+
+    Attributes:
+        joint_from_previous: joint j's frame in the child frame of joint j - 1 (the base frame for j = 0),
+            shape [dof].
+        joint_axis: unit axis of joint j in its joint frame, shape [dof].
+        joint_type: JOINT_REVOLUTE or JOINT_PRISMATIC, shape [dof].
+        tip: TCP frame in the child frame of the last actuated joint.
+    """
+
+    joint_from_previous: wp.array
+    joint_axis: wp.array
+    joint_type: wp.array
+    tip: wp.transform
+
+
+def _motion_matrix(joint_type: int, axis: np.ndarray, value: float) -> np.ndarray:
+    """4x4 joint motion (kinematics.joint_motion on the host): rotation about / translation along axis."""
+    M = np.eye(4)
+    if joint_type == int(JOINT_REVOLUTE):
+        k = np.asarray(axis, np.float64) / np.linalg.norm(axis)
+        K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+        M[:3, :3] = np.eye(3) + np.sin(value) * K + (1.0 - np.cos(value)) * (K @ K)  # Rodrigues
+    elif joint_type == int(JOINT_PRISMATIC):
+        M[:3, 3] = np.asarray(axis, np.float64) * value
+    return M
+
+
+def joint_chain(chain: np.ndarray, parent_from_joint: np.ndarray, joint_type: np.ndarray, joint_axis: np.ndarray,
+                q_index: np.ndarray, q_fixed: np.ndarray, dof: int, device) -> JointChain:
+    """Fold the link chain `chain` (link indices base -> TCP) into a `JointChain` on `device`.
+
+    Args:
+        parent_from_joint [L, 4, 4], joint_type [L], joint_axis [L, 3], q_index [L], q_fixed [L]: the link
+            table of `kinematics.KinematicArrays`, as NumPy.
+        dof: number of actuated joints; the chain must hold q columns 0..dof-1 in this order.
+
+    Raises:
+        ValueError: the chain's actuated joints are not q columns 0..dof-1 in order.
+    """
+    columns = [int(q_index[l]) for l in chain if q_index[l] >= 0]
+    if columns != list(range(dof)):
+        raise ValueError(f"the IK chain must actuate q columns 0..{dof - 1} in order, got {columns}")
+    pre, axes, types, X = [], [], [], np.eye(4)
+    for l in chain:
+        X = X @ parent_from_joint[l]
+        if q_index[l] >= 0:
+            pre.append(matrix_to_transform(X))
+            axes.append(np.asarray(joint_axis[l], np.float32))
+            types.append(int(joint_type[l]))
+            X = np.eye(4)
+        else:
+            X = X @ _motion_matrix(int(joint_type[l]), joint_axis[l], float(q_fixed[l]))
+    return JointChain(wp.array(pre, dtype=wp.transform, device=device),
+                      wp.array(np.asarray(axes).reshape(dof, 3), dtype=wp.vec3, device=device),
+                      wp.array(np.asarray(types, np.int32), dtype=int, device=device), matrix_to_transform(X))
+
+
 @functools.cache
 def ik_kernels(dof: int):
     """Compile-time specialisation on the number of actuated joints (the Jacobian is 6 x dof)."""
@@ -70,46 +136,36 @@ def ik_kernels(dof: int):
     mat6D = wp.types.matrix(shape=(6, dof), dtype=float)
 
     @wp.func
-    def chain_fk(q: vecD, base_pose: wp.transform, chain: wp.array(dtype=int),
-                 link_parent_from_joint: wp.array(dtype=wp.transform), link_joint_type: wp.array(dtype=int),
-                 link_joint_axis: wp.array(dtype=wp.vec3), link_q_index: wp.array(dtype=int),
-                 link_q_fixed: wp.array(dtype=float), pose_error: wp.transform):
-        """TCP pose error (position [m], rotation vector [rad]) and Jacobian at q."""
+    def chain_fk(q: vecD, base_pose: wp.transform, joint_from_previous: wp.array(dtype=wp.transform),
+                 joint_axis: wp.array(dtype=wp.vec3), joint_type: wp.array(dtype=int), tip: wp.transform,
+                 target: wp.transform):
+        """TCP pose error (position [m], rotation vector [rad]) and geometric Jacobian at q."""
         X = base_pose
-        J = mat6D()
-        axes = mat6D()  # rows 0-2: world axis, rows 3-5: world origin of each actuated joint
-        for k in range(chain.shape[0]):
-            l = chain[k]
-            Xj = X * link_parent_from_joint[l]
-            c = link_q_index[l]
-            value = link_q_fixed[l]
-            if c >= 0:
-                value = q[c]
-                a = wp.quat_rotate(wp.transform_get_rotation(Xj), link_joint_axis[l])
-                o = wp.transform_get_translation(Xj)
-                for r in range(3):
-                    axes[r, c] = a[r]
-                    axes[r + 3, c] = o[r]
-            X = Xj * joint_motion(link_joint_type[l], link_joint_axis[l], value)
+        axes = mat6D()  # rows 0-2: world axis, rows 3-5: world origin of each joint
+        for j in range(dof):  # constant trip count: unrolled, constant indices
+            Xj = X * joint_from_previous[j]
+            a = wp.quat_rotate(wp.transform_get_rotation(Xj), joint_axis[j])
+            o = wp.transform_get_translation(Xj)
+            for r in range(3):
+                axes[r, j] = a[r]
+                axes[r + 3, j] = o[r]
+            X = Xj * joint_motion(joint_type[j], joint_axis[j], q[j])
+        X = X * tip
         p = wp.transform_get_translation(X)
-        for k in range(chain.shape[0]):
-            l = chain[k]
-            c = link_q_index[l]
-            if c >= 0:
-                a = wp.vec3(axes[0, c], axes[1, c], axes[2, c])
-                o = wp.vec3(axes[3, c], axes[4, c], axes[5, c])
-                lin = a
-                ang = wp.vec3(0.0)
-                if link_joint_type[l] == JOINT_REVOLUTE:
-                    lin = wp.cross(a, p - o)
-                    ang = a
-                for r in range(3):
-                    J[r, c] = lin[r]
-                    J[r + 3, c] = ang[r]
-        ep = wp.transform_get_translation(pose_error) - p
-        er = rotation_error(wp.transform_get_rotation(pose_error), wp.transform_get_rotation(X))
-        e = vec6(ep[0], ep[1], ep[2], er[0], er[1], er[2])
-        return e, J
+        J = mat6D()
+        for j in range(dof):
+            a = wp.vec3(axes[0, j], axes[1, j], axes[2, j])
+            lin = a
+            ang = wp.vec3(0.0)
+            if joint_type[j] == JOINT_REVOLUTE:
+                lin = wp.cross(a, p - wp.vec3(axes[3, j], axes[4, j], axes[5, j]))
+                ang = a
+            for r in range(3):
+                J[r, j] = lin[r]
+                J[r + 3, j] = ang[r]
+        ep = wp.transform_get_translation(target) - p
+        er = rotation_error(wp.transform_get_rotation(target), wp.transform_get_rotation(X))
+        return vec6(ep[0], ep[1], ep[2], er[0], er[1], er[2]), J
 
     @wp.kernel(enable_backward=False, module="unique")
     def lm_kernel(
@@ -117,12 +173,10 @@ def ik_kernels(dof: int):
         targets: wp.array(dtype=wp.transform),        # [T] world_from_tcp
         q_start: wp.array2d(dtype=float),              # [T * K, dof] restart configurations
         base_pose: wp.transform,
-        chain: wp.array(dtype=int),                    # link indices base -> TCP
-        link_parent_from_joint: wp.array(dtype=wp.transform),
-        link_joint_type: wp.array(dtype=int),
-        link_joint_axis: wp.array(dtype=wp.vec3),
-        link_q_index: wp.array(dtype=int),
-        link_q_fixed: wp.array(dtype=float),
+        joint_from_previous: wp.array(dtype=wp.transform),  # [dof] JointChain
+        joint_axis: wp.array(dtype=wp.vec3),
+        joint_type: wp.array(dtype=int),
+        tip: wp.transform,
         lower: vecD,                                   # [rad]
         upper: vecD,
         num_seeds: int,
@@ -142,8 +196,7 @@ def ik_kernels(dof: int):
         q = vecD()
         for j in range(dof):
             q[j] = q_start[tid, j]
-        e, J = chain_fk(q, base_pose, chain, link_parent_from_joint, link_joint_type, link_joint_axis,
-                        link_q_index, link_q_fixed, target)
+        e, J = chain_fk(q, base_pose, joint_from_previous, joint_axis, joint_type, tip, target)
         best_q, best_e, best_J = q, e, J
         best_cost = wp.dot(e, e)
         lam = float(1e-3)
@@ -160,8 +213,7 @@ def ik_kernels(dof: int):
                 A[r, r] += lam
             dq = wp.transpose(best_J) * cholesky_solve6(A, best_e)
             q = wp.min(wp.max(best_q + dq, lower), upper)
-            e, J = chain_fk(q, base_pose, chain, link_parent_from_joint, link_joint_type, link_joint_axis,
-                            link_q_index, link_q_fixed, target)
+            e, J = chain_fk(q, base_pose, joint_from_previous, joint_axis, joint_type, tip, target)
             cost = wp.dot(e, e)
             if cost < best_cost:
                 best_q, best_e, best_J, best_cost = q, e, J, cost
@@ -226,7 +278,7 @@ def restart_configurations(lower: np.ndarray, upper: np.ndarray, n_targets: int,
     return q0.reshape(n_targets * num_seeds, len(lower)).astype(np.float32)
 
 
-def solve(arrays: KinematicArrays, chain: wp.array, targets: wp.array, *, lower, upper, q_init,
+def solve(arrays: KinematicArrays, chain: JointChain, targets: wp.array, *, lower, upper, q_init,
           seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float, early_stop: bool = True):
     """Run batched IK. Returns NumPy (q [T, dof], success [T] bool, pos_err [T] m, rot_err [T] rad).
 
@@ -241,9 +293,8 @@ def solve(arrays: KinematicArrays, chain: wp.array, targets: wp.array, *, lower,
     lo, hi = vecD(*lower.astype(np.float32)), vecD(*upper.astype(np.float32))
     solved = wp.zeros(n, dtype=wp.int32, device=device)
     wp.launch(lm_kernel, dim=n * num_seeds, device=device,
-              inputs=[targets, q_start, arrays.base_pose, chain, arrays.link_parent_from_joint,
-                      arrays.link_joint_type, arrays.link_joint_axis, arrays.link_q_index, arrays.link_q_fixed,
-                      lo, hi, num_seeds, max_iters, pos_tol, rot_tol, int(early_stop)],
+              inputs=[targets, q_start, arrays.base_pose, chain.joint_from_previous, chain.joint_axis,
+                      chain.joint_type, chain.tip, lo, hi, num_seeds, max_iters, pos_tol, rot_tol, int(early_stop)],
               outputs=[solved, q_all, pe, re])
     q_ref = wp.array(q_init if q_init is not None else np.zeros((1, dof)), dtype=float, device=device)
     q_best = wp.empty((n, dof), dtype=float, device=device)

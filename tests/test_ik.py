@@ -52,3 +52,41 @@ def test_ik_limit_margin_keeps_answers_inside(robot_cpu):
     res = robot_cpu.ik(robot_cpu.tcp_pose(q), limit_margin=0.02)
     assert (res.q >= lim.lower + 0.02 - 1e-6).all() and (res.q <= lim.upper - 0.02 + 1e-6).all()
     assert res.success.mean() > 0.5  # most are still reachable another way
+
+
+def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
+    """The IK kernel's actuated-joint chain (fixed links folded into one transform per joint) composes to the
+    same TCP pose as the full link-table FK kernel, at random configurations and another gripper opening."""
+    from kernels import ik
+    from kernels.kinematics import transforms_to_matrices
+
+    def chain_tcp(chain, q):
+        pre = transforms_to_matrices(chain.joint_from_previous.numpy().astype(np.float64))
+        axes, types = chain.joint_axis.numpy(), chain.joint_type.numpy()
+        tip = transforms_to_matrices(np.array(chain.tip, np.float64))
+        X = np.eye(4)
+        for j in range(robot_cpu.dof):
+            X = X @ pre[j] @ ik._motion_matrix(int(types[j]), axes[j], q[j])
+        return X @ tip
+
+    q = random_configurations(robot_cpu, 5, seed=14)
+    opening = robot_cpu.gripper_opening
+    try:
+        for width in (opening, 0.01):
+            robot_cpu.set_gripper_opening(width)
+            expected = robot_cpu.tcp_pose(q)
+            got = np.stack([chain_tcp(robot_cpu._ik_chain, qi) for qi in q])
+            np.testing.assert_allclose(got, expected, atol=2e-6)
+    finally:
+        robot_cpu.set_gripper_opening(opening)
+
+
+def test_joint_chain_rejects_joints_out_of_q_order():
+    """A chain whose actuated joints are not q columns 0..dof-1 in order is refused with a named error."""
+    import pytest
+    from kernels import ik
+
+    L = 3
+    with pytest.raises(ValueError, match="q columns 0..1 in order"):
+        ik.joint_chain(np.arange(L), np.tile(np.eye(4), (L, 1, 1)), np.ones(L, np.int32), np.tile([0, 0, 1.0], (L, 1)),
+                       np.array([-1, 1, 0], np.int32), np.zeros(L), 2, "cpu")

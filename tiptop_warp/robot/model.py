@@ -63,7 +63,7 @@ class Robot:
         self._load_spheres(config.spheres_path)
         self._gripper_opening = config.gripper_default_opening
         self.arrays = self._device_arrays()
-        self._ik_chain = wp.array(self._chain_to(self.tcp_index), dtype=int, device=self.device)
+        self._ik_chain = self._joint_chain()
         self.self_collision_pairs_wp = wp.array(self.self_collision_pairs, dtype=wp.vec2i, device=self.device)
 
     # ---------------------------------------------------------------- construction
@@ -122,6 +122,16 @@ class Robot:
             device=d,
         )
 
+    def _joint_chain(self) -> ik_kernels.JointChain:
+        """The base-to-TCP chain folded onto its actuated joints, for the IK kernel (finger values included)."""
+        t = self.tree
+        try:
+            return ik_kernels.joint_chain(self._chain_to(self.tcp_index), np.asarray(t.parent_from_joint),
+                                          t.joint_type, t.joint_axis, self._q_index, self._joint_fixed_values(),
+                                          self.dof, self.device)
+        except ValueError as e:
+            raise RobotModelError(f"{self.name}: {e} (arm_joints must list the TCP chain base first)") from None
+
     def _chain_to(self, link: int) -> np.ndarray:
         chain = []
         while link >= 0:
@@ -141,6 +151,7 @@ class Robot:
             raise InputError(f"gripper opening {width} m is outside [0, {self.config.gripper_max_opening}] m")
         self._gripper_opening = float(width)
         self.arrays.link_q_fixed.assign(self._joint_fixed_values().astype(np.float32))
+        self._ik_chain = self._joint_chain()
 
     # ---------------------------------------------------------------- input checks
     def check_configurations(self, q, *, check_limits: bool = True) -> np.ndarray:
