@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The GPU half of the measured figures: CUDA correctness tests, kernel benchmarks and the motion benchmark.
 # Run on a CUDA machine with the package importable (pip install -e . or PYTHONPATH=repo root):
-#   bash benchmarks/gpu_suite.sh [motion|tests|kernels|all] [OUT_DIR]
-# Writes logs and motion-bench JSON into OUT_DIR (default out/gpu). "all" runs the phases in that order (the
-# motion figures first: GPU time is scarce). PLANNERS="trajopt rrtc auto" picks the motion-bench planners.
+#   bash benchmarks/gpu_suite.sh [motion|kernels|tests|all] [OUT_DIR]
+# Writes logs and motion-bench JSON into OUT_DIR (default out/gpu). "all" runs motion, kernels, then
+# tests (figures first: GPU time is scarce; each log is written as it runs). PLANNERS="trajopt rrtc auto" picks
+# the motion-bench planners.
 set -u
 phase="${1:-all}"; out="${2:-out/gpu}"; mkdir -p "$out"
 py="${PYTHON:-python3}"
@@ -15,12 +16,12 @@ if [[ $phase == motion || $phase == all ]]; then
       --json "$out/motion_$p.json" 2>&1 | tee "$out/motion_$p.log"
   done
 fi
+if [[ $phase == kernels || $phase == all ]]; then
+  run "$py" benchmarks/kinematics.py --device cuda 2>&1 | tee "$out/kinematics.log"
+  run "$py" benchmarks/trajopt.py --device cuda 2>&1 | tee "$out/trajopt.log"
+fi
 if [[ $phase == tests || $phase == all ]]; then
   run "$py" -m pytest -q -rs -k cuda tests/test_kinematics.py tests/test_collision.py tests/test_ik.py \
     tests/test_motion_checker.py tests/test_trajopt.py tests/test_trajopt_grad.py tests/test_trajopt_sampling.py \
     2>&1 | tee "$out/tests.log"
-fi
-if [[ $phase == kernels || $phase == all ]]; then
-  run "$py" benchmarks/kinematics.py --device cuda 2>&1 | tee "$out/kinematics.log"
-  run "$py" benchmarks/trajopt.py --device cuda 2>&1 | tee "$out/trajopt.log"
 fi
