@@ -1,7 +1,6 @@
 """Scripted pick-and-place with collision-free free-space moves: a wall between the block and the tray
 blocks the straight joint-space carry; the planned carry clears it (checked independently on the samples)."""
 
-import numpy as np
 import pytest
 
 from tiptop_warp.pipeline import planning_world, scripted_plan

@@ -19,10 +19,10 @@ import time
 
 import numpy as np
 
-from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitError, MotionPlanningError,
-                                PlannerUnavailableError, PlanningTimeoutError, StartInCollisionError)
-from tiptop_warp.planning.motion import reference
+from tiptop_warp.errors import InputError, MotionPlanningError, PlannerUnavailableError, PlanningTimeoutError
 from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck
+from tiptop_warp.planning.motion.endpoints import (REPAIR_THRESHOLD, Repair, endpoint_configuration,
+                                                   ensure_collision_free)
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
 from tiptop_warp.planning.motion.registry import auto_order, get_planner
@@ -31,28 +31,7 @@ from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
 from tiptop_warp.types import TrajectoryStep
 
-REPAIR_THRESHOLD = 0.01  # [m] endpoints penetrating less than this are moved out of collision
-REPAIR_RADII = (0.002, 0.005, 0.01, 0.02, 0.04, 0.08)  # [rad] local-search radii, tried in order
-REPAIR_SAMPLES = 128  # perturbations per radius (one kernel pass)
 PLANNING_BUFFER = 0.002  # [m] extra clearance while planning (see plan_motion)
-
-
-@dataclasses.dataclass(frozen=True)
-class Repair:
-    """An endpoint that was slightly in collision and was moved out.
-
-    Attributes:
-        which: "start" or "goal"; q_requested / q_repaired [rad], shape [dof].
-        penetration: how far the requested configuration was inside (margin - clearance) [m].
-        clearance: clearance of the repaired configuration [m]; detail: what the requested one touched.
-    """
-
-    which: str
-    q_requested: np.ndarray
-    q_repaired: np.ndarray
-    penetration: float
-    clearance: float
-    detail: str
 
 
 @dataclasses.dataclass(frozen=True)
@@ -146,7 +125,7 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
         raise InputError(f"time_budget must be > 0 s, got {time_budget}")
     if repair_threshold < 0:
         raise InputError(f"repair_threshold must be >= 0, got {repair_threshold}")
-    qs, qg = _endpoint(robot, q_start, "start"), _endpoint(robot, q_goal, "goal")
+    qs, qg = endpoint_configuration(robot, q_start, "start"), endpoint_configuration(robot, q_goal, "goal")
     check_planner_options(planner, options or {}, robot.device)
     deadline = t0 + time_budget
     if checker is None:
@@ -154,9 +133,9 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = 
     rng = np.random.default_rng([seed, 7])
     launches0, checked0, transfers0 = checker.launches, checker.checked, checker.transfers
     ends = checker.clearance(np.stack([qs, qg]))  # both endpoints in one pass
-    qs_valid, rep_s, cs = _ensure_valid(robot, world, checker, qs, ends[0], "start", repair_threshold,
+    qs_valid, rep_s, cs = ensure_collision_free(robot, world, checker, qs, ends[0], "start", repair_threshold,
                                         2 * planning_buffer, rng)
-    qg_valid, rep_g, cg = _ensure_valid(robot, world, checker, qg, ends[1], "goal", repair_threshold,
+    qg_valid, rep_g, cg = ensure_collision_free(robot, world, checker, qg, ends[1], "goal", repair_threshold,
                                         2 * planning_buffer, rng)
     repairs = tuple(r for r in (rep_s, rep_g) if r is not None)
     buffer = _buffer(checker.margin, min(cs, cg), planning_buffer)
@@ -286,47 +265,6 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     if not samples_ok:
         return None, "the timed trajectory failed validation at the checker's resolution"
     return _Timed(traj, min(float(path_check.clearance[0]), samples_clearance)), None
-
-
-def _endpoint(robot, q, which: str) -> np.ndarray:
-    q = np.asarray(q, dtype=np.float64)
-    if q.shape != (robot.dof,) or not np.isfinite(q).all():
-        raise InputError(f"{which} configuration must be {robot.dof} finite numbers, got shape {q.shape}")
-    lim = robot.joint_limits
-    out = (q < lim.lower - 1e-6) | (q > lim.upper + 1e-6)
-    if out.any():
-        j = int(np.flatnonzero(out)[0])
-        raise JointLimitError(f"{which} configuration is outside the joint limits: {robot.joint_names[j]} = "
-                              f"{q[j]:.4f} rad not in [{lim.lower[j]:.4f}, {lim.upper[j]:.4f}]")
-    return np.clip(q, lim.lower, lim.upper)
-
-
-def _ensure_valid(robot, world, checker: CollisionChecker, q: np.ndarray, clearance: float, which: str,
-                  threshold: float, spare: float,
-                  rng: np.random.Generator) -> tuple[np.ndarray, Repair | None, float]:
-    """(q, None, clearance) when q's clearance [m] is > margin; else the nearest of random perturbations (growing
-    radii, one kernel pass each) with clearance > margin + spare [m] when the penetration is below `threshold`,
-    with its Repair and clearance; else Start/GoalInCollisionError naming what q touches."""
-    clearance = float(clearance)
-    if clearance > checker.margin:
-        return q, None, clearance
-    penetration = checker.margin - clearance
-    detail = reference.explain(robot, world, q, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)
-    error = StartInCollisionError if which == "start" else GoalInCollisionError
-    if penetration > threshold:
-        raise error(f"{which} configuration is in collision by {1000 * penetration:.1f} mm ({detail}); only "
-                    f"penetrations below {1000 * threshold:.1f} mm are repaired")
-    lim = robot.joint_limits
-    for radius in REPAIR_RADII:
-        cand = np.clip(q + rng.uniform(-radius, radius, (REPAIR_SAMPLES, robot.dof)), lim.lower, lim.upper)
-        c = checker.clearance(cand)
-        ok = c > checker.margin + max(spare, 1e-4)
-        if ok.any():
-            best = np.flatnonzero(ok)[np.argmin(np.linalg.norm(cand[ok] - q, axis=1))]
-            # the short escape segment itself is not validated: it starts in collision by construction
-            return cand[best], Repair(which, q.copy(), cand[best], penetration, float(c[best]), detail), float(c[best])
-    raise error(f"{which} configuration is in collision by {1000 * penetration:.1f} mm ({detail}) and no "
-                f"configuration within {REPAIR_RADII[-1]} rad of it is free")
 
 
 def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionChecker,

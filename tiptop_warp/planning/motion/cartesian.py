@@ -10,7 +10,8 @@ import numpy as np
 
 from tiptop_warp.errors import InputError, MotionPlanningError, NoPathError, StartInCollisionError
 from tiptop_warp.planning.motion import reference
-from tiptop_warp.planning.motion.api import MotionResult, _endpoint, tcp_length
+from tiptop_warp.planning.motion.api import MotionResult, tcp_length
+from tiptop_warp.planning.motion.endpoints import endpoint_configuration
 from tiptop_warp.planning.motion.checker import CollisionChecker
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 from tiptop_warp.planning.timing import time_parameterize
@@ -40,7 +41,7 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
             where and with what). StartInCollisionError: q itself is in collision.
     """
     t0 = time.perf_counter()
-    q = _endpoint(robot, q, "start")
+    q = endpoint_configuration(robot, q, "start")
     if checker is None:
         checker = CollisionChecker(robot, world, margin=margin)
     if not checker.valid(q)[0]:
