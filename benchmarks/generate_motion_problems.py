@@ -1,14 +1,21 @@
 """Write a MoveIt-format motion problem set (MotionBenchMaker layout) for the Franka Panda.
 
     python benchmarks/generate_motion_problems.py [--out benchmarks/motion_problems] [--seed 0]
-        [--table-pick 40] [--shelf 35] [--cage 35]
+        [--only box,cage] [--table-pick 40] [--shelf 35] [--cage 35] [--box 25] [--table-under-pick 25]
+        [--bookshelf-tall 25]
 
-Three randomized scene families, every obstacle in the robot base frame (panda_link0):
+Six randomized scene families after MotionBenchMaker's (Chamzas et al., RA-L 2022), every obstacle in the
+robot base frame (panda_link0):
 - table_pick: a table in front of the robot with 3-6 boxes and cylinders on it; start and goal are
   top-down pre-grasp poses above two different objects (or above free table space).
 - shelf: a shelf (two sides, back, 3 boards) on the table, randomly placed and turned; start and goal have
   the gripper pointing into two different compartments.
 - cage: a cage of posts and bars on the table; one end has the gripper inside the cage, the other beside it.
+- box: an open-top box on the table; one end reaches top-down into it, the other is beside it.
+- table_under_pick: a raised table top on legs; one end reaches in under it gripper-forward, the other picks
+  top-down from its surface.
+- bookshelf_tall: a tall, narrow shelf of thin boards (five levels, sometimes a divider); both ends point
+  into compartments.
 
 Start and goal are IK solutions (restarts seeded near the home configuration) of reachable TCP poses, kept
 only if they are collision-free with a 1 cm margin, if the straight joint-space line between them is in
@@ -140,7 +147,93 @@ def cage(rng):
     return PlanningWorld(tuple(obstacles)), inside, outside
 
 
-FAMILIES = {"table_pick": table_pick, "shelf": shelf, "cage": cage}
+def box(rng):
+    """An open-top box on the table (MotionBenchMaker's "box"): one end reaches top-down into it."""
+    c = np.array([rng.uniform(0.45, 0.62), rng.uniform(-0.25, 0.25)])
+    sx, sy, h, t = rng.uniform(0.22, 0.32), rng.uniform(0.22, 0.34), rng.uniform(0.12, 0.22), 0.015
+    yaw = rng.uniform(-0.6, 0.6)
+    R = rot_z(yaw)
+
+    def part(name, local, size):
+        return Box(name, pose([*c, 0.0] + R @ np.asarray(local), R), size)
+
+    obstacles = [table(), part("box_floor", [0.0, 0.0, t / 2], [sx, sy, t])]
+    obstacles += [part(f"box_wall_x{s:+d}", [s * (sx - t) / 2, 0.0, h / 2], [t, sy, h]) for s in (-1, 1)]
+    obstacles += [part(f"box_wall_y{s:+d}", [0.0, s * (sy - t) / 2, h / 2], [sx - 2 * t, t, h]) for s in (-1, 1)]
+
+    def inside(rng):
+        local = [rng.uniform(-0.2, 0.2) * sx, rng.uniform(-0.2, 0.2) * sy, rng.uniform(0.04, h - 0.02)]
+        return pose([*c, 0.0] + R @ np.asarray(local), rot_z(yaw + rng.choice([0.0, np.pi / 2])) @ TOP_DOWN)
+
+    def outside(rng):
+        side = rng.choice([-1, 1])
+        p = [rng.uniform(0.35, 0.7), c[1] + side * (max(sx, sy) / 2 + rng.uniform(0.12, 0.25)),
+             rng.uniform(0.05, 0.35)]
+        return pose(p, rot_z(rng.uniform(-np.pi / 2, np.pi / 2)) @ TOP_DOWN)
+
+    return PlanningWorld(tuple(obstacles)), inside, outside
+
+
+def table_under_pick(rng):
+    """A raised table top on four legs (MotionBenchMaker's "table_under_pick"): one end reaches in under it
+    with the gripper forward, the other picks top-down from its surface."""
+    x0, x1 = rng.uniform(0.4, 0.5), rng.uniform(0.8, 0.95)
+    w, top, t, leg = rng.uniform(0.6, 0.9), rng.uniform(0.3, 0.42), 0.03, 0.04
+    y = rng.uniform(-0.15, 0.15)
+    obstacles = [table(), Box("raised_top", pose([(x0 + x1) / 2, y, top - t / 2]), [x1 - x0, w, t])]
+    obstacles += [Box(f"leg{k}", pose([x, y + s * (w / 2 - leg / 2), (top - t) / 2]), [leg, leg, top - t])
+                  for k, (x, s) in enumerate((x, s) for x in (x0 + leg / 2, x1 - leg / 2) for s in (-1, 1))]
+
+    def under(rng):
+        p = [rng.uniform(x0 + 0.02, x0 + 0.15), y + rng.uniform(-0.25, 0.25) * w, rng.uniform(0.08, top - t - 0.09)]
+        roll = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]) if rng.random() < 0.5 else np.eye(3)
+        return pose(p, FORWARD @ roll)
+
+    def above(rng):
+        p = [rng.uniform(x0 + 0.05, min(x1, 0.75)), y + rng.uniform(-0.35, 0.35) * w, top + rng.uniform(0.05, 0.2)]
+        return pose(p, rot_z(rng.uniform(-np.pi / 2, np.pi / 2)) @ TOP_DOWN)
+
+    return PlanningWorld(tuple(obstacles)), under, above
+
+
+def bookshelf_tall(rng):
+    """A tall, narrow bookshelf of thin boards (MotionBenchMaker's "bookshelf_tall"): both ends point into
+    compartments on different levels."""
+    yaw = rng.uniform(-0.6, 0.6)
+    dist, depth, width, t = rng.uniform(0.5, 0.62), 0.26, rng.uniform(0.45, 0.65), 0.012
+    levels = [rng.uniform(0.0, 0.08)]
+    for _ in range(4):
+        levels.append(levels[-1] + rng.uniform(0.22, 0.28))
+    R = rot_z(yaw)
+    centre = R @ np.array([dist + depth / 2, rng.uniform(-0.2, 0.2), 0.0])
+    top = levels[-1]
+
+    def part(name, local, size):
+        return Box(name, pose(centre + R @ np.asarray(local), R), size)
+
+    obstacles = [table()]
+    obstacles += [part(f"board{k}", [0.0, 0.0, z - t / 2], [depth, width, t]) for k, z in enumerate(levels)]
+    obstacles += [part("side_left", [0.0, width / 2 + t / 2, top / 2], [depth, t, top]),
+                  part("side_right", [0.0, -width / 2 - t / 2, top / 2], [depth, t, top]),
+                  part("back", [depth / 2 + t / 2, 0.0, top / 2], [t, width + 2 * t, top])]
+    if rng.random() < 0.5:  # a divider in one level
+        k = rng.integers(len(levels) - 1)
+        obstacles.append(part("divider", [0.0, rng.uniform(-0.15, 0.15) * width, (levels[k] + levels[k + 1]) / 2],
+                              [depth, t, levels[k + 1] - levels[k]]))
+
+    def target(rng):
+        k = rng.integers(len(levels) - 1)
+        lo, hi = levels[k], levels[k + 1]
+        local = [rng.uniform(-depth / 2 + 0.04, depth / 2 - 0.1), rng.uniform(-width / 2 + 0.08, width / 2 - 0.08),
+                 rng.uniform(lo + 0.07, hi - 0.09)]
+        roll = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]) if rng.random() < 0.5 else np.eye(3)
+        return pose(centre + R @ np.asarray(local), R @ FORWARD @ roll)
+
+    return PlanningWorld(tuple(obstacles)), target, target
+
+
+FAMILIES = {"table_pick": table_pick, "shelf": shelf, "cage": cage, "box": box,
+            "table_under_pick": table_under_pick, "bookshelf_tall": bookshelf_tall}
 
 
 # ---------------------------------------------------------------------------- problems
@@ -174,39 +267,58 @@ def make_problem(robot, family: str, rng, tries: int = 40):
     return None
 
 
+COUNTS = {"table_pick": 40, "shelf": 35, "cage": 35, "box": 25, "table_under_pick": 25, "bookshelf_tall": 25}
+"""Problems per family in the shipped set."""
+
+
+def write_family(robot, out: str, family: str, count: int, seed: int) -> list[dict]:
+    """Generate `count` problems of one family into out/<family>/; their index entries."""
+    folder = os.path.join(out, family)
+    os.makedirs(folder, exist_ok=True)
+    rng = np.random.default_rng([seed, list(FAMILIES).index(family)])  # independent of the other families
+    entries, k = [], 0
+    while k < count:
+        made = make_problem(robot, family, rng)
+        if made is None:
+            continue
+        world, qs, qg = made
+        k += 1
+        scene, request = f"scene{k:04d}.yaml", f"request{k:04d}.yaml"
+        with open(os.path.join(folder, scene), "w") as f:
+            f.write(dump_planning_scene(world, name=f"{family}_{k:04d}"))
+        with open(os.path.join(folder, request), "w") as f:
+            f.write(dump_motion_plan_request(robot, qs, qg))
+        entries.append({"name": f"{family}/{k:04d}", "family": family, "scene": f"{family}/{scene}",
+                        "request": f"{family}/{request}", "obstacles": len(world.obstacles)})
+        print(f"{family} {k}/{count}: {len(world.obstacles)} obstacles", file=sys.stderr)
+    return entries
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "motion_problems"))
     ap.add_argument("--seed", type=int, default=0)
-    for fam, n in (("table-pick", 40), ("shelf", 35), ("cage", 35)):
-        ap.add_argument(f"--{fam}", type=int, default=n, help=f"number of {fam} problems (default {n})")
+    ap.add_argument("--only", default="", help="comma-separated families to (re)generate; the index keeps the "
+                    "others' entries")
+    for fam, n in COUNTS.items():
+        ap.add_argument(f"--{fam.replace('_', '-')}", type=int, default=n, help=f"number of {fam} problems (default {n})")
     args = ap.parse_args(argv)
+    only = [f for f in args.only.split(",") if f] or list(FAMILIES)
+    unknown = sorted(set(only) - set(FAMILIES))
+    if unknown:
+        ap.error(f"unknown families {unknown}; known: {', '.join(FAMILIES)}")
     import warp as wp
 
     wp.config.quiet = True
     robot = load_robot("franka_panda")
-    index = []
-    counts = {"table_pick": args.table_pick, "shelf": args.shelf, "cage": args.cage}
-    for f_i, (family, count) in enumerate(counts.items()):
-        folder = os.path.join(args.out, family)
-        os.makedirs(folder, exist_ok=True)
-        rng = np.random.default_rng([args.seed, f_i])
-        k = 0
-        while k < count:
-            made = make_problem(robot, family, rng)
-            if made is None:
-                continue
-            world, qs, qg = made
-            k += 1
-            scene, request = f"scene{k:04d}.yaml", f"request{k:04d}.yaml"
-            with open(os.path.join(folder, scene), "w") as f:
-                f.write(dump_planning_scene(world, name=f"{family}_{k:04d}"))
-            with open(os.path.join(folder, request), "w") as f:
-                f.write(dump_motion_plan_request(robot, qs, qg))
-            index.append({"name": f"{family}/{k:04d}", "family": family, "scene": f"{family}/{scene}",
-                          "request": f"{family}/{request}", "obstacles": len(world.obstacles)})
-            print(f"{family} {k}/{count}: {len(world.obstacles)} obstacles", file=sys.stderr)
-    with open(os.path.join(args.out, "index.yaml"), "w") as f:
+    index_path = os.path.join(args.out, "index.yaml")
+    kept = []
+    if set(only) != set(FAMILIES) and os.path.exists(index_path):
+        with open(index_path) as f:
+            kept = [p for p in yaml.safe_load(f)["problems"] if p["family"] not in only]
+    made = {f: write_family(robot, args.out, f, getattr(args, f), args.seed) for f in only}
+    index = [p for f in FAMILIES for p in (made[f] if f in made else [q for q in kept if q["family"] == f])]
+    with open(index_path, "w") as f:
         yaml.safe_dump({"robot": "franka_panda", "seed": args.seed, "margin": MARGIN, "problems": index}, f,
                        sort_keys=False, default_flow_style=None, width=120)
     print(f"wrote {len(index)} problems to {args.out}")
