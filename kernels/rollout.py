@@ -286,10 +286,13 @@ def certified_seed_min_kernel(
     lipschitz: wp.array(dtype=float),     # [dof] [m/rad] bound on any sphere centre's speed per joint
     P: int,
     # Out:
-    seed_min: wp.array(dtype=float),      # [K] [m] preset to a large value by the caller
+    seed_min: wp.array(dtype=float),      # [K] [m] certified clearance, preset to a large value by the caller
+    sample_min: wp.array(dtype=float),    # [K] [m] smallest clearance at the samples themselves, preset too
 ):
     """seed_min[k] = min over the seed's segments of segment_lower_bound (below); dim K * P (the last
-    configuration of each seed has no segment and only contributes its own clearances).
+    configuration of each seed has no segment and only contributes its own clearances). sample_min[k] is the
+    smallest clearance at the seed's samples: a seed with sample_min >= margin > seed_min is free where it was
+    sampled and only needs a finer check between the samples (trajopt/certify.py).
 
     Along a straight segment a -> b on which no sphere centre moves more than d, a sphere's world clearance
     changes at most by the distance moved (signed distances are 1-Lipschitz) and a self pair's by twice it,
@@ -298,6 +301,7 @@ def certified_seed_min_kernel(
     i = wp.tid()
     r = i - (i // P) * P
     c = wp.min(world_min[i], self_min[i])
+    wp.atomic_min(sample_min, i // P, c)
     if r < P - 1:
         d = motion_bound(q, lipschitz, i, i + 1)
         c = wp.min(0.5 * (world_min[i] + world_min[i + 1] - d), 0.5 * (self_min[i] + self_min[i + 1] - 2.0 * d))

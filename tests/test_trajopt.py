@@ -419,13 +419,15 @@ def test_lipschitz_bound_and_certified_clearance(robot_cpu):
     qs = rng.uniform(-0.3, 0.3, (K * P, robot.dof)).astype(np.float32)
     wmin, smin = rng.uniform(0, 0.2, K * P), rng.uniform(0, 0.2, K * P)
     f32 = lambda a: wp.array(np.asarray(a, np.float32), dtype=float, device="cpu")
-    out = wp.full(K, col.CLEARANCE_INIT, dtype=float, device="cpu")
+    out, at_samples = (wp.full(K, col.CLEARANCE_INIT, dtype=float, device="cpu") for _ in range(2))
     wp.launch(rollout.certified_seed_min_kernel, dim=K * P, device="cpu",
-              inputs=[f32(wmin), f32(smin), wp.array(qs, dtype=float, device="cpu"), f32(L), P], outputs=[out])
+              inputs=[f32(wmin), f32(smin), wp.array(qs, dtype=float, device="cpu"), f32(L), P],
+              outputs=[out, at_samples])
     d = (np.abs(np.diff(qs.reshape(K, P, -1), axis=1)) @ L)  # [K, P - 1] motion bound of each segment
     w, s = wmin.reshape(K, P), smin.reshape(K, P)
     want = np.minimum((w[:, 1:] + w[:, :-1] - d) / 2, (s[:, 1:] + s[:, :-1] - 2 * d) / 2).min(1)
     np.testing.assert_allclose(out.numpy(), want, atol=1e-6)
+    np.testing.assert_allclose(at_samples.numpy(), np.minimum(w, s).min(1), atol=1e-7)
 
 
 def test_sparse_check_is_refined_near_a_tight_goal(robot_cpu, endpoints):
@@ -448,6 +450,25 @@ def test_sparse_check_is_refined_near_a_tight_goal(robot_cpu, endpoints):
     assert res.success and res.iterations == 0 and 0 <= res.min_clearance <= 0.015
     assert float(opt.seed_clearance.numpy()[0]) < 0  # the coarse check alone could not certify it
 
+
+
+def test_sparse_check_is_refined_after_the_first_block(robot_cpu, endpoints):
+    """Seeds that are free at their sparse check samples but not certified get the finer check after every
+    block, not only after the round's last: with the tight goal above and the straight-line shortcut off, the
+    round stops after its first block of iterations (it would otherwise run all of them)."""
+    qs, qg = endpoints
+    tcp = robot_cpu.tcp_pose(qg)[0]
+    wall = (np.array([*(tcp[:3, 3] + [0.0, 0.1, 0.0]), 0, 0, 0, 1.0]), np.array([0.2, 0.01, 0.2]))
+    shift = robot_cpu.world_collision(qg, make_world("cpu", wall))[1][0] - 0.015
+    world = make_world("cpu", (wall[0] - np.array([0.0, shift, 0, 0, 0, 0, 0]), wall[1]))
+    c = TrajOptConfig(waypoints=6, check_substeps=1, iterations=40, check_every=10, straight_line_first=False,
+                      retries=0)
+    opt = TrajectoryOptimizer(robot_cpu, c, world=world)
+    res = opt.optimize(qs, qg)
+    assert res.success and res.iterations == c.check_every
+    assert (opt.seed_clearance.numpy() < 0).all()  # the sparse check alone certified no seed
+    dense = resample(res.path, 2000)
+    assert robot_cpu.world_collision(dense, world)[1].min() > 0 and robot_cpu.self_collision(dense)[1].min() > 0
 
 def test_graph_path_replays_like_plain_launches_on_cpu(robot_cpu, endpoints):
     """Warp also captures graphs on the CPU (replayed in C++), which lets the CPU suite exercise the capture

@@ -12,7 +12,8 @@ REFINE_ROUNDS = 3
 REFINE_MAX_PIECES = 32
 """Most pieces one segment is split into per pass."""
 REFINE_SEEDS = 3
-"""Seeds (cheapest first) that get the refinement when no seed is certified at the first check."""
+"""Seeds free at their samples (cheapest first) that get the refinement after a block in which none is
+certified."""
 
 
 def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: float, lipschitz: np.ndarray,

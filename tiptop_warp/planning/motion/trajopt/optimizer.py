@@ -110,14 +110,14 @@ class TrajectoryOptimizer(TrajOptPipeline):
             self._seed()
             self._check(1)
         self._run("seed_check", seed_and_check)
-        clearance = float(self.seed_clearance.numpy()[0])
-        if clearance < margin:  # free samples may only be too sparse to certify
-            P = self.Pc
-            world = self.check_world_min.numpy()[:P].astype(np.float64)
-            own = self.check_self_min.numpy()[:P].astype(np.float64)
-            if min(world.min(), own.min()) >= margin:
-                clearance = refine_clearance(self.qc.numpy()[:P].astype(np.float64), world, own, margin,
-                                             self._lipschitz_host, self._clearances_of)
+        minima = self._seed_minima.numpy()
+        K, P = self.config.seeds, self.Pc
+        clearance, at_samples = float(minima[0]), float(minima[K])
+        if clearance < margin <= at_samples:  # free samples may only be too sparse to certify
+            clearance = refine_clearance(self.qc.numpy()[:P].astype(np.float64),
+                                         self.check_world_min.numpy()[:P].astype(np.float64),
+                                         self.check_self_min.numpy()[:P].astype(np.float64), margin,
+                                         self._lipschitz_host, self._clearances_of)
         return clearance
 
     def _optimize_round(self, margin: float, *, sample: bool = False, deadline: float = float("inf")) -> _Round:
@@ -135,7 +135,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
             self._iterations(block)
             done += block
             last = done >= c.iterations or time.perf_counter() > deadline
-            x, costs, clearance, ok = self._evaluate(margin, refine=last)
+            x, costs, clearance, ok = self._evaluate(margin)
             if ok.any() or last:
                 return _Round(x, costs, clearance, ok, done)
 
@@ -151,9 +151,10 @@ class TrajectoryOptimizer(TrajOptPipeline):
         for _ in range(n // chunk):
             self._run(f"iterate{chunk}", iterate_chunk)
 
-    def _evaluate(self, margin: float, *, refine: bool):
-        """Costs and certified dense-check clearances of every seed (one device-to-host copy); with `refine`,
-        free but uncertified seeds are re-checked more finely (`certify.refine_clearance`)."""
+    def _evaluate(self, margin: float):
+        """Costs and certified dense-check clearances of every seed (one device-to-host copy). When no seed is
+        certified but some are free at their samples (the samples too sparse for the Lipschitz bound, e.g. past
+        thin boards), the cheapest of those are re-checked more finely (`certify.refine_clearance`)."""
         K, T, dof = self.config.seeds, self.config.waypoints, self.robot.dof
         n = K * T * dof
 
@@ -162,19 +163,19 @@ class TrajectoryOptimizer(TrajOptPipeline):
             self._check(K)
             wp.copy(self._answer, self.x, dest_offset=0, count=n)
             wp.copy(self._answer, self.seed_cost, dest_offset=n, count=K)
-            wp.copy(self._answer, self.seed_clearance, dest_offset=n + K, count=K)
+            wp.copy(self._answer, self._seed_minima, dest_offset=n + K, count=2 * K)
         self._run("evaluate", evaluate)
         answer = self._answer.numpy().astype(np.float64)
-        x, costs, clearance = answer[:n].reshape(K, T, dof), answer[n:n + K], answer[n + K:]
+        x, costs = answer[:n].reshape(K, T, dof), answer[n:n + K]
+        clearance, at_samples = answer[n + K:n + 2 * K], answer[n + 2 * K:]
         ok = np.isfinite(costs) & np.isfinite(x).all(axis=(1, 2))
         ok &= self.robot.within_limits(x.reshape(-1, dof)).reshape(K, T).all(axis=1)
-        if refine and not (ok & (clearance >= margin)).any():
-            # Free samples may still be too sparse to certify (e.g. next to a tight goal): refine the cheapest.
+        free = ok & (at_samples >= margin)
+        if free.any() and not (ok & (clearance >= margin)).any():
             P = self.Pc
             qc = self.qc.numpy()[:K * P].astype(np.float64).reshape(K, P, dof)
             world = self.check_world_min.numpy()[:K * P].astype(np.float64).reshape(K, P)
             own = self.check_self_min.numpy()[:K * P].astype(np.float64).reshape(K, P)
-            free = ok & (np.minimum(world, own).min(axis=1) >= margin)
             for k in np.flatnonzero(free)[np.argsort(costs[free])][:REFINE_SEEDS]:
                 clearance[k] = refine_clearance(qc[k], world[k], own[k], margin, self._lipschitz_host,
                                                 self._clearances_of)

@@ -145,8 +145,9 @@ class TrajOptPipeline:
         self.check_world_cost, self.check_world_min = zeros(Nc), zeros(Nc)
         self.check_world_sphere_min = zeros((Nc, Sph))
         self.check_self_min = zeros(Nc)
-        self.seed_clearance = zeros(K)
-        self._answer = zeros(n + 2 * K)
+        self._seed_minima = zeros(2 * K)  # certified and at-sample clearance per seed: one fill
+        self.seed_clearance, self.seed_sample_clearance = self._seed_minima[:K], self._seed_minima[K:]
+        self._answer = zeros(n + 3 * K)
         self.link_pose_nograd = alias(self.link_pose)  # the broadphase reads poses without differentiating
         # Tape-free gradient (kernels/trajopt_grad.py): per-sphere and per-configuration gradients, scratch.
         self.sphere_grad = zeros((N, Sph), dtype=wp.vec3)
@@ -290,14 +291,14 @@ class TrajOptPipeline:
 
     def _check(self, seeds: int) -> None:
         """Dense world + self clearance of the first `seeds` seeds, certified between the samples, into
-        seed_clearance [K] (eta = 0)."""
+        seed_clearance [K], and the smallest clearance at the samples into seed_sample_clearance [K] (eta = 0)."""
         n = seeds * self.Pc
         rollout.interpolate(self.x, self.config.waypoints, self.config.check_substeps, self.qc[:n])
         self._clearances(n)
-        self.seed_clearance.fill_(col.CLEARANCE_INIT)
+        self._seed_minima.fill_(col.CLEARANCE_INIT)
         wp.launch(rollout.certified_seed_min_kernel, dim=n, device=self.device,
                   inputs=[self.check_world_min[:n], self.check_self_min[:n], self.qc[:n], self.lipschitz, self.Pc],
-                  outputs=[self.seed_clearance])
+                  outputs=[self.seed_clearance, self.seed_sample_clearance])
 
     def _clearances(self, n: int) -> None:
         """World and self clearance [m] of the configurations qc[:n] into check_world_min / check_self_min."""
