@@ -13,10 +13,16 @@ PROBLEMS = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "motion_p
 
 
 def test_problem_set_is_complete():
+    """The shipped set: every family of the generator, with the counts it documents, and every file present."""
+    import collections
+    import sys
+
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks"))
+    from generate_motion_problems import COUNTS
+
     problems = find_problems(PROBLEMS)
     assert len(problems) >= 100
-    families = {p["name"].split("/")[0] for p in problems}
-    assert families == {"table_pick", "shelf", "cage"}
+    assert collections.Counter(p["name"].split("/")[0] for p in problems) == COUNTS
     assert all(os.path.exists(p["scene"]) and os.path.exists(p["request"]) for p in problems)
     size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(PROBLEMS) for f in fs)
     assert size < 2_000_000
