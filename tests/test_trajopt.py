@@ -243,7 +243,8 @@ def test_obstacle_query_is_collision_free(robot, endpoints):
     _, self_clearance = robot.self_collision(dense)
     assert world_clearance.min() > 0 and self_clearance.min() > 0
     assert robot.within_limits(dense).all()
-    assert res.min_clearance >= 0 and abs(res.min_clearance - min(world_clearance.min(), self_clearance.min())) < 0.02
+    # the reported clearance is a certificate: a lower bound of the path's clearance, never above it
+    assert 0 <= res.min_clearance <= min(world_clearance.min(), self_clearance.min()) + 1e-4
     # endpoints exactly pinned, on the device buffer (float32) and in the answer
     x = opt.x.numpy().reshape(opt.config.seeds, opt.config.waypoints, robot.dof)
     assert (x[:, 0] == qs.astype(np.float32)).all() and (x[:, -1] == qg.astype(np.float32)).all()
@@ -310,6 +311,9 @@ def test_cuda_graph_matches_plain_launches(endpoints, sampling):
     robot = load_robot("franka_panda", device="cuda")
     qs, qg = endpoints
     world = make_world("cuda", OBSTACLE)
+    # GPU float atomics sum in no fixed order, and the sampling update's exponential weights amplify that to
+    # ~2e-3 relative (H100); noise of a wrong step changes the costs by 7 % median, 58 % max (CPU, same setup)
+    rtol = 1e-4 if sampling == "off" else 1e-2
     answers = []
     for graph in (True, False):
         c = TrajOptConfig.for_device("cuda", iterations=3, graph_chunk=3, use_graph=graph, sampling=sampling,
@@ -319,10 +323,14 @@ def test_cuda_graph_matches_plain_launches(endpoints, sampling):
         res = opt.optimize(qs, qg, seed=1)
         answers.append((opt.x.numpy().copy(), res))
         res2 = opt.optimize(qs, qg, seed=1)  # replays the captured graphs
-        np.testing.assert_allclose(res2.seed_costs, res.seed_costs, rtol=1e-4)
+        np.testing.assert_allclose(res2.seed_costs, res.seed_costs, rtol=rtol)
     (xa, ra), (xb, rb) = answers
-    np.testing.assert_allclose(xa, xb, atol=1e-4)
-    np.testing.assert_allclose(ra.seed_costs, rb.seed_costs, rtol=1e-3)
+    if sampling == "off":
+        np.testing.assert_allclose(xa, xb, atol=1e-4)
+    else:  # the few entries that the atomics' order reaches move by up to ~2e-2 rad (H100); the rest agree
+        close = np.abs(xa - xb) < 1e-3
+        assert close.mean() > 0.97 and np.abs(xa - xb).max() < 0.05, (close.mean(), np.abs(xa - xb).max())
+    np.testing.assert_allclose(ra.seed_costs, rb.seed_costs, rtol=max(rtol, 1e-3))
     np.testing.assert_allclose(ra.seed_clearance, rb.seed_clearance, atol=1e-4)
 
 
