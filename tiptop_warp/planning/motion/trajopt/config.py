@@ -70,7 +70,7 @@ class TrajOptConfig:
     limit_margin: float = 0.02
     seed_noise: float = 0.6
     via_home: bool = True
-    retries: int = 3
+    retries: int = 6  # 3 left one of the 185 shipped problems unsolved on the CPU (table_under_pick/0021)
     retry_candidates: int = 128
     straight_line_first: bool = True
     sampling: str = "off"  # on the 12 slowest shipped problems (CPU) "retry" solved no more and took 1.8x longer
