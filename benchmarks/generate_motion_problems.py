@@ -60,6 +60,32 @@ def table(x0=0.25, x1=1.05, width=1.4, top=0.0) -> Box:
     return Box("table", pose([(x0 + x1) / 2, 0.0, top - 0.025]), [x1 - x0, width, 0.05])
 
 
+def shelf_boxes(centre: np.ndarray, R: np.ndarray, depth: float, width: float, levels: list, t: float) -> list:
+    """Boards at `levels` [m], two sides and a back of a shelf whose centre line starts at `centre`, turned
+    by R (depth along its local x, width along y), boards and walls `t` thick."""
+    top = levels[-1]
+
+    def part(name, local, size):
+        return Box(name, pose(centre + R @ np.asarray(local), R), size)
+
+    return ([part(f"board{k}", [0.0, 0.0, z - t / 2], [depth, width, t]) for k, z in enumerate(levels)]
+            + [part("side_left", [0.0, width / 2 + t / 2, top / 2], [depth, t, top]),
+               part("side_right", [0.0, -width / 2 - t / 2, top / 2], [depth, t, top]),
+               part("back", [depth / 2 + t / 2, 0.0, top / 2], [t, width + 2 * t, top])])
+
+
+def compartment_target(rng, centre, R, depth, width, levels, x_margins, y_margin, z_margins) -> np.ndarray:
+    """A gripper-forward TCP pose (rolled 90 degrees half the time) in a random compartment of a shelf, at
+    least the margins [m] from its front / back, sides and bottom / top boards."""
+    k = rng.integers(len(levels) - 1)
+    lo, hi = levels[k], levels[k + 1]
+    local = [rng.uniform(-depth / 2 + x_margins[0], depth / 2 - x_margins[1]),
+             rng.uniform(-width / 2 + y_margin, width / 2 - y_margin),
+             rng.uniform(lo + z_margins[0], hi - z_margins[1])]
+    roll = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]) if rng.random() < 0.5 else np.eye(3)
+    return pose(centre + R @ np.asarray(local), R @ FORWARD @ roll)
+
+
 # ---------------------------------------------------------------------------- scene families
 def table_pick(rng):
     obstacles, tops = [table()], []
@@ -95,24 +121,10 @@ def shelf(rng):
         levels.append(levels[-1] + rng.uniform(0.28, 0.38))
     t, R = 0.02, rot_z(yaw)
     centre = R @ np.array([dist + depth / 2, rng.uniform(-0.15, 0.15), 0.0])
-    top = levels[-1]
-
-    def part(name, local, size):
-        return Box(name, pose(centre + R @ np.asarray(local), R), size)
-
-    obstacles = [table(top=0.0)]
-    obstacles += [part(f"board{k}", [0.0, 0.0, z - t / 2], [depth, width, t]) for k, z in enumerate(levels)]
-    obstacles += [part("side_left", [0.0, width / 2 + t / 2, top / 2], [depth, t, top]),
-                  part("side_right", [0.0, -width / 2 - t / 2, top / 2], [depth, t, top]),
-                  part("back", [depth / 2 + t / 2, 0.0, top / 2], [t, width + 2 * t, top])]
+    obstacles = [table(top=0.0), *shelf_boxes(centre, R, depth, width, levels, t)]
 
     def target(rng):
-        k = rng.integers(len(levels) - 1)
-        lo, hi = levels[k], levels[k + 1]
-        local = [rng.uniform(-depth / 2 + 0.05, depth / 2 - 0.08), rng.uniform(-width / 2 + 0.1, width / 2 - 0.1),
-                 rng.uniform(lo + 0.07, hi - 0.1)]
-        roll = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]) if rng.random() < 0.5 else np.eye(3)
-        return pose(centre + R @ np.asarray(local), R @ FORWARD @ roll)
+        return compartment_target(rng, centre, R, depth, width, levels, (0.05, 0.08), 0.1, (0.07, 0.1))
 
     return PlanningWorld(tuple(obstacles)), target, target
 
@@ -198,7 +210,7 @@ def table_under_pick(rng):
 
 def bookshelf_tall(rng):
     """A tall, narrow bookshelf of thin boards (MotionBenchMaker's "bookshelf_tall"): both ends point into
-    compartments on different levels."""
+    compartments (each on a random level)."""
     yaw = rng.uniform(-0.6, 0.6)
     dist, depth, width, t = rng.uniform(0.5, 0.62), 0.26, rng.uniform(0.45, 0.65), 0.012
     levels = [rng.uniform(0.0, 0.08)]
@@ -206,28 +218,15 @@ def bookshelf_tall(rng):
         levels.append(levels[-1] + rng.uniform(0.22, 0.28))
     R = rot_z(yaw)
     centre = R @ np.array([dist + depth / 2, rng.uniform(-0.2, 0.2), 0.0])
-    top = levels[-1]
-
-    def part(name, local, size):
-        return Box(name, pose(centre + R @ np.asarray(local), R), size)
-
-    obstacles = [table()]
-    obstacles += [part(f"board{k}", [0.0, 0.0, z - t / 2], [depth, width, t]) for k, z in enumerate(levels)]
-    obstacles += [part("side_left", [0.0, width / 2 + t / 2, top / 2], [depth, t, top]),
-                  part("side_right", [0.0, -width / 2 - t / 2, top / 2], [depth, t, top]),
-                  part("back", [depth / 2 + t / 2, 0.0, top / 2], [t, width + 2 * t, top])]
+    obstacles = [table(), *shelf_boxes(centre, R, depth, width, levels, t)]
     if rng.random() < 0.5:  # a divider in one level
         k = rng.integers(len(levels) - 1)
-        obstacles.append(part("divider", [0.0, rng.uniform(-0.15, 0.15) * width, (levels[k] + levels[k + 1]) / 2],
-                              [depth, t, levels[k + 1] - levels[k]]))
+        y = rng.uniform(-0.15, 0.15) * width
+        obstacles.append(Box("divider", pose(centre + R @ np.array([0.0, y, (levels[k] + levels[k + 1]) / 2]), R),
+                             [depth, t, levels[k + 1] - levels[k]]))
 
     def target(rng):
-        k = rng.integers(len(levels) - 1)
-        lo, hi = levels[k], levels[k + 1]
-        local = [rng.uniform(-depth / 2 + 0.04, depth / 2 - 0.1), rng.uniform(-width / 2 + 0.08, width / 2 - 0.08),
-                 rng.uniform(lo + 0.07, hi - 0.09)]
-        roll = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]) if rng.random() < 0.5 else np.eye(3)
-        return pose(centre + R @ np.asarray(local), R @ FORWARD @ roll)
+        return compartment_target(rng, centre, R, depth, width, levels, (0.04, 0.1), 0.08, (0.07, 0.09))
 
     return PlanningWorld(tuple(obstacles)), target, target
 
