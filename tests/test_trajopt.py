@@ -510,13 +510,16 @@ def test_graph_path_replays_like_plain_launches_on_cpu(robot_cpu, endpoints):
 
 def test_retry_seed_paths(robot_cpu, endpoints):
     """Retry seeds: [K, T, dof], endpoints pinned, inside the limits, the same for the same generator."""
-    from tiptop_warp.planning.motion.trajopt.seeding import retry_seed_paths
+    from tiptop_warp.planning.motion.trajopt.seeding import endpoint_retracts, retry_seed_paths
 
     qs, qg = endpoints
     c = TrajOptConfig(retry_candidates=16)
     opt = TrajectoryOptimizer(robot_cpu, c, world=make_world("cpu", OBSTACLE))
-    a = retry_seed_paths(robot_cpu, c, qs, qg, np.random.default_rng([0, 1]), opt._clearances_of)
-    b = retry_seed_paths(robot_cpu, c, qs, qg, np.random.default_rng([0, 1]), opt._clearances_of)
+    retracts = endpoint_retracts(robot_cpu, qs, qg)
+    assert (retracts[0][0] == qs).all() and (retracts[1][0] == qg).all()  # the endpoints are knots too
+    a = retry_seed_paths(robot_cpu, c, qs, qg, np.random.default_rng([0, 1]), opt._clearances_of, retracts)
+    b = retry_seed_paths(robot_cpu, c, qs, qg, np.random.default_rng([0, 1]), opt._clearances_of,
+                         endpoint_retracts(robot_cpu, qs, qg))
     assert a.shape == (c.seeds, c.waypoints, robot_cpu.dof)
     np.testing.assert_array_equal(a, b)
     assert (a[:, 0] == qs).all() and (a[:, -1] == qg).all()

@@ -13,7 +13,7 @@ from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, refine_clearance
 from tiptop_warp.planning.motion.trajopt.config import TrajOptResult
 from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
-from tiptop_warp.planning.motion.trajopt.seeding import random_via_points, retry_seed_paths
+from tiptop_warp.planning.motion.trajopt.seeding import endpoint_retracts, random_via_points, retry_seed_paths
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,12 +83,13 @@ class TrajectoryOptimizer(TrajOptPipeline):
 
         deadline = float("inf") if deadline is None else float(deadline)
         best = self._optimize_round(margin, sample=c.sampling == "always", deadline=deadline)
-        iterations = best.iterations
+        iterations, retracts = best.iterations, None
         for round_ in range(1, c.retries + 1):  # between rounds only
             if best.ok.any() or time.perf_counter() > deadline:
                 break
             rng = np.random.default_rng([seed, round_])
-            seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of)
+            retracts = retracts if retracts is not None else endpoint_retracts(self.robot, qs, qg)
+            seeds = retry_seed_paths(self.robot, c, qs, qg, rng, self._clearances_of, retracts)
             self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
             self.x.assign(seeds.ravel().astype(np.float32))
             candidate = self._optimize_round(margin, sample=c.sampling != "off", deadline=deadline)

@@ -71,15 +71,23 @@ def knot_path(knots: np.ndarray, times: np.ndarray, T: int) -> np.ndarray:
     return np.stack([np.interp(s, times, knots[:, j]) for j in range(knots.shape[1])], axis=1)
 
 
+def endpoint_retracts(robot, q_start: np.ndarray, q_goal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Knot candidates next to each endpoint for `retry_seed_paths`: the endpoint itself, then its
+    `retract_configurations` (one IK batch per endpoint; a query computes them once for all retry rounds)."""
+    return (np.concatenate([q_start[None], retract_configurations(robot, q_start)]),
+            np.concatenate([q_goal[None], retract_configurations(robot, q_goal)]))
+
+
 def retry_seed_paths(robot, config: TrajOptConfig, q_start: np.ndarray, q_goal: np.ndarray,
-                     rng: np.random.Generator, clearances_of: ClearancesOf) -> np.ndarray:
+                     rng: np.random.Generator, clearances_of: ClearancesOf,
+                     retracts: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
     """Seed trajectories [K, T, dof] [rad] of a retry round, chosen for their clearance.
 
     Candidates: `retry_candidates` bump seeds through random vias (a random fraction of the way from the line
-    towards a random configuration), and piecewise-linear paths start -> retract of the start -> retract of
-    the goal -> goal over every pair of retract configurations (`retract_configurations`, the endpoint itself
-    included). All are sampled at twice the waypoint density in one batch; the K that penetrate least
-    (integrated penetration below `eta`, then the shortest) are kept, half from each family.
+    towards a random configuration), and piecewise-linear paths start -> knot near the start -> knot near the
+    goal -> goal over every pair of `retracts` (`endpoint_retracts`). All are sampled at twice the waypoint
+    density in one batch; the K that penetrate least (integrated penetration below `eta`, then the shortest)
+    are kept, half from each family.
     """
     lim, K, T, n = robot.joint_limits, config.seeds, config.waypoints, max(config.retry_candidates, config.seeds)
     u = rng.uniform(0.25, 0.75, n)
@@ -89,8 +97,7 @@ def retry_seed_paths(robot, config: TrajOptConfig, q_start: np.ndarray, q_goal: 
     s = np.linspace(0.0, 1.0, 2 * T - 1)
     bumps = q_start + s[None, :, None] * (q_goal - q_start) \
         + via_bump(s[None, :], u[:, None])[..., None] * (via - line)[:, None]
-    near_start = np.concatenate([q_start[None], retract_configurations(robot, q_start)])
-    near_goal = np.concatenate([q_goal[None], retract_configurations(robot, q_goal)])
+    near_start, near_goal = retracts
     times = np.array([0.0, 0.25, 0.75, 1.0])
     knots = [knot_path(np.stack([q_start, a, b, q_goal]), times, 2 * T - 1) for a in near_start for b in near_goal]
     paths = np.clip(np.concatenate([bumps, np.stack(knots)]), lim.lower, lim.upper)
