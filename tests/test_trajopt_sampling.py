@@ -90,3 +90,4 @@ def test_sampling_escapes_where_adam_cannot_start(robot_cpu, endpoints):
     assert robot_cpu.world_collision(dense, world)[1].min() > 0
     again = opt.optimize(*endpoints, seed=0)  # same seed, same noise, same path
     np.testing.assert_array_equal(again.path, res.path)
+    assert opt._sampler().qc.shape[0] == 0 and opt._sampler().centres_c.shape[0] == 0  # rollouts: no dense check

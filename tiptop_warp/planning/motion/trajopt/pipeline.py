@@ -36,10 +36,14 @@ class TrajOptPipeline:
         robot: the planning model (`tiptop_warp.robot.load_robot`); its device runs the kernels.
         config: settings; None for `TrajOptConfig.for_device(robot.device)`.
         world: obstacles on the robot's device; None for free space (self-collision only).
+        dense_check: allocate the dense-check batch (`_check`, `_clearances`); the sampling update's rollout
+            pipeline only costs trajectories and goes without (K * R seeds of link poses and sphere centres).
     """
 
-    def __init__(self, robot, config: TrajOptConfig | None = None, *, world: col.CollisionWorld | None = None):
+    def __init__(self, robot, config: TrajOptConfig | None = None, *, world: col.CollisionWorld | None = None,
+                 dense_check: bool = True):
         self.robot = robot
+        self.dense_check = dense_check
         self.config = config if config is not None else TrajOptConfig.for_device(robot.device)
         if not isinstance(self.config, TrajOptConfig):
             raise InputError(f"config must be a TrajOptConfig, got {type(self.config).__name__}")
@@ -137,8 +141,8 @@ class TrajOptPipeline:
         for a, g in zip(self._values.arrays, self._grads.arrays):
             a.grad = g
         self._costs = Arena.view(self._values, 5, 7)  # seed_cost and total, adjacent
-        # Dense check batch.
-        Nc = K * self.Pc
+        # Dense check batch (empty when this pipeline only costs trajectories).
+        Nc = K * self.Pc if self.dense_check else 0
         self.qc = zeros((Nc, dof))
         self.link_pose_c = zeros((Nc, L), dtype=wp.transform)
         self.centres_c = zeros((Nc, Sph), dtype=wp.vec3)
@@ -272,7 +276,7 @@ class TrajOptPipeline:
         if self._sampler_pipeline is None:
             c = self.config
             config = dataclasses.replace(c, seeds=c.seeds * c.sampling_rollouts, sampling="off")
-            sub = TrajOptPipeline(self.robot, config, world=self.world)
+            sub = TrajOptPipeline(self.robot, config, world=self.world, dense_check=False)
             sub._set_spheres(self.spheres)  # an attached object included
             self._sampler_pipeline = sub
         return self._sampler_pipeline
