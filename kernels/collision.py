@@ -41,14 +41,20 @@ def sdf_sphere(p: wp.vec3, centre: wp.vec3, radius: float):
 
 
 @wp.func
-def sdf_capsule(p: wp.vec3, a: wp.vec3, b: wp.vec3, radius: float):
-    """Signed distance [m] from `p` to the capsule swept by a sphere of `radius` along segment a-b."""
+def from_segment(p: wp.vec3, a: wp.vec3, b: wp.vec3):
+    """p minus its closest point on the segment a-b [m] (a capsule's distance and normal come from it)."""
     ab = b - a
     ab_sq = wp.dot(ab, ab)
     t = float(0.0)
     if ab_sq > 0.0:
         t = wp.clamp(wp.dot(p - a, ab) / ab_sq, 0.0, 1.0)
-    return wp.length(p - (a + t * ab)) - radius
+    return p - (a + t * ab)
+
+
+@wp.func
+def sdf_capsule(p: wp.vec3, a: wp.vec3, b: wp.vec3, radius: float):
+    """Signed distance [m] from `p` to the capsule swept by a sphere of `radius` along segment a-b."""
+    return wp.length(from_segment(p, a, b)) - radius
 
 
 @wp.func

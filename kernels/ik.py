@@ -16,7 +16,7 @@ import functools
 import numpy as np
 import warp as wp
 
-from kernels.kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, KinematicArrays, joint_motion, matrix_to_transform
+from kernels.kinematics import JOINT_REVOLUTE, FoldedChain, KinematicArrays, joint_motion, matrix_to_transform
 
 mat66 = wp.types.matrix(shape=(6, 6), dtype=float)
 vec6 = wp.types.vector(length=6, dtype=float)
@@ -87,46 +87,19 @@ class JointChain:
     tip: wp.transform
 
 
-def _motion_matrix(joint_type: int, axis: np.ndarray, value: float) -> np.ndarray:
-    """4x4 joint motion (kinematics.joint_motion on the host): rotation about / translation along axis."""
-    M = np.eye(4)
-    if joint_type == int(JOINT_REVOLUTE):
-        k = np.asarray(axis, np.float64) / np.linalg.norm(axis)
-        K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-        M[:3, :3] = np.eye(3) + np.sin(value) * K + (1.0 - np.cos(value)) * (K @ K)  # Rodrigues
-    elif joint_type == int(JOINT_PRISMATIC):
-        M[:3, 3] = np.asarray(axis, np.float64) * value
-    return M
-
-
-def joint_chain(chain: np.ndarray, parent_from_joint: np.ndarray, joint_type: np.ndarray, joint_axis: np.ndarray,
-                q_index: np.ndarray, q_fixed: np.ndarray, dof: int, device) -> JointChain:
-    """Fold the link chain `chain` (link indices base -> TCP) into a `JointChain` on `device`.
-
-    Args:
-        parent_from_joint [L, 4, 4], joint_type [L], joint_axis [L, 3], q_index [L], q_fixed [L]: the link
-            table of `kinematics.KinematicArrays`, as NumPy.
-        dof: number of actuated joints; the chain must hold q columns 0..dof-1 in this order.
+def joint_chain(folded: FoldedChain, dof: int, device) -> JointChain:
+    """The IK kernel's `JointChain` on `device` from the base-to-TCP chain folded onto its actuated joints
+    (`kinematics.fold_chain`).
 
     Raises:
-        ValueError: the chain's actuated joints are not q columns 0..dof-1 in order.
+        ValueError: the chain's actuated joints are not q columns 0..dof-1 in this order.
     """
-    columns = [int(q_index[l]) for l in chain if q_index[l] >= 0]
-    if columns != list(range(dof)):
-        raise ValueError(f"the IK chain must actuate q columns 0..{dof - 1} in order, got {columns}")
-    pre, axes, types, X = [], [], [], np.eye(4)
-    for l in chain:
-        X = X @ parent_from_joint[l]
-        if q_index[l] >= 0:
-            pre.append(matrix_to_transform(X))
-            axes.append(np.asarray(joint_axis[l], np.float32))
-            types.append(int(joint_type[l]))
-            X = np.eye(4)
-        else:
-            X = X @ _motion_matrix(int(joint_type[l]), joint_axis[l], float(q_fixed[l]))
-    return JointChain(wp.array(pre, dtype=wp.transform, device=device),
-                      wp.array(np.asarray(axes).reshape(dof, 3), dtype=wp.vec3, device=device),
-                      wp.array(np.asarray(types, np.int32), dtype=int, device=device), matrix_to_transform(X))
+    if folded.q_column.tolist() != list(range(dof)):
+        raise ValueError(f"the IK chain must actuate q columns 0..{dof - 1} in order, got {folded.q_column.tolist()}")
+    return JointChain(wp.array([matrix_to_transform(T) for T in folded.joint_from_previous], dtype=wp.transform,
+                               device=device),
+                      wp.array(folded.joint_axis.astype(np.float32), dtype=wp.vec3, device=device),
+                      wp.array(folded.joint_type, dtype=int, device=device), matrix_to_transform(folded.tip))
 
 
 @functools.cache

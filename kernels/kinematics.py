@@ -143,6 +143,57 @@ def transforms_to_matrices(tf: np.ndarray) -> np.ndarray:
     return T
 
 
+def joint_motion_matrix(joint_type: int, axis: np.ndarray, value: float) -> np.ndarray:
+    """Host (NumPy, float64) twin of `joint_motion`: the 4x4 motion of a joint at `value` [rad or m]."""
+    M = np.eye(4)
+    if joint_type == int(JOINT_REVOLUTE):
+        k = np.asarray(axis, np.float64) / np.linalg.norm(axis)
+        K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+        M[:3, :3] = np.eye(3) + np.sin(value) * K + (1.0 - np.cos(value)) * (K @ K)  # Rodrigues
+    elif joint_type == int(JOINT_PRISMATIC):
+        M[:3, 3] = np.asarray(axis, np.float64) * value
+    return M
+
+
+@dataclasses.dataclass(frozen=True)
+class FoldedChain:
+    """A serial chain of links reduced to its actuated joints (`fold_chain`), as NumPy float64.
+
+    FK along it is X = base; X = X @ joint_from_previous[j] @ motion(joint_type[j], joint_axis[j],
+    q[q_column[j]]) for each joint j in order; X = X @ tip.
+
+    Attributes:
+        joint_from_previous: joint j's frame in the child frame of joint j - 1 (the chain's root frame for
+            j = 0), every fixed transform and held joint between them folded in, shape [J, 4, 4].
+        joint_axis [J, 3], joint_type [J], q_column [J]: axis (joint frame), type and q column of joint j.
+        tip: the chain's last frame in the child frame of its last actuated joint, shape [4, 4].
+    """
+
+    joint_from_previous: np.ndarray
+    joint_axis: np.ndarray
+    joint_type: np.ndarray
+    q_column: np.ndarray
+    tip: np.ndarray
+
+
+def fold_chain(chain, parent_from_joint, joint_type, joint_axis, q_index, q_fixed) -> FoldedChain:
+    """Fold the links `chain` (indices root -> tip into the link table: parent_from_joint [L, 4, 4],
+    joint_type [L], joint_axis [L, 3], q_index [L], q_fixed [L]) onto its actuated joints (q_index >= 0)."""
+    pre, axes, types, cols, X = [], [], [], [], np.eye(4)
+    for l in chain:
+        X = X @ parent_from_joint[l]
+        if q_index[l] >= 0:
+            pre.append(X)
+            axes.append(np.asarray(joint_axis[l], np.float64))
+            types.append(int(joint_type[l]))
+            cols.append(int(q_index[l]))
+            X = np.eye(4)
+        else:
+            X = X @ joint_motion_matrix(int(joint_type[l]), joint_axis[l], float(q_fixed[l]))
+    return FoldedChain(np.asarray(pre).reshape(-1, 4, 4), np.asarray(axes).reshape(-1, 3),
+                       np.asarray(types, np.int32), np.asarray(cols, np.int32), X)
+
+
 def fk_links(arrays: KinematicArrays, q: wp.array, link_pose: wp.array) -> None:
     """Launch batched FK: q [N, dof] -> link_pose [N, L] (world_from_link)."""
     wp.launch(fk_links_kernel, dim=q.shape[0], device=arrays.device,

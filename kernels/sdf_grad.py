@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import warp as wp
 
-from kernels.collision import Primitives
+from kernels.collision import Primitives, from_segment
 
 TINY = wp.constant(1.0e-9)  # [m] below this length a direction is undefined and the gradient is zero
 
@@ -81,12 +81,7 @@ def cylinder_sdf_grad(p: wp.vec3, world_from_cylinder: wp.transform, radius: flo
 @wp.func
 def capsule_sdf_grad(p: wp.vec3, a: wp.vec3, b: wp.vec3, radius: float):
     """(distance, gradient) of the point p to a capsule (segment a-b swept by a sphere of `radius`)."""
-    ab = b - a
-    ab_sq = wp.dot(ab, ab)
-    t = float(0.0)
-    if ab_sq > 0.0:
-        t = wp.clamp(wp.dot(p - a, ab) / ab_sq, 0.0, 1.0)
-    v = p - (a + t * ab)
+    v = from_segment(p, a, b)
     return wp.length(v) - radius, unit_or_zero(v)
 
 

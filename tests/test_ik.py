@@ -57,8 +57,8 @@ def test_ik_limit_margin_keeps_answers_inside(robot_cpu):
 def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
     """The IK kernel's actuated-joint chain (fixed links folded into one transform per joint) composes to the
     same TCP pose as the full link-table FK kernel, at random configurations and another gripper opening."""
-    from kernels import ik
-    from kernels.kinematics import transforms_to_matrices
+    from kernels.kinematics import joint_motion_matrix, transforms_to_matrices
+    from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 
     def chain_tcp(chain, q):
         pre = transforms_to_matrices(chain.joint_from_previous.numpy().astype(np.float64))
@@ -66,7 +66,7 @@ def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
         tip = transforms_to_matrices(np.array(chain.tip, np.float64))
         X = np.eye(4)
         for j in range(robot_cpu.dof):
-            X = X @ pre[j] @ ik._motion_matrix(int(types[j]), axes[j], q[j])
+            X = X @ pre[j] @ joint_motion_matrix(int(types[j]), axes[j], q[j])
         return X @ tip
 
     q = random_configurations(robot_cpu, 5, seed=14)
@@ -76,6 +76,7 @@ def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
             robot_cpu.set_gripper_opening(width)
             expected = robot_cpu.tcp_pose(q)
             got = np.stack([chain_tcp(robot_cpu._ik_chain, qi) for qi in q])
+            np.testing.assert_allclose(tcp_positions(robot_cpu, q), expected[:, :3, 3], atol=3e-6)  # host fold
             np.testing.assert_allclose(got, expected, atol=2e-6)
     finally:
         robot_cpu.set_gripper_opening(opening)
@@ -85,8 +86,10 @@ def test_joint_chain_rejects_joints_out_of_q_order():
     """A chain whose actuated joints are not q columns 0..dof-1 in order is refused with a named error."""
     import pytest
     from kernels import ik
+    from kernels.kinematics import fold_chain
 
     L = 3
+    folded = fold_chain(np.arange(L), np.tile(np.eye(4), (L, 1, 1)), np.ones(L, np.int32), np.tile([0, 0, 1.0], (L, 1)),
+                        np.array([-1, 1, 0], np.int32), np.zeros(L))
     with pytest.raises(ValueError, match="q columns 0..1 in order"):
-        ik.joint_chain(np.arange(L), np.tile(np.eye(4), (L, 1, 1)), np.ones(L, np.int32), np.tile([0, 0, 1.0], (L, 1)),
-                       np.array([-1, 1, 0], np.int32), np.zeros(L), 2, "cpu")
+        ik.joint_chain(folded, 2, "cpu")

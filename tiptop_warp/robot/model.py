@@ -44,6 +44,8 @@ class Robot:
         name: robot name (folder under robots/); config: the parsed robot.toml; tree: the URDF tree.
         dof: number of actuated arm joints; joint_names: their names; joint_limits: JointLimits.
         link_names: links in FK output order; tcp_index: index of the TCP link among them.
+        tcp_chain: the base-to-TCP chain folded onto its actuated joints (kernels.kinematics.FoldedChain),
+            at the current gripper opening; host forward kinematics and the IK kernel use it.
         sphere_link_index [S], sphere_local [S, 3] (link frame) [m], sphere_radius [S] [m]: sphere model.
         self_collision_pairs: sphere index pairs checked for self-collision, shape [K, 2].
         device: the Warp device the kernels run on.
@@ -63,7 +65,7 @@ class Robot:
         self._load_spheres(config.spheres_path)
         self._gripper_opening = config.gripper_default_opening
         self.arrays = self._device_arrays()
-        self._ik_chain = self._joint_chain()
+        self._fold_tcp_chain()
         self.self_collision_pairs_wp = wp.array(self.self_collision_pairs, dtype=wp.vec2i, device=self.device)
 
     # ---------------------------------------------------------------- construction
@@ -122,13 +124,14 @@ class Robot:
             device=d,
         )
 
-    def _joint_chain(self) -> ik_kernels.JointChain:
-        """The base-to-TCP chain folded onto its actuated joints, for the IK kernel (finger values included)."""
+    def _fold_tcp_chain(self) -> None:
+        """`tcp_chain` (the base-to-TCP chain folded onto its actuated joints, finger values included) and the
+        IK kernel's device copy of it; again whenever the gripper opening changes."""
         t = self.tree
+        self.tcp_chain = kin.fold_chain(self._chain_to(self.tcp_index), np.asarray(t.parent_from_joint),
+                                        t.joint_type, t.joint_axis, self._q_index, self._joint_fixed_values())
         try:
-            return ik_kernels.joint_chain(self._chain_to(self.tcp_index), np.asarray(t.parent_from_joint),
-                                          t.joint_type, t.joint_axis, self._q_index, self._joint_fixed_values(),
-                                          self.dof, self.device)
+            self._ik_chain = ik_kernels.joint_chain(self.tcp_chain, self.dof, self.device)
         except ValueError as e:
             raise RobotModelError(f"{self.name}: {e} (arm_joints must list the TCP chain base first)") from None
 
@@ -151,7 +154,7 @@ class Robot:
             raise InputError(f"gripper opening {width} m is outside [0, {self.config.gripper_max_opening}] m")
         self._gripper_opening = float(width)
         self.arrays.link_q_fixed.assign(self._joint_fixed_values().astype(np.float32))
-        self._ik_chain = self._joint_chain()
+        self._fold_tcp_chain()
 
     # ---------------------------------------------------------------- input checks
     def check_configurations(self, q, *, check_limits: bool = True) -> np.ndarray:

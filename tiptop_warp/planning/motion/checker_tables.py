@@ -31,7 +31,6 @@ class RobotTables:
         reach: per link, the farthest sphere surface from the link's origin [m], shape [L] (0 without spheres).
         ancestors: ancestors[l, a]: link a is link l or one of its ancestors, bool [L, L].
         joint_offset: distance [m] from each link's parent frame to its joint frame, shape [L].
-        tcp_chain: links from the root to the TCP, in order.
     """
 
     spheres: dict
@@ -44,7 +43,6 @@ class RobotTables:
     reach: np.ndarray
     ancestors: np.ndarray
     joint_offset: np.ndarray
-    tcp_chain: tuple
 
 
 _TABLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -88,7 +86,6 @@ def _build_robot_tables(robot) -> RobotTables:
                          attached_radius=wp.zeros(0, dtype=float, device=d)),
         rigid_with_tcp=frozenset(rigid), reach=reach, ancestors=ancestors,
         joint_offset=np.linalg.norm(robot.tree.parent_from_joint[:, :3, 3], axis=1),
-        tcp_chain=tuple(int(a) for a in np.flatnonzero(ancestors[robot.tcp_index])),
     )
 
 
