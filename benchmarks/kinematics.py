@@ -16,7 +16,7 @@ import torch
 import warp as wp
 
 import pytorch_kinematics as pk
-from kernels import kinematics as kin
+from tiptop_warp.kernels import kinematics as kin
 from tiptop_warp.robot import load_robot
 
 

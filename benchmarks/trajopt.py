@@ -18,7 +18,7 @@ import time
 import numpy as np
 import warp as wp
 
-from kernels import collision as col
+from tiptop_warp.kernels import collision as col
 from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig
 from tiptop_warp.robot import load_robot
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import warp as wp
 
-from kernels.collision import penetration_cost
+from .collision import penetration_cost
 
 HALF_PI = wp.constant(1.5707963267948966)
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import warp as wp
 
-from kernels.collision import Primitives, from_segment
+from .collision import Primitives, from_segment
 
 TINY = wp.constant(1.0e-9)  # [m] below this length a direction is undefined and the gradient is zero
 

@@ -26,10 +26,10 @@ from __future__ import annotations
 
 import warp as wp
 
-from kernels.collision import PRIMITIVE_KINDS, Primitives, primitive_count
-from kernels.kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
-from kernels.rollout import interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
-from kernels.sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
+from .collision import PRIMITIVE_KINDS, Primitives, primitive_count
+from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
+from .rollout import interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
+from .sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
 
 
 @wp.kernel(enable_backward=False)

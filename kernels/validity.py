@@ -25,8 +25,8 @@ from __future__ import annotations
 
 import warp as wp
 
-from kernels.collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
-from kernels.kinematics import fk_tree
+from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
+from .kinematics import fk_tree
 
 NO_FAILURE = wp.constant(2147483647)
 """group_fail value of a group without a failing edge."""

@@ -6,7 +6,7 @@ import warp as wp
 def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
     """Load (compiling where the cache misses) all kernel modules of this package on `device`."""
     # importing a module registers its kernels with Warp
-    from kernels import (collision, ik, kinematics, optim, rollout, sampling, sdf_grad,  # noqa: F401
+    from . import (collision, ik, kinematics, optim, rollout, sampling, sdf_grad,  # noqa: F401
                          trajopt_grad, validity)
 
     for dof in dofs:

@@ -11,7 +11,7 @@ DEVICES = ["cpu"] + (["cuda"] if wp.is_cuda_available() else [])
 
 def pytest_sessionstart(session):
     """Compile every kernel module once up front (cached on disk), not test by test."""
-    from kernels.warmup import compile_all
+    from tiptop_warp.kernels.warmup import compile_all
 
     for device in DEVICES:
         compile_all(device)

@@ -6,7 +6,7 @@ import warp as wp
 
 wp.config.quiet = True
 
-from kernels import collision as col  # noqa: E402
+from tiptop_warp.kernels import collision as col  # noqa: E402
 
 DEVICES = ["cpu"] + (["cuda"] if wp.is_cuda_available() else [])
 ETA = 0.02  # activation distance [m] used throughout

@@ -8,8 +8,8 @@ import warp as wp
 
 import pytorch_kinematics as pk
 from conftest import random_configurations
-from kernels import collision as col
-from kernels import kinematics as kin
+from tiptop_warp.kernels import collision as col
+from tiptop_warp.kernels import kinematics as kin
 
 ETA = 0.05  # [m] activation distance
 PLANE_Z = 0.25  # [m] everything below this horizontal plane counts as solid

@@ -57,7 +57,7 @@ def test_ik_limit_margin_keeps_answers_inside(robot_cpu):
 def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
     """The IK kernel's actuated-joint chain (fixed links folded into one transform per joint) composes to the
     same TCP pose as the full link-table FK kernel, at random configurations and another gripper opening."""
-    from kernels.kinematics import joint_motion_matrix, transforms_to_matrices
+    from tiptop_warp.kernels.kinematics import joint_motion_matrix, transforms_to_matrices
     from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 
     def chain_tcp(chain, q):
@@ -85,8 +85,8 @@ def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
 def test_joint_chain_rejects_joints_out_of_q_order():
     """A chain whose actuated joints are not q columns 0..dof-1 in order is refused with a named error."""
     import pytest
-    from kernels import ik
-    from kernels.kinematics import fold_chain
+    from tiptop_warp.kernels import ik
+    from tiptop_warp.kernels.kinematics import fold_chain
 
     L = 3
     folded = fold_chain(np.arange(L), np.tile(np.eye(4), (L, 1, 1)), np.ones(L, np.int32), np.tile([0, 0, 1.0], (L, 1)),

@@ -8,7 +8,7 @@ import warp as wp
 
 import pytorch_kinematics as pk
 from conftest import random_configurations, rotation_angle
-from kernels import kinematics as kin
+from tiptop_warp.kernels import kinematics as kin
 
 
 @pytest.fixture(scope="module")

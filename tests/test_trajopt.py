@@ -9,9 +9,9 @@ import warp as wp
 
 wp.config.quiet = True
 
-from kernels import collision as col  # noqa: E402
-from kernels import kinematics as kin  # noqa: E402
-from kernels import optim, rollout  # noqa: E402
+from tiptop_warp.kernels import collision as col  # noqa: E402
+from tiptop_warp.kernels import kinematics as kin  # noqa: E402
+from tiptop_warp.kernels import optim, rollout  # noqa: E402
 from tiptop_warp.errors import InputError, JointLimitError  # noqa: E402
 from tiptop_warp.planning.motion.trajopt import (  # noqa: E402
     SELF_CHECK_EXACT_BELOW, SphereModel, TrajectoryOptimizer, TrajOptConfig, self_collision_groups)

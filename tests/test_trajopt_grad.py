@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import warp as wp
 
-from kernels import collision as col
-from kernels import sdf_grad
+from tiptop_warp.kernels import collision as col
+from tiptop_warp.kernels import sdf_grad
 from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig
 
 from conftest import DEVICES

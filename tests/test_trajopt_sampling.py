@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import warp as wp
 
-from kernels import sampling
+from tiptop_warp.kernels import sampling
 from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig
 
 from conftest import DEVICES

@@ -15,8 +15,8 @@ import time
 import numpy as np
 import warp as wp
 
-from kernels import kinematics as kin
-from kernels.collision import CollisionWorld
+from tiptop_warp.kernels import kinematics as kin
+from tiptop_warp.kernels.collision import CollisionWorld
 from tiptop_warp.planning.scripted import top_down_tcp
 from tiptop_warp.robot import Robot, load_robot
 

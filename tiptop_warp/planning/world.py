@@ -10,7 +10,7 @@ import dataclasses
 
 import numpy as np
 
-from kernels.collision import CollisionWorld
+from tiptop_warp.kernels.collision import CollisionWorld
 from tiptop_warp.errors import InputError
 
 

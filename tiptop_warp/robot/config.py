@@ -11,7 +11,7 @@ import numpy as np
 
 from tiptop_warp.errors import RobotModelError, UnknownRobotError
 
-import robots as _robots_pkg
+import tiptop_warp.robots as _robots_pkg
 
 ROBOTS_DIR = os.path.dirname(os.path.abspath(_robots_pkg.__file__))
 

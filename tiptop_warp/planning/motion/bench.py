@@ -127,7 +127,7 @@ def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit:
               time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, options: dict | None = None,
               progress=None) -> dict:
     """Run every problem (the first `limit`) with planner `options`; returns {"settings", "total", "problems"}."""
-    from kernels.warmup import compile_all
+    from tiptop_warp.kernels.warmup import compile_all
     from tiptop_warp.planning.motion.api import check_planner_options
     from tiptop_warp.robot import load_robot
 

@@ -41,7 +41,7 @@ import dataclasses
 import numpy as np
 import warp as wp
 
-from kernels import validity as kv
+from tiptop_warp.kernels import validity as kv
 from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.checker_buffers import _Buffers, _RecordedLaunch, _shared_buffers
 from tiptop_warp.planning.motion.checker_tables import RobotTables, _bounding_sphere, robot_tables  # noqa: F401  (RobotTables re-exported)

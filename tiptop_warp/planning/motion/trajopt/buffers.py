@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import warp as wp
 
-from kernels import collision as col
+from tiptop_warp.kernels import collision as col
 
 WORLD_MIN_CAPACITY = 4
 """On CUDA, each primitive type of the world is held in a buffer of at least this many (padded) entries."""

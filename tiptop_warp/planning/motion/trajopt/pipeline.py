@@ -13,12 +13,12 @@ import dataclasses
 import numpy as np
 import warp as wp
 
-from kernels import collision as col
-from kernels import kinematics as kin
-from kernels import optim
-from kernels import rollout
-from kernels import sampling
-from kernels import trajopt_grad
+from tiptop_warp.kernels import collision as col
+from tiptop_warp.kernels import kinematics as kin
+from tiptop_warp.kernels import optim
+from tiptop_warp.kernels import rollout
+from tiptop_warp.kernels import sampling
+from tiptop_warp.kernels import trajopt_grad
 from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.trajopt.buffers import Arena, alias, padded_world
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig

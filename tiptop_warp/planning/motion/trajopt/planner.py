@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from kernels import collision as col
+from tiptop_warp.kernels import collision as col
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.registry import PlannerSpec
 from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
