@@ -98,8 +98,25 @@ def test_by_family_counts_failures_and_times_only_solved():
     recs = [{"name": "shelf/0001", "success": True, "total_time": 0.01},
             {"name": "shelf/0002", "success": False},
             {"name": "shelf/0003", "success": True, "total_time": 0.03},
-            {"name": "cage/0001", "success": False}]
+            {"name": "cage/0001", "success": False, "error": "GoalInCollisionError"}]
     fam = by_family(recs)
-    assert fam["shelf"] == {"problems": 3, "solved": 2, "median_total_time": pytest.approx(0.02),
+    assert fam["shelf"] == {"problems": 3, "solved": 2, "invalid_endpoints": 0, "median_total_time": pytest.approx(0.02),
                             "p95_total_time": pytest.approx(0.029)}
-    assert fam["cage"] == {"problems": 1, "solved": 0, "median_total_time": None, "p95_total_time": None}
+    assert fam["cage"] == {"problems": 1, "solved": 0, "invalid_endpoints": 1, "median_total_time": None,
+                           "p95_total_time": None}
+
+
+def test_summary_counts_invalid_endpoints_apart():
+    """A goal in collision or outside the limits makes the problem invalid, not the planner's failure."""
+    from tiptop_warp.planning.motion.bench import STAGE_KEYS, summarize
+
+    SUMMARY_KEYS = ("world_setup_time", "planning_time", "timing_time", "total_time", "path_length", "tcp_path_length",
+                    "min_clearance", "duration", "max_jerk", "max_jerk_ratio", "max_acceleration_ratio",
+                    "max_velocity_ratio", "checker_launches", "checker_transfers", *STAGE_KEYS)
+
+    recs = [{"name": "a/1", "success": True, **{k: 0.01 for k in SUMMARY_KEYS}}, {"name": "a/2", "success": False, "error": "NoPathError"},
+            {"name": "a/3", "success": False, "error": "JointLimitError"},
+            {"name": "a/4", "success": False, "error": "StartInCollisionError"}]
+    t = summarize(recs)
+    assert (t["solved"], t["invalid_endpoints"]) == (1, 2)
+    assert t["success_rate"] == pytest.approx(0.25) and t["success_rate_valid"] == pytest.approx(0.5)

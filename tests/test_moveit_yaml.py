@@ -118,3 +118,105 @@ def test_round_trip(robot_cpu):
     a, b = load_motion_plan_request(dump_motion_plan_request(robot_cpu, qs, qg), robot_cpu)
     np.testing.assert_allclose(a, qs, atol=1e-6)
     np.testing.assert_allclose(b, qg, atol=1e-6)
+
+
+# ---------------------------------------------------------------- published MotionBenchMaker files and flow lists
+MBM_ARCHIVE = os.path.join(os.path.dirname(DATA), "..", "..", "benchmarks", "mbm", "problems.tar.bz2")
+MBM_FAMILIES = ("bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage", "table_pick", "table_under_pick")
+
+
+@pytest.fixture(scope="module")
+def mbm_samples(tmp_path_factory):
+    """Problem 0100 of each published family, extracted from the shipped archive as published."""
+    import tarfile
+
+    out = tmp_path_factory.mktemp("mbm")
+    with tarfile.open(MBM_ARCHIVE) as tar:
+        members = [m for m in tar.getmembers() if m.name.endswith("0100.yaml")]
+        tar.extractall(out, members=members, filter="data")
+    return out / "problems"
+
+
+def test_published_samples_load(mbm_samples, robot_cpu):
+    """The seven published samples (flow-list poses, 9-joint start states, robot_state, ACM, fixed frames) load;
+    spot values are read off the files by hand."""
+    for family in MBM_FAMILIES:
+        folder = mbm_samples / f"{family}_panda"
+        world = load_planning_scene(folder / "scene0100.yaml")
+        req = load_motion_plan_request(folder / "request0100.yaml", robot_cpu)
+        raw = yaml.safe_load((folder / "request0100.yaml").read_text())["start_state"]["joint_state"]
+        assert len(raw["name"]) == 9 and len(world.obstacles) > 0
+        np.testing.assert_allclose(req.q_start, raw["position"][:7])  # the files list the arm joints first
+        assert req.gripper_opening == pytest.approx(robot_cpu.config.gripper_max_opening)  # 2 x 0.065 clamped
+    text = (mbm_samples / "table_pick_panda" / "request0100.yaml").read_text()
+    goal = yaml.safe_load(text)["goal_constraints"][0]["joint_constraints"]
+    by_name = {jc["joint_name"]: jc["position"] for jc in goal}
+    req = load_motion_plan_request(text, robot_cpu)
+    np.testing.assert_allclose(req.q_goal, [by_name[n] for n in robot_cpu.joint_names])
+
+
+FLOW_SCENE = """
+fixed_frame_transforms:
+  - header: {frame_id: panda_link0}
+    child_frame_id: shelf_frame
+    transform: {translation: [0.5, 0.0, 0.2], rotation: [0, 0, 0.7071067811865476, 0.7071067811865476]}
+world:
+  collision_objects:
+    - id: block
+      primitives: [{type: box, dimensions: [0.1, 0.2, 0.3]}]
+      primitive_poses: [{position: [0.4, -0.1, 0.15], orientation: [0, 0, 0, 2.0]}]
+    - id: in_frame
+      header: {frame_id: shelf_frame}
+      primitives: [{type: sphere, dimensions: [0.05]}]
+      primitive_poses: [{position: [0.1, 0.0, 0.0]}]
+"""
+
+
+def test_flow_lists_and_fixed_frames():
+    """Flow-list poses equal the mapping form; an unnormalized quaternion is normalized; an object in a fixed
+    frame is moved by that frame (90 deg about z at (0.5, 0, 0.2): local +x lands on world +y)."""
+    by_name = {o.name: o for o in load_planning_scene(FLOW_SCENE).obstacles}
+    np.testing.assert_allclose(by_name["block"].pose, [[1, 0, 0, 0.4], [0, 1, 0, -0.1], [0, 0, 1, 0.15], [0, 0, 0, 1]],
+                               atol=1e-12)
+    np.testing.assert_allclose(by_name["in_frame"].centre, [0.5, 0.1, 0.2], atol=1e-9)
+    mapping = FLOW_SCENE.replace("position: [0.4, -0.1, 0.15], orientation: [0, 0, 0, 2.0]",
+                                 "position: {x: 0.4, y: -0.1, z: 0.15}, orientation: {x: 0, y: 0, z: 0, w: 1}")
+    np.testing.assert_allclose({o.name: o for o in load_planning_scene(mapping).obstacles}["block"].pose,
+                               by_name["block"].pose)
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda t: t.replace("[0.4, -0.1, 0.15]", "[0.4, -0.1]"), r"position: expected 3 values"),
+    (lambda t: t.replace("orientation: [0, 0, 0, 2.0]", "orientation: [0, 0, 0, 0]"), "zero quaternion"),
+    (lambda t: t.replace("[0.4, -0.1, 0.15]", "[0.4, -0.1, 1" + "0" * 400 + "]"), r"finite number, got .{1,40}$"),
+    (lambda t: t.replace("[0.4, -0.1, 0.15]", "0.4"), "expected a mapping or a list"),
+])
+def test_bad_flow_poses_are_named(edit, message):
+    with pytest.raises(MoveItFormatError, match=message):
+        load_planning_scene(edit(FLOW_SCENE))
+
+
+def test_request_fingers_and_duplicates(robot_cpu):
+    """Finger joints set the opening (sum, clamped to the range); a joint listed twice is an error."""
+    names = list(robot_cpu.joint_names)
+    q = [0.1, 0.2, 0.3, -2.0, 0.5, 1.6, 0.7]
+    req = {"start_state": {"joint_state": {"name": names + ["panda_finger_joint1", "panda_finger_joint2"],
+                                           "position": q + [0.01, 0.01]}},
+           "goal_constraints": [{"joint_constraints": [{"joint_name": n, "position": v} for n, v in zip(names, q)]}]}
+    assert load_motion_plan_request(req, robot_cpu).gripper_opening == pytest.approx(0.02)
+    no_fingers = dict(req, start_state={"joint_state": {"name": names, "position": q}})
+    assert load_motion_plan_request(no_fingers, robot_cpu).gripper_opening is None
+    twice = dict(req, start_state={"joint_state": {"name": names + [names[0]], "position": q + [0.5]}})
+    with pytest.raises(MoveItFormatError, match="listed twice"):
+        load_motion_plan_request(twice, robot_cpu)
+
+
+@pytest.mark.parametrize("content, message", [(b"\xff\xfe\x00binary", "not a text file"),
+                                              (b"[" * 100000, "not valid YAML|nested too deeply")])
+def test_undecodable_files_are_named(tmp_path, content, message):
+    path = tmp_path / "scene.yaml"
+    path.write_bytes(content)
+    with pytest.raises(MoveItFormatError, match=message):
+        load_planning_scene(path)
+    with pytest.raises(MoveItFormatError, match="cannot read"):
+        load_planning_scene(tmp_path)  # a directory

@@ -76,7 +76,6 @@ def _planner_options(pairs: list[str] | None) -> dict:
 def _motion_view(args) -> int:
     from tiptop_warp.errors import InputError
     from tiptop_warp.planning.motion import bench, plan_motion
-    from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
     from tiptop_warp.robot import load_robot
     from tiptop_warp.viz.motion import write_motion_html
 
@@ -89,8 +88,7 @@ def _motion_view(args) -> int:
                          f"{', '.join(first.values())})")
     problem = problems[args.name]
     robot = load_robot("franka_panda", device=args.device)
-    world = load_planning_scene(problem["scene"])
-    qs, qg = load_motion_plan_request(problem["request"], robot)
+    world, qs, qg = bench.load_problem(robot, problem)
     res = plan_motion(robot, world, qs, qg, planner=args.planner, time_budget=args.time_budget, seed=args.seed,
                       options=_planner_options(args.option))
     traj = res.trajectory

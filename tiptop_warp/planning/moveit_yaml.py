@@ -1,17 +1,32 @@
 """MoveIt planning-scene and MotionPlanRequest YAML (the format of the MotionBenchMaker problem sets).
 
-Planning scene: `world.collision_objects[*]` with `id`, optional `pose` (the object's own pose; its primitive
-poses are then relative to it, as in MoveIt since Noetic), `primitives[*]` with `type` (box, sphere, cylinder,
-as names or SolidPrimitive codes 1, 2, 3) and `dimensions` (box [x, y, z], sphere [radius], cylinder
-[height, radius], metres), and `primitive_poses[*]` with `position` {x, y, z} and `orientation` {x, y, z, w}.
-Every frame is taken to be the robot's base frame: `header.frame_id` and `fixed_frame_transforms` are ignored.
+Both YAML forms MoveIt writes are read: mappings (`position: {x: .., y: .., z: ..}`, `orientation: {x, y, z,
+w}`) and the flow lists of MoveIt's own serialization and the published MotionBenchMaker files (`position: [x,
+y, z]`, `orientation: [x, y, z, w]`; `translation` / `rotation` of a transform the same). Quaternions are
+normalized on load.
+
+Planning scene:
+- `world.collision_objects[*]`: `id`, optional `pose` (the object's own pose; its primitive poses are then
+  relative to it, as in MoveIt since Noetic), `primitives[*]` with `type` (box, sphere, cylinder, as names or
+  SolidPrimitive codes 1, 2, 3) and `dimensions` (box [x, y, z], sphere [radius], cylinder [height, radius],
+  metres), `primitive_poses[*]`; `header.frame_id` names the frame the poses are in.
+- `fixed_frame_transforms[*]` (`child_frame_id` in the parent `header.frame_id`) are read: an object whose
+  `header.frame_id` is one of them is moved by it. Any other frame (empty, the planning frame, the robot's base
+  link or "world") is the robot's base frame.
+- Deliberately ignored: `robot_state` (the scene's recorded robot state: the request's `start_state` is the
+  query), `allowed_collision_matrix` (the robot's self-collision pairs come from its own collision model; the
+  published matrices allow only pairs between robot links), `name`, `robot_model_name`, `is_diff`.
+
 Motion plan request: `start_state.joint_state.name / position` and `goal_constraints[0].joint_constraints[*]
-.joint_name / position`, returned in the robot's arm-joint order; other joints the robot knows (fingers) are
-ignored, joints it does not know are an error.
+.joint_name / position`, returned in the robot's arm-joint order. Finger joints of the start state set the
+gripper opening of the query (the sum of the finger joints, clamped to the robot's range); joints the robot
+does not know, and a joint listed twice, are errors. `multi_dof_joint_state`, `workspace_parameters`,
+`planner_id`, scaling factors and planning time are ignored (the benchmark sets its own budget).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
 
 import numpy as np
@@ -33,14 +48,20 @@ def _read(source, what: str) -> dict:
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source):
         where = os.fspath(source)
         try:
-            with open(where) as f:
+            with open(where, encoding="utf-8") as f:
                 text = f.read()
         except OSError as e:
-            raise MoveItFormatError(f"{what}: cannot read {where} ({e.strerror})") from None
+            raise MoveItFormatError(f"{what}: cannot read {where} ({e.strerror or e})") from None
+        except UnicodeDecodeError:
+            raise MoveItFormatError(f"{what} {where}: not a text file (not UTF-8)") from None
+    elif not isinstance(source, str):
+        raise MoveItFormatError(f"{what}: expected a path, YAML text or a mapping, got {type(source).__name__}")
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as e:
-        raise MoveItFormatError(f"{what} {where}: not valid YAML ({e})") from None
+        raise MoveItFormatError(f"{what} {where}: not valid YAML ({str(e)[:200]})") from None
+    except RecursionError:
+        raise MoveItFormatError(f"{what} {where}: nested too deeply") from None
     if not isinstance(data, dict):
         raise MoveItFormatError(f"{what} {where}: expected a YAML mapping at the top level, got {type(data).__name__}")
     return data
@@ -60,27 +81,72 @@ def _get(d, key: str, where: str, kind=None, default=...):
 
 
 def _number(v, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-        raise MoveItFormatError(f"{where}: expected a finite number, got {v!r}")
-    return float(v)
+    try:
+        x = float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
+    except OverflowError:  # an int too large for a float
+        x = None
+    if x is None or not np.isfinite(x):
+        shown = repr(v) if len(repr(v)) <= 40 else repr(v)[:37] + "..."
+        raise MoveItFormatError(f"{where}: expected a finite number, got {shown}")
+    return x
 
 
-def _pose(d, where: str) -> np.ndarray:
-    """A geometry_msgs/Pose mapping -> 4x4 matrix (missing orientation = identity)."""
-    p = _get(d, "position", where, dict)
-    pos = [_number(_get(p, k, f"{where}.position"), f"{where}.position.{k}") for k in "xyz"]
-    o = _get(d, "orientation", where, dict, default={"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0})
-    q = np.array([_number(_get(o, k, f"{where}.orientation"), f"{where}.orientation.{k}") for k in "xyzw"])
-    n = np.linalg.norm(q)
+def _vector(v, keys: str, where: str) -> np.ndarray:
+    """A geometry_msgs vector / point / quaternion as a mapping ({x: .., y: ..}) or a flow list ([x, y, ..])."""
+    if isinstance(v, dict):
+        return np.array([_number(_get(v, k, where), f"{where}.{k}") for k in keys])
+    if isinstance(v, list):
+        if len(v) != len(keys):
+            raise MoveItFormatError(f"{where}: expected {len(keys)} values [{', '.join(keys)}], got {len(v)}")
+        return np.array([_number(x, f"{where}[{i}]") for i, x in enumerate(v)])
+    raise MoveItFormatError(f"{where}: expected a mapping or a list of {len(keys)} numbers, got {type(v).__name__}")
+
+
+def _matrix(position: np.ndarray, quat_xyzw: np.ndarray, where: str) -> np.ndarray:
+    n = np.linalg.norm(quat_xyzw)
     if n < 1e-9:
-        raise MoveItFormatError(f"{where}.orientation: zero quaternion")
-    x, y, z, w = q / n
+        raise MoveItFormatError(f"{where}: zero quaternion")
+    x, y, z, w = quat_xyzw / n
     T = np.eye(4)
     T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = pos
+    T[:3, 3] = position
     return T
+
+
+IDENTITY_XYZW = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+
+
+def _pose(d, where: str) -> np.ndarray:
+    """A geometry_msgs/Pose (position, orientation; missing orientation = identity) -> 4x4 matrix."""
+    pos = _vector(_get(d, "position", where), "xyz", f"{where}.position")
+    quat = _vector(_get(d, "orientation", where, default=IDENTITY_XYZW), "xyzw", f"{where}.orientation")
+    return _matrix(pos, quat, f"{where}.orientation")
+
+
+def _transform(d, where: str) -> np.ndarray:
+    """A geometry_msgs/Transform (translation, rotation) -> 4x4 matrix."""
+    pos = _vector(_get(d, "translation", where), "xyz", f"{where}.translation")
+    quat = _vector(_get(d, "rotation", where, default=IDENTITY_XYZW), "xyzw", f"{where}.rotation")
+    return _matrix(pos, quat, f"{where}.rotation")
+
+
+def _frame_id(d) -> str:
+    header = d.get("header") if isinstance(d, dict) else None
+    frame = header.get("frame_id", "") if isinstance(header, dict) else ""
+    return str(frame or "").lstrip("/")
+
+
+def _fixed_frames(data: dict) -> dict[str, np.ndarray]:
+    """child_frame_id -> base_from_child of the scene's fixed_frame_transforms (parents resolved in order)."""
+    frames: dict[str, np.ndarray] = {}
+    for i, ft in enumerate(_get(data, "fixed_frame_transforms", "planning scene", list, default=[])):
+        where = f"fixed_frame_transforms[{i}]"
+        child = str(_get(ft, "child_frame_id", where)).lstrip("/")
+        T = _transform(_get(ft, "transform", where), f"{where}.transform")
+        frames[child] = frames.get(_frame_id(ft), np.eye(4)) @ T
+    return frames
 
 
 def load_planning_scene(source) -> PlanningWorld:
@@ -91,6 +157,7 @@ def load_planning_scene(source) -> PlanningWorld:
     dimensions, meshes or planes, which are not supported).
     """
     data = _read(source, "planning scene")
+    frames = _fixed_frames(data)
     world = _get(data, "world", "planning scene", dict, default={})
     objects = _get(world, "collision_objects", "world", list, default=[])
     obstacles = []
@@ -105,7 +172,9 @@ def load_planning_scene(source) -> PlanningWorld:
         poses = _get(obj, "primitive_poses", where, list, default=[])
         if len(prims) != len(poses):
             raise MoveItFormatError(f"{where}: {len(prims)} primitives but {len(poses)} primitive_poses")
-        base = _pose(obj["pose"], f"{where}.pose") if obj.get("pose") is not None else np.eye(4)
+        base = frames.get(_frame_id(obj), np.eye(4))
+        if obj.get("pose") is not None:
+            base = base @ _pose(obj["pose"], f"{where}.pose")
         for k, (prim, pose) in enumerate(zip(prims, poses)):
             pw = f"{where}.primitives[{k}]"
             kind = _get(prim, "type", pw)
@@ -133,11 +202,29 @@ def load_planning_scene(source) -> PlanningWorld:
         raise MoveItFormatError(f"planning scene: {e}") from None
 
 
-def load_motion_plan_request(source, robot) -> tuple[np.ndarray, np.ndarray]:
-    """(q_start, q_goal) [rad], each shape [dof] in `robot.joint_names` order, from a MotionPlanRequest YAML.
+@dataclasses.dataclass(frozen=True)
+class MotionPlanRequest:
+    """A joint-space query read from a MotionPlanRequest.
 
-    Raises MoveItFormatError for a missing field, a joint name the robot does not have, an arm joint missing
-    from the start state or the goal constraints, or mismatched name / position lengths.
+    Attributes:
+        q_start, q_goal: arm joint positions [rad], shape [dof], in `robot.joint_names` order.
+        gripper_opening: the start state's finger opening [m] (sum of its finger joints, clamped to the robot's
+            range), or None when the start state names no finger joint.
+    """
+
+    q_start: np.ndarray
+    q_goal: np.ndarray
+    gripper_opening: float | None = None
+
+    def __iter__(self):  # q_start, q_goal = request
+        return iter((self.q_start, self.q_goal))
+
+
+def load_motion_plan_request(source, robot) -> MotionPlanRequest:
+    """The query of a MotionPlanRequest YAML (path, YAML text or parsed mapping).
+
+    Raises MoveItFormatError for a missing field, a joint name the robot does not have, a joint listed twice,
+    an arm joint missing from the start state or the goal constraints, or mismatched name / position lengths.
     """
     data = _read(source, "motion plan request")
     known = {n for n in robot.tree.joint_names if n}
@@ -146,24 +233,36 @@ def load_motion_plan_request(source, robot) -> tuple[np.ndarray, np.ndarray]:
     positions = _get(js, "position", "start_state.joint_state", list)
     if len(names) != len(positions):
         raise MoveItFormatError(f"start_state.joint_state: {len(names)} names but {len(positions)} positions")
-    start = _by_name(names, positions, known, robot, "start_state.joint_state")
+    start = _by_name(names, positions, known, "start_state.joint_state", robot.name)
     goals = _get(data, "goal_constraints", "request", list)
     if not goals:
         raise MoveItFormatError("request: goal_constraints is empty")
     jcs = _get(goals[0], "joint_constraints", "goal_constraints[0]", list)
-    g_names = [str(_get(jc, "joint_name", f"goal_constraints[0].joint_constraints[{i}]")) for i, jc in enumerate(jcs)]
-    g_pos = [_get(jc, "position", f"goal_constraints[0].joint_constraints[{i}]") for i, jc in enumerate(jcs)]
-    goal = _by_name(g_names, g_pos, known, robot, "goal_constraints[0].joint_constraints")
-    return start, goal
+    where = "goal_constraints[0].joint_constraints"
+    g_names = [_get(jc, "joint_name", f"{where}[{i}]") for i, jc in enumerate(jcs)]
+    g_pos = [_get(jc, "position", f"{where}[{i}]") for i, jc in enumerate(jcs)]
+    goal = _by_name(g_names, g_pos, known, where, robot.name)
+    fingers = [start[n] for n in robot.config.finger_joints if n in start]
+    opening = None
+    if fingers:  # each finger joint travels half the opening; clamp to what the gripper can do
+        opening = float(np.clip(2.0 * np.mean(fingers), 0.0, robot.config.gripper_max_opening))
+    return MotionPlanRequest(_arm(start, robot, "start_state.joint_state"), _arm(goal, robot, where), opening)
 
 
-def _by_name(names, positions, known: set, robot, where: str) -> np.ndarray:
-    values = {}
+def _by_name(names, positions, known: set, where: str, robot_name: str) -> dict[str, float]:
+    values: dict[str, float] = {}
     for n, p in zip(names, positions):
-        n = str(n)
+        if not isinstance(n, str):
+            raise MoveItFormatError(f"{where}: joint names must be strings, got {type(n).__name__}")
         if n not in known:
-            raise MoveItFormatError(f"{where}: unknown joint {n!r} (robot {robot.name} has {sorted(known)})")
+            raise MoveItFormatError(f"{where}: unknown joint {n[:80]!r} (robot {robot_name} has {sorted(known)})")
+        if n in values:
+            raise MoveItFormatError(f"{where}: joint {n!r} is listed twice")
         values[n] = _number(p, f"{where} {n}")
+    return values
+
+
+def _arm(values: dict[str, float], robot, where: str) -> np.ndarray:
     missing = [n for n in robot.joint_names if n not in values]
     if missing:
         raise MoveItFormatError(f"{where}: missing joint(s) {missing}")

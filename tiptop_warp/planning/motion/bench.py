@@ -50,6 +50,16 @@ def find_problems(folder: str) -> list[dict]:
     return out
 
 
+def load_problem(robot, problem: dict):
+    """(world, q_start, q_goal) of a problem of `find_problems`; sets the robot's gripper opening to the request's
+    start state (its default where the request names no finger joint)."""
+    world = load_planning_scene(problem["scene"])
+    request = load_motion_plan_request(problem["request"], robot)
+    opening = request.gripper_opening
+    robot.set_gripper_opening(robot.config.gripper_default_opening if opening is None else opening)
+    return world, request.q_start, request.q_goal
+
+
 def trajectory_limits(robot, traj) -> dict:
     """Largest |velocity|, |acceleration|, |jerk| of a TrajectoryStep from finite differences of its samples,
     absolute [rad/s, rad/s^2, rad/s^3] and as fractions of the robot's limits."""
@@ -78,15 +88,17 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
     rec = {"name": problem["name"], "success": False}
     t0 = time.perf_counter()
     try:
-        world = load_planning_scene(problem["scene"])
-        qs, qg = load_motion_plan_request(problem["request"], robot)
+        world, qs, qg = load_problem(robot, problem)
         t1 = time.perf_counter()
         checker = CollisionChecker(robot, world, margin=margin)
         rec["world_setup_time"] = time.perf_counter() - t1
         res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=time_budget, seed=seed,
                           checker=checker, options=options)
     except TiptopError as e:
-        rec.update(error=type(e).__name__, message=str(e), wall_time=time.perf_counter() - t0)
+        rec.update(error=type(e).__name__, message=str(e)[:500], wall_time=time.perf_counter() - t0)
+        return rec
+    except Exception as e:  # a bug, not bad input: recorded, and the benchmark goes on with the next problem
+        rec.update(error=f"internal {type(e).__name__}", message=str(e)[:500], wall_time=time.perf_counter() - t0)
         return rec
     tr = res.trajectory
     rec.update(success=True, planner=res.planner, planning_time=res.planning_time, timing_time=res.timing_time,
@@ -99,6 +111,11 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
                **{f"stage_{k}_time": v for k, v in res.stats["stage_times"].items()},
                **trajectory_limits(robot, tr))
     return rec
+
+
+INVALID_ENDPOINT_ERRORS = ("StartInCollisionError", "GoalInCollisionError", "JointLimitError")
+"""Failures that say the problem itself is invalid under the robot model (an endpoint in collision or outside
+the joint limits), not that the planner failed: the success rate over valid problems leaves them out."""
 
 
 def summarize(records: list[dict]) -> dict:
@@ -115,8 +132,10 @@ def summarize(records: list[dict]) -> dict:
     for r in records:
         if not r["success"]:
             failures[r["error"]] = failures.get(r["error"], 0) + 1
+    invalid = sum(1 for r in records if not r["success"] and r.get("error") in INVALID_ENDPOINT_ERRORS)
+    valid = len(records) - invalid
     return {"problems": len(records), "solved": len(ok), "success_rate": len(ok) / max(1, len(records)),
-            "failures": failures,
+            "invalid_endpoints": invalid, "success_rate_valid": len(ok) / max(1, valid), "failures": failures,
             **{k: stats(k) for k in ("world_setup_time", "planning_time", "timing_time", "total_time",
                                      "path_length", "tcp_path_length", "min_clearance", "duration", "max_jerk",
                                      "max_jerk_ratio", "max_acceleration_ratio", "max_velocity_ratio",
@@ -160,7 +179,8 @@ def by_family(records: list[dict]) -> dict:
     out = {}
     for name, recs in sorted(families.items()):
         t = np.array([r["total_time"] for r in recs if r["success"]], dtype=float)
-        out[name] = {"problems": len(recs), "solved": int(len(t)),
+        invalid = sum(1 for r in recs if not r["success"] and r.get("error") in INVALID_ENDPOINT_ERRORS)
+        out[name] = {"problems": len(recs), "solved": int(len(t)), "invalid_endpoints": invalid,
                      "median_total_time": float(np.median(t)) if len(t) else None,
                      "p95_total_time": float(np.percentile(t, 95)) if len(t) else None}
     return out
@@ -171,6 +191,11 @@ def format_report(result: dict) -> str:
     lines = [f"motion-bench: {t['solved']}/{t['problems']} solved ({100 * t['success_rate']:.1f} %), planner "
              f"{s['planner']} on {s['device']}, budget {s['time_budget']:g} s, seed {s['seed']}"
              + "".join(f", {k}={v}" for k, v in sorted(s.get("options", {}).items()))]
+    if t.get("invalid_endpoints"):
+        valid = t["problems"] - t["invalid_endpoints"]
+        lines.append(f"  of the {valid} problems with valid endpoints: {t['solved']}/{valid} solved "
+                     f"({100 * t['success_rate_valid']:.1f} %); {t['invalid_endpoints']} have an endpoint in "
+                     f"collision or outside the joint limits")
     if t["failures"]:
         lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in sorted(t["failures"].items())))
     rows = [("world setup [ms]", "world_setup_time", 1e3), ("planning time [ms]", "planning_time", 1e3),
