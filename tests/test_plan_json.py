@@ -77,3 +77,86 @@ def test_not_json(tmp_path):
         load_plan(str(p))
     with pytest.raises(PlanFormatError, match="not found"):
         load_plan(str(tmp_path / "missing.json"))
+
+
+# ------------------------------------------------------------------ the plan against the robot (issue: bad input)
+def _edited(plan, **changes):
+    """The plan's dict with step 0 (a trajectory) edited."""
+    d = plan_to_dict(plan)
+    d["steps"][0].update(changes)
+    return d
+
+
+def test_a_timed_plan_is_within_the_limits(plan, robot_cpu):
+    """A Ruckig-timed plan passes (its samples touch the velocity / acceleration limits but never exceed them)."""
+    from tiptop_warp.plan_json import check_plan_limits
+
+    check_plan_limits(plan_from_dict(plan_to_dict(plan)), robot_cpu.joint_limits)
+
+
+def test_limit_violations_are_named(plan, robot_cpu):
+    """Positions past a joint limit, velocities of 1e6 rad/s, a teleporting sample and a 10000 s plan are each
+    refused before anything moves, naming the joint and the limit."""
+    from tiptop_warp.plan_json import check_plan_limits
+
+    lim = robot_cpu.joint_limits
+    d = plan_to_dict(plan)
+    pos = np.array(d["steps"][0]["positions"])
+    cases = []
+    past = pos.copy()
+    past[len(past) // 2, 0] = 2.95  # joint 1 limit: 2.8973 rad (datasheet); positions checked before moves
+    cases.append((_edited(plan, positions=past.tolist()), "joint 1 position 2.95 rad .* limit 2.897"))
+    fast = np.array(d["steps"][0]["velocities"])
+    fast[3, 2] = 1e6
+    cases.append((_edited(plan, velocities=fast.tolist()), "joint 3 velocity 1e\\+06 rad/s"))
+    jump = pos.copy()
+    jump[5, 1] += 0.2  # 0.2 rad in one 20 ms sample = 10 rad/s, over joint 2's 2.175 rad/s
+    cases.append((_edited(plan, positions=jump.tolist()), "joint 2 moves 0.2[0-9]* rad between samples 4 and 5"))
+    q = d["q_init"]
+    long = {"version": "1.0.0", "q_init": q,
+            "steps": [{"type": "trajectory", "dt": 10000, "positions": [q, q], "velocities": [[0] * 7] * 2}]}
+    cases.append((long, "lasts 1e\\+04 s, more than the 600 s allowed"))
+    for data, message in cases:
+        with pytest.raises(PlanFormatError, match=message):
+            check_plan_limits(plan_from_dict(data), lim)
+
+
+@pytest.mark.parametrize("dt, message", [(True, "got True"), (10**400, r"got 10{36}\.\.\.$"),
+                                         (0, "got 0"), ("0.02", "got '0.02'")])
+def test_dt_must_be_a_positive_number(plan, dt, message):
+    with pytest.raises(PlanFormatError, match=message):
+        plan_from_dict(_edited(plan, dt=dt))
+
+
+def test_booleans_are_not_numbers(plan):
+    d = plan_to_dict(plan)
+    d["q_init"] = [True] * 7
+    with pytest.raises(PlanFormatError, match="not true / false"):
+        plan_from_dict(d)
+
+
+@pytest.mark.parametrize("content, message", [(b"\xff\xfe\x00\x01", "not a text file"),
+                                              (b"[" * 100000, "nested too deeply|not valid JSON")])
+def test_undecodable_files_are_named(tmp_path, content, message):
+    path = tmp_path / "plan.json"
+    path.write_bytes(content)
+    with pytest.raises(PlanFormatError, match=message):
+        load_plan(str(path))
+    with pytest.raises(PlanFormatError, match="cannot read plan file"):
+        load_plan(str(tmp_path))
+
+
+def test_the_tracker_refuses_a_plan_longer_than_its_bound(robot_cpu):
+    """execute_plan checks the plan's duration before the first control cycle (no robot call is made)."""
+    from tiptop_warp.control.tracker import TrackerOptions, TrackingError, execute_plan
+
+    q = Q0.tolist()
+    long = plan_from_dict({"version": "1.0.0", "q_init": q, "steps": [
+        {"type": "trajectory", "dt": 10000, "positions": [q, q], "velocities": [[0] * 7] * 2}]})
+
+    class Untouchable:  # any call would mean the tracker started executing
+        def __getattr__(self, name):
+            raise AssertionError(f"robot.{name} used before the plan was checked")
+
+    with pytest.raises(TrackingError, match="lasts 1e\\+04 s"):
+        execute_plan(long, Untouchable(), None, None, TrackerOptions(max_duration=600.0))

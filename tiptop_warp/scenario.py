@@ -66,12 +66,13 @@ def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json
     """Execute a plan file in simulation (in a scenario's scene, or on an empty table); print and return the
     tracking report and final object states. The plan is validated before anything moves."""
     from tiptop_warp.pipeline import run_scripted_episode
-    from tiptop_warp.plan_json import load_plan
+    from tiptop_warp.plan_json import check_plan_limits, load_plan
     from tiptop_warp.robot import load_robot
     from tiptop_warp.sim import SceneBuilder
 
     robot = load_robot("franka_panda")
     plan = load_plan(plan_path, robot.dof)
+    check_plan_limits(plan, robot.joint_limits)
     module = load_scenario(scene) if scene else None
     spec = module.build_scene(seed) if module else SceneBuilder().robot(plan.q_init).build()
     goal = module.GOAL if module else []

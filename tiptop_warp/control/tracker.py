@@ -82,7 +82,8 @@ class ExecutionReport:
 @dataclasses.dataclass(frozen=True)
 class TrackerOptions:
     """Bounds and gripper handling. max_joint_error [rad] aborts execution; start_tolerance [rad] is how far
-    the arm may be from plan.q_init; gripper widths [m]; gripper_timeout / settle [s]."""
+    the arm may be from plan.q_init; gripper widths [m]; gripper_timeout / settle [s]; max_duration [s] bounds
+    the control cycles one plan may run."""
 
     max_joint_error: float = 0.1
     start_tolerance: float = 0.05
@@ -90,6 +91,7 @@ class TrackerOptions:
     close_width: float = 0.0
     gripper_timeout: float = 2.0
     gripper_settle_speed: float = 1e-3  # [m/s] finger speed under which the gripper counts as at rest
+    max_duration: float = 600.0  # [s] longest plan executed: a longer one is refused before anything moves
 
 
 def execute_plan(plan: Plan, robot: RobotInterface, controller: ImpedanceController, tcp_fk,
@@ -101,6 +103,9 @@ def execute_plan(plan: Plan, robot: RobotInterface, controller: ImpedanceControl
             desired TCP path.
         on_cycle: optional callback `on_cycle(t)` after every control cycle (e.g. to record a replay).
     """
+    if not plan.duration <= options.max_duration:
+        raise TrackingError(f"the plan lasts {plan.duration:.4g} s, more than the {options.max_duration:g} s the "
+                            "tracker executes (TrackerOptions.max_duration)")
     start_gap = np.abs(robot.q() - plan.q_init).max()
     if start_gap > options.start_tolerance:
         raise TrackingError(f"the arm is {start_gap:.3f} rad from the plan's q_init (tolerance "
