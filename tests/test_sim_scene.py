@@ -42,6 +42,12 @@ def test_mesh_object_rests_on_its_lowest_vertex(tmp_path):
     assert hi - lo == pytest.approx([0.02, 0.03, 0.04])
 
 
+def test_static_objects_may_hang_and_carry_objects():
+    """A static shelf board in the air is allowed, and a box resting on it is supported (not floating)."""
+    SceneBuilder().add_box("board", size=(0.2, 0.2, 0.02), xy=(0.5, 0.0), z=0.3, static=True) \
+        .add_box("on_board", size=(0.04,) * 3, xy=(0.55, 0.05), on="board").build()
+
+
 def test_stacked_and_touching_objects_are_allowed():
     SceneBuilder().add_box("a", size=(0.04, 0.04, 0.04), xy=(0.5, 0.0)) \
         .add_box("b", size=(0.04, 0.04, 0.04), xy=(0.54, 0.0)) \
@@ -70,6 +76,16 @@ def test_stacked_and_touching_objects_are_allowed():
     (lambda b: b.add_box("c", size=(0.04,) * 3, xy=(0.5, 0), on="nothing"), "'c' is to rest on 'nothing'"),
     (lambda b: b.add_mesh("ghost", "/no/such/file.stl", xy=(0.5, 0)), "'ghost': mesh file .* does not exist"),
     (lambda b: b.add_tray("tiny", size=(0.01, 0.1, 0.02), xy=(0.5, 0)), "'tiny'.*too small"),
+    # issue 10: each of these built before and fell, floated or raised from deep inside numpy / a dataclass
+    (lambda b: b.add_box("under", size=(0.04,) * 3, xy=(0.5, 0), z=-0.5), "'under' is 520.0 mm below the table"),
+    (lambda b: b.add_box("hover", size=(0.04,) * 3, xy=(0.5, 0), z=0.3), "'hover' floats: its bottom is 280.0 mm"),
+    (lambda b: b.add_box("a", size=(0.04,) * 3, xy=(0.5, 0)).add_box("off", size=(0.04,) * 3, xy=(0.7, 0.2), on="a"),
+     "'off' floats: its bottom is 40.0 mm"),
+    (lambda b: b.add_box("xyz", size=(0.04,) * 3, xy=(0.5, 0, 1)), r"'xyz': xy \(x, y\) \[m\] must be 2 finite"),
+    (lambda b: b.add_box("typo", size=(0.04,) * 3, xy=(0.5, 0), colur=(1, 0, 0)), "'typo': unknown option.*colur"),
+    (lambda b: b.add_box("s", size=(0.04,) * 3, xy="0.5, 0"), "'s': xy .* must be numbers"),
+    (lambda b: b.add_box("y", size=(0.04,) * 3, xy=(0.5, 0), yaw=float("nan")), "'y': yaw"),
+    (lambda b: b.add_box("big", size=(0.04,) * 3, xy=(0.5, 10**400)), r"'big': xy.*numbers, got .{1,60}$"),
 ])
 def test_invalid_scenes_raise_scene_error_naming_the_object(build, match):
     with pytest.raises(SceneError, match=match):

@@ -17,9 +17,12 @@ import numpy as np
 
 from tiptop_warp.sim import geometry as geo
 from tiptop_warp.errors import SceneError
-from tiptop_warp.sim.specs import PLACEMENT_TOLERANCE, ObjectSpec, TableSpec
+from tiptop_warp.sim.specs import PLACEMENT_TOLERANCE, ObjectSpec, TableSpec, finite_floats
 
 RESERVED_NAMES = ("table",)
+REST_TOLERANCE = 2e-3  # [m] largest gap under an object that still counts as resting (settling closes it)
+OBJECT_OPTIONS = ("yaw", "z", "on", "mass", "friction", "colour", "category", "texture", "static")
+_INTERNAL_OPTIONS = ("mesh_path", "mesh_scale", "is_container")
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -85,12 +88,42 @@ def validate_layout(table: TableSpec, objects: tuple[ObjectSpec, ...]) -> None:
         depth = max(geo.overlap_depth(p, table_box) for p in parts)
         if depth > PLACEMENT_TOLERANCE:
             raise SceneError(f"object {o.name!r} sinks {depth * 1e3:.1f} mm into the table top")
+    for o, parts in zip(objects, boxes):
+        _check_supported(o, parts, table, objects)
     for i in range(len(objects)):
         for j in range(i + 1, len(objects)):
             depth = max(geo.overlap_depth(a, b) for a in boxes[i] for b in boxes[j])
             if depth > geo.OVERLAP_TOLERANCE:
                 raise SceneError(f"objects {objects[i].name!r} and {objects[j].name!r} overlap by "
                                  f"{depth * 1e3:.1f} mm in their initial poses")
+
+
+def _check_supported(o: ObjectSpec, parts, table: TableSpec, objects) -> None:
+    """SceneError if `o` is below the table top, or is a free body that floats: its lowest point must then be on
+    the table top or on the support face of another object, with its bottom's centre inside that face (static
+    objects, fixed to the world, may hang in the air: a shelf board)."""
+    corners = np.concatenate([p.corners() for p in parts])
+    bottom = float(corners[:, 2].min())
+    if bottom < table.top_z - PLACEMENT_TOLERANCE:
+        raise SceneError(f"object {o.name!r} is {(table.top_z - bottom) * 1e3:.1f} mm below the table top")
+    if o.static or bottom <= table.top_z + REST_TOLERANCE:
+        return
+    centre = 0.5 * (corners[:, :2].min(axis=0) + corners[:, :2].max(axis=0))
+    for b in objects:
+        if b is not o and _rests_on(bottom, centre, b):
+            return
+    raise SceneError(f"object {o.name!r} floats: its bottom is {(bottom - table.top_z) * 1e3:.1f} mm above the "
+                     f"table top and on no other object's support face (xy {centre[0]:.3f}, {centre[1]:.3f} m)")
+
+
+def _rests_on(bottom: float, centre_xy: np.ndarray, support: ObjectSpec) -> bool:
+    face = support.support()
+    local = np.linalg.inv(support.world_from_object) @ np.array([centre_xy[0], centre_xy[1], bottom, 1.0])
+    if abs(local[2] - face.z) > REST_TOLERANCE:
+        return False
+    if face.round:
+        return bool(np.hypot(local[0], local[1]) <= face.half_xy[0] + PLACEMENT_TOLERANCE)
+    return bool(np.all(np.abs(local[:2]) <= face.half_xy + PLACEMENT_TOLERANCE))
 
 
 def resting_pose(obj: ObjectSpec, xy, yaw: float = 0.0, *, surface_z: float = 0.0) -> np.ndarray:
@@ -137,11 +170,19 @@ class SceneBuilder:
 
     def _add(self, name, shape, size, *, xy, yaw=0.0, z=None, on=None, mass=0.1, friction=1.0,
              colour=(0.6, 0.6, 0.6), category=None, texture=None, static=False, **extra) -> "SceneBuilder":
+        who = f"object {name!r}"
+        unknown = sorted(set(extra) - set(_INTERNAL_OPTIONS))
+        if unknown:
+            raise SceneError(f"{who}: unknown option(s) {', '.join(unknown)}; options: {', '.join(OBJECT_OPTIONS)}")
         spec = ObjectSpec(name=name, shape=shape, size=size, world_from_object=np.eye(4), mass=mass,
                           friction=friction, category=category or shape, colour=colour, texture=texture,
                           static=static, **extra)
-        xy = tuple(float(v) for v in np.asarray(xy, dtype=float).reshape(2))
-        self._pending.append(_Pending(spec, xy, float(yaw), z, on))
+        xy = finite_floats(xy, 2, f"{who}: xy (x, y) [m]")
+        yaw = finite_floats(yaw, 1, f"{who}: yaw [rad]")[0]
+        z = None if z is None else finite_floats(z, 1, f"{who}: z [m]")[0]
+        if on is not None and not isinstance(on, str):
+            raise SceneError(f"{who}: on must be the name of an object added before it, got {type(on).__name__}")
+        self._pending.append(_Pending(spec, xy, yaw, z, on))
         return self
 
     def add_box(self, name: str, *, size, xy, **options) -> "SceneBuilder":

@@ -21,13 +21,18 @@ TRAY_WALL = 0.006  # [m] thickness of a tray's base plate and rim walls
 PLACEMENT_TOLERANCE = 1e-3  # [m] how far a footprint may stick out of the table / sink into its top
 
 
-def _floats(values, n: int | None, what: str) -> tuple[float, ...]:
+def finite_floats(values, n: int | None, what: str) -> tuple[float, ...]:
+    """`values` as a tuple of finite floats (of length `n` unless None); SceneError naming `what` otherwise."""
+    shown = repr(values) if len(repr(values)) <= 60 else repr(values)[:57] + "..."
+    if isinstance(values, (str, bytes, bool)) or (isinstance(values, (list, tuple))
+                                                  and any(isinstance(v, (bool, str)) for v in values)):
+        raise SceneError(f"{what} must be numbers, got {shown}")
     try:
-        out = tuple(float(v) for v in np.atleast_1d(np.asarray(values, dtype=float)))
-    except (TypeError, ValueError):
-        raise SceneError(f"{what} must be numbers, got {values!r}") from None
+        out = tuple(float(v) for v in np.atleast_1d(np.asarray(values, dtype=float)).ravel())
+    except (TypeError, ValueError, OverflowError):
+        raise SceneError(f"{what} must be numbers, got {shown}") from None
     if (n is not None and len(out) != n) or not np.all(np.isfinite(out)):
-        raise SceneError(f"{what} must be {n} finite numbers, got {values!r}")
+        raise SceneError(f"{what} must be {n or ''} finite numbers, got {shown}".replace("  ", " "))
     return out
 
 
@@ -62,12 +67,12 @@ class TableSpec:
     friction: float = 1.0
 
     def __post_init__(self):
-        size = _floats(self.size, 3, "table size")
+        size = finite_floats(self.size, 3, "table size")
         if min(size) <= 0:
             raise SceneError(f"table size must be positive, got {size}")
         object.__setattr__(self, "size", size)
-        object.__setattr__(self, "centre_xy", _floats(self.centre_xy, 2, "table centre_xy"))
-        object.__setattr__(self, "top_z", _floats(self.top_z, 1, "table top_z")[0])
+        object.__setattr__(self, "centre_xy", finite_floats(self.centre_xy, 2, "table centre_xy"))
+        object.__setattr__(self, "top_z", finite_floats(self.top_z, 1, "table top_z")[0])
 
     def box(self) -> geo.OrientedBox:
         """The slab as a world box."""
@@ -114,7 +119,7 @@ class ObjectSpec:
             raise SceneError(f"object names must be non-empty strings, got {self.name!r}")
         if self.shape not in SHAPES:
             raise SceneError(f"{who}: unknown shape {self.shape!r}; known shapes: {', '.join(SHAPES)}")
-        size = _floats(self.size, SIZE_LENGTHS[self.shape], f"{who}: {self.shape} size") if self.shape != "mesh" else ()
+        size = finite_floats(self.size, SIZE_LENGTHS[self.shape], f"{who}: {self.shape} size") if self.shape != "mesh" else ()
         if any(s <= 0 for s in size):
             raise SceneError(f"{who}: sizes must be positive, got {size}")
         if self.shape == "tray" and min(size[0], size[1]) <= 2 * TRAY_WALL + 1e-3 or (
@@ -131,12 +136,12 @@ class ObjectSpec:
             raise SceneError(f"{who}: a free body needs a positive mass [kg], got {self.mass}")
         if not (np.isfinite(self.friction) and self.friction >= 0):
             raise SceneError(f"{who}: friction must be >= 0, got {self.friction}")
-        colour = _floats(self.colour, 3, f"{who}: colour")
+        colour = finite_floats(self.colour, 3, f"{who}: colour")
         if min(colour) < 0 or max(colour) > 1:
             raise SceneError(f"{who}: colour must be RGB in [0, 1], got {colour}")
         object.__setattr__(self, "colour", colour)
         if self.shape == "mesh":
-            scale = _floats(np.broadcast_to(self.mesh_scale, (3,)), 3, f"{who}: mesh_scale")
+            scale = finite_floats(np.broadcast_to(self.mesh_scale, (3,)), 3, f"{who}: mesh_scale")
             if min(scale) <= 0:
                 raise SceneError(f"{who}: mesh_scale must be positive, got {scale}")
             if not self.mesh_path:
