@@ -13,7 +13,9 @@ import os
 import sys
 import time
 
-from tiptop_warp.errors import TiptopError
+import numpy as np
+
+from tiptop_warp.errors import InputError, TiptopError
 
 SCENARIOS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scenarios")
 
@@ -35,11 +37,68 @@ def load_scenario(name_or_path: str):
         raise ScenarioError(f"unknown scenario {name_or_path!r}; known scenarios: {', '.join(known_scenarios())}")
     spec = importlib.util.spec_from_file_location(f"tiptop_scenario_{os.path.basename(path)[:-3]}", path)
     module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    try:
+        spec.loader.exec_module(module)
+    except SyntaxError as e:
+        raise ScenarioError(f"scenario {path} has a syntax error at line {e.lineno}: {e.msg}") from None
+    except TiptopError:
+        raise
+    except Exception as e:  # the scenario's own code failed while it was imported
+        raise ScenarioError(f"scenario {path} failed to import: {type(e).__name__}: {str(e)[:200]}") from e
     for attr in ("build_scene", "GOAL"):
         if not hasattr(module, attr):
             raise ScenarioError(f"scenario {path} does not define {attr}")
+    if not callable(module.build_scene):
+        raise ScenarioError(f"scenario {path}: build_scene must be a function build_scene(seed) -> SceneSpec")
     return module
+
+
+def build_scenario_scene(module, seed: int):
+    """`module.build_scene(seed)`, checked: a SceneSpec, or a ScenarioError naming what the scenario did wrong
+    (SceneErrors of the builder pass through: they name the object at fault)."""
+    from tiptop_warp.sim import SceneSpec
+
+    check_seed(seed)
+    try:
+        scene = module.build_scene(seed)
+    except TiptopError:
+        raise
+    except Exception as e:
+        raise ScenarioError(f"scenario {module.__file__}: build_scene({seed}) failed: {type(e).__name__}: "
+                            f"{str(e)[:200]}") from e
+    if not isinstance(scene, SceneSpec):
+        raise ScenarioError(f"scenario {module.__file__}: build_scene({seed}) returned {type(scene).__name__}, "
+                            "not a SceneSpec (end the builder chain with .build())")
+    return scene
+
+
+def check_output_paths(**paths: str | None) -> None:
+    """Before any work: every output path given (keyword = what it is, e.g. html=...) can be written; its folder
+    is created. InputError naming the output and why otherwise (a report lost after minutes of simulation is
+    worse than an error up front)."""
+    for what, path in paths.items():
+        if not path:
+            continue
+        folder = os.path.dirname(os.path.abspath(path)) or "."
+        try:
+            os.makedirs(folder, exist_ok=True)
+        except OSError as e:
+            raise InputError(f"cannot write the {what} output {path}: {e.strerror or e}") from None
+        if os.path.isdir(path):
+            raise InputError(f"cannot write the {what} output {path}: it is a directory")
+        if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+            raise InputError(f"cannot write the {what} output {path}: permission denied")
+
+
+MAX_SEED = 2**63 - 1
+
+
+def check_seed(seed) -> int:
+    """A random seed must be an int in [0, 2**63 - 1] (NumPy's generators take no negative seed)."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
+        shown = repr(seed) if len(repr(seed)) <= 40 else repr(seed)[:37] + "..."
+        raise InputError(f"seed must be an integer in [0, 2**63 - 1], got {shown}")
+    return int(seed)
 
 
 def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, json_out: str | None = None,
@@ -50,8 +109,10 @@ def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, j
     from tiptop_warp.robot import load_robot
 
     t0 = time.perf_counter()
+    check_seed(seed)
+    check_output_paths(html=html, json=json_out, plan=plan_out)
     module = load_scenario(name_or_path)
-    scene = module.build_scene(seed)
+    scene = build_scenario_scene(module, seed)
     robot = load_robot("franka_panda")
     episode = run_scripted_episode(scene, module.GOAL, robot=robot)
     report = episode_report(episode, name_or_path, seed)
@@ -70,11 +131,13 @@ def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json
     from tiptop_warp.robot import load_robot
     from tiptop_warp.sim import SceneBuilder
 
+    check_seed(seed)
+    check_output_paths(html=html, json=json_out)
     robot = load_robot("franka_panda")
     plan = load_plan(plan_path, robot.dof)
     check_plan_limits(plan, robot.joint_limits)
     module = load_scenario(scene) if scene else None
-    spec = module.build_scene(seed) if module else SceneBuilder().robot(plan.q_init).build()
+    spec = build_scenario_scene(module, seed) if module else SceneBuilder().robot(plan.q_init).build()
     goal = module.GOAL if module else []
     episode = run_scripted_episode(spec, goal, robot=robot, plan=plan)
     rep = episode_report(episode, scene or "empty table", seed)
