@@ -114,14 +114,14 @@ class ObjectSpec:
     is_container: bool = False
 
     def __post_init__(self):
-        who = f"object {self.name!r}"
+        who = f"object {str(self.name)[:40]!r}"
         if not isinstance(self.name, str) or not self.name:
-            raise SceneError(f"object names must be non-empty strings, got {self.name!r}")
-        if self.shape not in SHAPES:
+            raise SceneError(f"object names must be non-empty strings, got {self.name!r:.40}")
+        if not isinstance(self.shape, str) or self.shape not in SHAPES:
             raise SceneError(f"{who}: unknown shape {self.shape!r}; known shapes: {', '.join(SHAPES)}")
         size = finite_floats(self.size, SIZE_LENGTHS[self.shape], f"{who}: {self.shape} size") if self.shape != "mesh" else ()
         if any(s <= 0 for s in size):
-            raise SceneError(f"{who}: sizes must be positive, got {size}")
+            raise SceneError(f"{who}: sizes must be positive, got {size!r:.80}")
         if self.shape == "tray" and min(size[0], size[1]) <= 2 * TRAY_WALL + 1e-3 or (
                 self.shape == "tray" and size[2] <= TRAY_WALL):
             raise SceneError(f"{who}: tray size {size} is too small for {TRAY_WALL} m walls")
@@ -132,13 +132,24 @@ class ObjectSpec:
         T.flags.writeable = False
         object.__setattr__(self, "size", size)
         object.__setattr__(self, "world_from_object", T)
-        if not self.static and not (np.isfinite(self.mass) and self.mass > 0):
-            raise SceneError(f"{who}: a free body needs a positive mass [kg], got {self.mass}")
-        if not (np.isfinite(self.friction) and self.friction >= 0):
-            raise SceneError(f"{who}: friction must be >= 0, got {self.friction}")
+        mass = finite_floats(self.mass, 1, f"{who}: mass [kg]")[0]
+        if not self.static and not mass > 0:
+            raise SceneError(f"{who}: a free body needs a positive mass [kg], got {mass}")
+        friction = finite_floats(self.friction, 1, f"{who}: friction")[0]
+        if not friction >= 0:
+            raise SceneError(f"{who}: friction must be >= 0, got {friction}")
+        object.__setattr__(self, "mass", mass)
+        object.__setattr__(self, "friction", friction)
+        for field in ("static", "is_container"):
+            if not isinstance(getattr(self, field), (bool, np.bool_)):
+                raise SceneError(f"{who}: {field} must be true or false, got {getattr(self, field)!r:.40}")
+        for field in ("category", "texture"):
+            value = getattr(self, field)
+            if value is not None and not isinstance(value, str):
+                raise SceneError(f"{who}: {field} must be a string, got {type(value).__name__}")
         colour = finite_floats(self.colour, 3, f"{who}: colour")
         if min(colour) < 0 or max(colour) > 1:
-            raise SceneError(f"{who}: colour must be RGB in [0, 1], got {colour}")
+            raise SceneError(f"{who}: colour must be RGB in [0, 1], got {self.colour!r:.60}")
         object.__setattr__(self, "colour", colour)
         if self.shape == "mesh":
             scale = finite_floats(np.broadcast_to(self.mesh_scale, (3,)), 3, f"{who}: mesh_scale")

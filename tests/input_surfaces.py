@@ -1,0 +1,167 @@
+"""The input surfaces that the property tests (test_input_properties.py) and benchmarks/fuzz_inputs.py drive with
+arbitrary input: each is a strategy of inputs and a function that feeds one input to the public API.
+
+The contract every surface must keep: an input either loads into something valid or raises a TiptopError;
+never another exception, never a hang.
+"""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+from hypothesis import strategies as st
+
+Q0 = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
+
+scalars = (st.none() | st.booleans() | st.integers(min_value=-(10**400), max_value=10**400)
+           | st.floats(allow_nan=True, allow_infinity=True) | st.text(max_size=8))
+json_values = st.recursive(scalars, lambda inner: st.lists(inner, max_size=6)
+                           | st.dictionaries(st.text(max_size=8), inner, max_size=5), max_leaves=25)
+
+
+def _paths(tree, prefix=()):
+    """Every (path, leaf-or-container) of a nested dict / list."""
+    yield prefix
+    if isinstance(tree, dict):
+        for k, v in tree.items():
+            yield from _paths(v, prefix + (k,))
+    elif isinstance(tree, list):
+        for i, v in enumerate(tree):
+            yield from _paths(v, prefix + (i,))
+
+
+@st.composite
+def mutated(draw, valid: dict, max_edits: int = 3):
+    """`valid` with up to `max_edits` nodes replaced by arbitrary JSON values or deleted."""
+    doc = copy.deepcopy(valid)
+    for _ in range(draw(st.integers(1, max_edits))):
+        paths = [p for p in _paths(doc) if p]
+        if not paths:
+            break
+        path = draw(st.sampled_from(paths))
+        parent = doc
+        for key in path[:-1]:
+            parent = parent[key]
+        if draw(st.booleans()) and isinstance(parent, dict):
+            del parent[path[-1]]
+        else:
+            parent[path[-1]] = draw(json_values)
+    return doc
+
+
+# ------------------------------------------------------------------------------------------ plan JSON
+VALID_PLAN = {"version": "1.0.0", "q_init": Q0, "steps": [
+    {"type": "trajectory", "label": "move", "dt": 0.02, "positions": [Q0, Q0, Q0], "velocities": [[0.0] * 7] * 3},
+    {"type": "gripper", "label": "grasp", "action": "close"}]}
+
+plan_inputs = json_values | mutated(VALID_PLAN)
+
+
+def feed_plan(data, robot):
+    from tiptop_warp import plan_json
+
+    plan = plan_json.plan_from_dict(data, robot.dof)
+    if hasattr(plan_json, "check_plan_limits"):  # (absent before plans were checked against the robot)
+        plan_json.check_plan_limits(plan, robot.joint_limits)
+
+
+plan_file_inputs = st.binary(max_size=200) | json_values.map(lambda v: repr(v).encode())
+
+
+def feed_plan_file(content: bytes, robot, tmp_dir):
+    import os
+
+    from tiptop_warp.plan_json import load_plan
+
+    path = os.path.join(tmp_dir, "plan.json")
+    with open(path, "wb") as f:
+        f.write(content)
+    load_plan(path, robot.dof)
+
+
+# ------------------------------------------------------------------------------------------ MoveIt YAML
+VALID_SCENE = {"name": "scene", "robot_model_name": "panda", "fixed_frame_transforms": [{"child_frame_id": "world", "transform": {
+    "translation": [0, 0, 0], "rotation": [0, 0, 0, 1]}}],
+    "world": {"collision_objects": [
+        {"id": "box", "primitives": [{"type": "box", "dimensions": [0.1, 0.2, 0.3]}],
+         "primitive_poses": [{"position": [0.5, 0.0, 0.2], "orientation": [0, 0, 0, 1]}]},
+        {"id": "can", "header": {"frame_id": "world"}, "primitives": [{"type": "cylinder", "dimensions": [0.2, 0.04]}],
+         "primitive_poses": [{"position": {"x": 0.4, "y": 0.3, "z": 0.1},
+                              "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}]}]}}
+ARM = [f"panda_joint{i}" for i in range(1, 8)]
+VALID_REQUEST = {"group_name": "panda_arm", "planner_id": "RRTConnect", "allowed_planning_time": 5.0,
+                 "start_state": {"joint_state": {"name": ARM + ["panda_finger_joint1"], "position": Q0 + [0.04]}},
+                 "goal_constraints": [{"joint_constraints": [{"joint_name": n, "position": v}
+                                                             for n, v in zip(ARM, Q0)]}]}
+
+scene_inputs = json_values | mutated(VALID_SCENE) | st.text(max_size=200)
+request_inputs = json_values | mutated(VALID_REQUEST) | st.text(max_size=200)
+
+
+def _yaml_source(data):
+    """Dicts as they are; anything else as YAML text (the loaders take a path, text or a mapping; text with no
+    newline would be read as a path)."""
+    return data if isinstance(data, dict) else f"{data}\n" if isinstance(data, str) else f"{data!r}\n"
+
+
+def feed_scene(data, robot):
+    from tiptop_warp.planning.moveit_yaml import load_planning_scene
+
+    load_planning_scene(_yaml_source(data))
+
+
+def feed_request(data, robot):
+    from tiptop_warp.planning.moveit_yaml import load_motion_plan_request
+
+    load_motion_plan_request(_yaml_source(data), robot)
+
+
+# ------------------------------------------------------------------------------------------ scene builder
+OPTION_NAMES = ("yaw", "z", "on", "mass", "friction", "colour", "category", "texture", "static", "colur", "height")
+builder_values = scalars | st.lists(scalars, max_size=4) | st.tuples(st.floats(-2, 2), st.floats(-2, 2))
+
+
+@st.composite
+def builder_calls(draw):
+    shape = draw(st.sampled_from(["box", "cylinder", "sphere", "tray"]))
+    size = {"box": (0.04, 0.04, 0.04), "tray": (0.2, 0.15, 0.02)}.get(shape)
+    kwargs = {"xy": draw(builder_values | st.just((0.5, 0.0)))}
+    if shape in ("box", "tray"):
+        kwargs["size"] = draw(builder_values | st.just(size))
+    else:
+        kwargs["radius"] = draw(builder_values | st.just(0.03))
+        if shape == "cylinder":
+            kwargs["height"] = draw(builder_values | st.just(0.1))
+    for name in draw(st.lists(st.sampled_from(OPTION_NAMES), max_size=3, unique=True)):
+        kwargs[name] = draw(builder_values)
+    return shape, draw(scalars | st.just("obj")), kwargs
+
+
+def feed_builder(call, robot):
+    from tiptop_warp.sim import SceneBuilder
+
+    shape, name, kwargs = call
+    getattr(SceneBuilder(), f"add_{shape}")(name, **kwargs).build()
+
+
+SURFACES = {  # name -> (strategy, feed(input, robot))
+    "plan JSON (plan_from_dict + check_plan_limits)": (plan_inputs, feed_plan),
+    "MoveIt planning scene": (scene_inputs, feed_scene),
+    "MoveIt motion plan request": (request_inputs, feed_request),
+    "scene builder": (builder_calls(), feed_builder),
+}
+
+
+def outcome(feed, value, robot) -> str:
+    """'valid', 'named error' (a TiptopError) or 'other: TypeName' for one input."""
+    from tiptop_warp.errors import TiptopError
+
+    try:
+        with np.errstate(all="ignore"):
+            feed(value, robot)
+    except TiptopError:
+        return "named error"
+    except Exception as e:  # noqa: BLE001 - the outcome being counted
+        return f"other: {type(e).__name__}"
+    return "valid"
