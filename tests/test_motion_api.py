@@ -5,10 +5,24 @@ import time
 import numpy as np
 import pytest
 
-from tiptop_warp.errors import (GoalInCollisionError, InputError, JointLimitError, MotionPlanningError, NoPathError,
-                                PlannerUnavailableError, PlanningTimeoutError, StartInCollisionError)
-from tiptop_warp.planning.motion import (CollisionChecker, PlannerOutput, approach_retreat, plan_motion,
-                                         register_planner, registry)
+from tiptop_warp.errors import (
+    GoalInCollisionError,
+    InputError,
+    JointLimitError,
+    MotionPlanningError,
+    NoPathError,
+    PlannerUnavailableError,
+    PlanningTimeoutError,
+    StartInCollisionError,
+)
+from tiptop_warp.planning.motion import (
+    CollisionChecker,
+    PlannerOutput,
+    approach_retreat,
+    plan_motion,
+    register_planner,
+    registry,
+)
 from tiptop_warp.planning.motion.reference import reference_clearance
 from tiptop_warp.planning.world import Box, PlanningWorld, Sphere
 

@@ -100,8 +100,8 @@ def test_by_family_counts_failures_and_times_only_solved():
             {"name": "shelf/0003", "success": True, "total_time": 0.03},
             {"name": "cage/0001", "success": False, "error": "GoalInCollisionError"}]
     fam = by_family(recs)
-    assert fam["shelf"] == {"problems": 3, "solved": 2, "invalid_endpoints": 0, "median_total_time": pytest.approx(0.02),
-                            "p95_total_time": pytest.approx(0.029)}
+    assert fam["shelf"] == {"problems": 3, "solved": 2, "invalid_endpoints": 0,
+                            "median_total_time": pytest.approx(0.02), "p95_total_time": pytest.approx(0.029)}
     assert fam["cage"] == {"problems": 1, "solved": 0, "invalid_endpoints": 1, "median_total_time": None,
                            "p95_total_time": None}
 
@@ -114,7 +114,8 @@ def test_summary_counts_invalid_endpoints_apart():
                     "min_clearance", "duration", "max_jerk", "max_jerk_ratio", "max_acceleration_ratio",
                     "max_velocity_ratio", "checker_launches", "checker_transfers", *STAGE_KEYS)
 
-    recs = [{"name": "a/1", "success": True, **{k: 0.01 for k in SUMMARY_KEYS}}, {"name": "a/2", "success": False, "error": "NoPathError"},
+    recs = [{"name": "a/1", "success": True, **{k: 0.01 for k in SUMMARY_KEYS}},
+            {"name": "a/2", "success": False, "error": "NoPathError"},
             {"name": "a/3", "success": False, "error": "JointLimitError"},
             {"name": "a/4", "success": False, "error": "StartInCollisionError"}]
     t = summarize(recs)

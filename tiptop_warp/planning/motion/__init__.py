@@ -10,8 +10,7 @@ from tiptop_warp.planning.motion.api import Attempt, MotionResult, Repair, plan_
 from tiptop_warp.planning.motion.cartesian import approach_retreat
 from tiptop_warp.planning.motion.checker import CollisionChecker
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
-from tiptop_warp.planning.motion.registry import (AUTO_ORDER, PlannerSpec, get_planner, planner_names,
-                                                  register_planner)
+from tiptop_warp.planning.motion.registry import AUTO_ORDER, PlannerSpec, get_planner, planner_names, register_planner
 
 __all__ = [
     "AUTO_ORDER", "Attempt", "CollisionChecker", "MotionProblem", "MotionResult", "PlannerOutput", "PlannerSpec",

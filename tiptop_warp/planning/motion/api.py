@@ -21,8 +21,12 @@ import numpy as np
 
 from tiptop_warp.errors import InputError, MotionPlanningError, PlannerUnavailableError, PlanningTimeoutError
 from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck
-from tiptop_warp.planning.motion.endpoints import (REPAIR_THRESHOLD, Repair, endpoint_configuration,
-                                                   ensure_collision_free)
+from tiptop_warp.planning.motion.endpoints import (
+    REPAIR_THRESHOLD,
+    Repair,
+    endpoint_configuration,
+    ensure_collision_free,
+)
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
 from tiptop_warp.planning.motion.registry import auto_order, get_planner

@@ -11,11 +11,11 @@ import numpy as np
 from tiptop_warp.errors import InputError, MotionPlanningError, NoPathError, StartInCollisionError
 from tiptop_warp.planning.motion import reference
 from tiptop_warp.planning.motion.api import MotionResult, tcp_length
-from tiptop_warp.planning.motion.endpoints import endpoint_configuration
 from tiptop_warp.planning.motion.checker import CollisionChecker
+from tiptop_warp.planning.motion.endpoints import endpoint_configuration
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
-from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.motion.problem import path_length
+from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
 
 
@@ -26,8 +26,9 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
     """A straight-line TCP segment of `distance` [m] from the TCP pose at q, orientation kept.
 
     IK runs at every `step` [m] along the line (one batched solve from q; per point, seeded with the previous
-    answer, where that is not continuous), and the joint path is then reduced to the fewest waypoints whose joint-space segments keep the TCP within
-    `tolerance` [m] of the line; every segment is collision-checked at the checker's resolution.
+    answer, where that is not continuous), and the joint path is then reduced to the fewest waypoints whose
+    joint-space segments keep the TCP within `tolerance` [m] of the line; every segment is collision-checked at
+    the checker's resolution.
 
     Args:
         q: configuration [rad] at the line's start (or its end when `towards_q`).
@@ -45,7 +46,8 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
     if checker is None:
         checker = CollisionChecker(robot, world, margin=margin)
     if not checker.valid(q)[0]:
-        raise StartInCollisionError(f"{label}: q is in collision ({reference.explain(robot, world, q, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)})")
+        why = reference.explain(robot, world, q, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)
+        raise StartInCollisionError(f"{label}: q is in collision ({why})")
     T0 = robot.tcp_pose(q)[0]
     axis = _direction(direction, T0)
     n = max(1, int(np.ceil(abs(distance) / step)))
@@ -59,8 +61,8 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
         bad = int(np.flatnonzero(~ok)[0])
         dense = checker.interpolate(path[bad], path[bad + 1])[0]
         worst = dense[np.argmin(checker.clearance(dense))]
-        raise NoPathError(f"{label}: the straight line is in collision near waypoint {bad + 1} of {len(path)} "
-                          f"({reference.explain(robot, world, worst, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)})")
+        why = reference.explain(robot, world, worst, checker.margin, rigid_with_tcp=checker.rigid_with_tcp)
+        raise NoPathError(f"{label}: the straight line is in collision near waypoint {bad + 1} of {len(path)} ({why})")
     planning_time = time.perf_counter() - t0
     t1 = time.perf_counter()
     traj = time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label)
