@@ -1,10 +1,10 @@
 """Motion planning entry point: `plan_motion` (joint-space goal); see cartesian.py for straight TCP segments.
 
-plan_motion: check the endpoints (repairing ones less than `repair_threshold` in collision), run the planner
-(or for "auto" the planners of registry.auto_order(device) in turn), shortcut the path, time it with Ruckig
-(planning.timing: rest-to-rest, exactly on the polyline; planners that ask for blending get
-tiptop_warp.planning.timing's blended timing when its samples validate), and validate the path and the timed
-samples (as consecutive edges) at the checker's resolution.
+plan_motion: check the settings (options.MotionOptions) and the endpoints (repairing ones less than
+`repair_threshold` in collision), run the planner (or for "auto" the planners of registry.auto_order(device) in
+turn), shortcut the path, time it with Ruckig (planning.timing: rest-to-rest, exactly on the polyline; planners
+that ask for blending get tiptop_warp.planning.timing's blended timing when its samples validate), and validate
+the path and the timed samples (as consecutive edges) at the checker's resolution.
 
 Device round trips per query (each a launch plus one download; on a GPU a synchronisation): the two endpoints
 in one pass, the planner's path in one, the planner's and shortcutting's own passes, and the shortcut path
@@ -19,23 +19,21 @@ import time
 
 import numpy as np
 
-from tiptop_warp.errors import InputError, MotionPlanningError, PlannerUnavailableError, PlanningTimeoutError
+from tiptop_warp.errors import InputError, MotionPlanningError, PlanningTimeoutError
 from tiptop_warp.planning.motion.checker import CollisionChecker, PathCheck
-from tiptop_warp.planning.motion.endpoints import (
-    REPAIR_THRESHOLD,
-    Repair,
-    endpoint_configuration,
-    ensure_collision_free,
-)
+from tiptop_warp.planning.motion.endpoints import Repair, endpoint_configuration, ensure_collision_free
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
+from tiptop_warp.planning.motion.options import (  # noqa: F401 - check_planner_options: its old home
+    PLANNING_BUFFER,
+    MotionOptions,
+    check_planner_options,
+)
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, path_length
 from tiptop_warp.planning.motion.registry import auto_order, get_planner
 from tiptop_warp.planning.motion.shortcut import smooth as smooth_path
 from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
 from tiptop_warp.types import TrajectoryStep
-
-PLANNING_BUFFER = 0.002  # [m] extra clearance while planning (see plan_motion)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -87,96 +85,80 @@ class MotionResult:
     def reversed(self) -> MotionResult:
         """The same motion backwards (rest-to-rest jerk-limited profiles are valid in reverse)."""
         t = self.trajectory
-        traj = TrajectoryStep(t.label, t.dt, t.positions[::-1].copy(), -t.velocities[::-1], t.accelerations[::-1].copy())
+        traj = TrajectoryStep(t.label, t.dt, t.positions[::-1].copy(), -t.velocities[::-1],
+                              t.accelerations[::-1].copy())
         return dataclasses.replace(self, path=self.path[::-1].copy(), trajectory=traj)
 
 
 # ---------------------------------------------------------------------------- plan_motion
-def plan_motion(robot, world: PlanningWorld, q_start, q_goal, *, planner: str = "auto", time_budget: float = 5.0,
-                seed: int = 0, speed_scale: float = 1.0, dt: float = 0.002, margin: float = 0.0,
-                repair_threshold: float = REPAIR_THRESHOLD, planning_buffer: float = PLANNING_BUFFER,
-                smooth: bool = True, options: dict | None = None, checker: CollisionChecker | None = None,
-                label: str = "motion") -> MotionResult:
+def plan_motion(robot, world: PlanningWorld, q_start, q_goal, request: MotionOptions | None = None, *,
+                checker: CollisionChecker | None = None, **options) -> MotionResult:
     """Plan a collision-free, jerk-limited joint trajectory from q_start to q_goal.
+
+    Settings come as a MotionOptions `request`, as keyword options of the same names (`planner="rrtc",
+    time_budget=2.0, seed=3, speed_scale, dt, margin, repair_threshold, planning_buffer, smooth, options={...}
+    (planner options), label`), or both (the keywords replace the request's fields). All are checked before any
+    work starts.
 
     Args:
         robot: the planning model; world: obstacles and held object.
         q_start, q_goal: joint configurations [rad], shape [dof], inside the joint limits.
-        planner: a registered name ("rrtc", "rrtstar", "prm", "trajopt") or "auto" (registry.auto_order of the
-            robot's device in turn).
-        time_budget: seconds for endpoint checks, search and shortcutting; the planner raises at the deadline.
-        seed: random seed (same seed, same path on the same device).
-        speed_scale: fraction of the velocity limit (acceleration and jerk scale by its square and cube).
-        dt: sample period of the returned trajectory [s].
-        margin: required clearance [m]; repair_threshold: endpoints closer than margin by less than this [m]
-            are moved out of collision by a local search (reported in `repairs`), deeper ones raise.
-        planning_buffer: extra clearance [m] the planner and shortcutting require (halved down to the spare
-            clearance of the endpoints), so that the final validation, whose samples fall elsewhere on the same
-            segments, does not meet sub-millimetre penetrations between the planner's samples; doubled and
-            replanned (up to twice) if the final validation fails anyway.
-        smooth: shortcut the planner's path (sampling planners only).
-        options: planner options (see each planner's module).
+        request: the query's settings (MotionOptions; default: its defaults).
         checker: reuse a CollisionChecker of this world (its buffers and compiled launch); its margin is used.
+        **options: MotionOptions fields by name.
 
     Raises:
-        JointLimitError: an endpoint outside the joint limits. InputError: bad shapes or arguments.
+        JointLimitError: an endpoint outside the joint limits. InputError: bad shapes, an unknown keyword or a
+            value out of range (negative margin or seed, a budget that is not > 0, a planner option's value).
         StartInCollisionError / GoalInCollisionError: an endpoint in collision deeper than repair_threshold.
         PlanningTimeoutError: no path within the budget. NoPathError: the planner gave up.
         PlannerUnavailableError: unknown planner, or an explicitly requested one that cannot be imported.
     """
     t0 = time.perf_counter()
-    if not time_budget > 0:
-        raise InputError(f"time_budget must be > 0 s, got {time_budget}")
-    if repair_threshold < 0:
-        raise InputError(f"repair_threshold must be >= 0, got {repair_threshold}")
+    req = MotionOptions.from_keywords(request, **options) if options or request is None else request
+    if not isinstance(req, MotionOptions):
+        raise InputError(f"request must be a MotionOptions, got {type(req).__name__}")
     qs, qg = endpoint_configuration(robot, q_start, "start"), endpoint_configuration(robot, q_goal, "goal")
-    check_planner_options(planner, options or {}, robot.device)
-    deadline = t0 + time_budget
+    check_planner_options(req.planner, req.planner_options, robot.device)
     if checker is None:
-        checker = CollisionChecker(robot, world, margin=margin)
-    rng = np.random.default_rng([seed, 7])
-    launches0, checked0, transfers0 = checker.launches, checker.checked, checker.transfers
+        checker = CollisionChecker(robot, world, margin=req.margin)
+    rng = np.random.default_rng([req.seed, 7])
+    counters0 = checker.launches, checker.checked, checker.transfers
     ends = checker.clearance(np.stack([qs, qg]))  # both endpoints in one pass
-    qs_valid, rep_s, cs = ensure_collision_free(robot, world, checker, qs, ends[0], "start", repair_threshold,
-                                        2 * planning_buffer, rng)
-    qg_valid, rep_g, cg = ensure_collision_free(robot, world, checker, qg, ends[1], "goal", repair_threshold,
-                                        2 * planning_buffer, rng)
-    repairs = tuple(r for r in (rep_s, rep_g) if r is not None)
-    buffer = _buffer(checker.margin, min(cs, cg), planning_buffer)
-    attempts: list[Attempt] = []
-    stages = {"endpoints": time.perf_counter() - t0, "planner": 0.0, "shortcut": 0.0, "timing_validation": 0.0}
+    qs_valid, rep_s, cs = ensure_collision_free(robot, world, checker, qs, ends[0], "start", req.repair_threshold,
+                                                2 * req.planning_buffer, rng)
+    qg_valid, rep_g, cg = ensure_collision_free(robot, world, checker, qg, ends[1], "goal", req.repair_threshold,
+                                                2 * req.planning_buffer, rng)
+    run = _PlannerRun(robot, world, checker, qs_valid, qg_valid, req, deadline=t0 + req.time_budget)
+    stages = run.stages
+    stages["endpoints"] = time.perf_counter() - t0
+    buffer = _buffer(checker.margin, min(cs, cg), req.planning_buffer)
     for retry in range(3):
-        plan_checker = checker.with_margin(checker.margin + buffer)
-        ta = time.perf_counter()
-        out, used, known = _run_planners(robot, world, plan_checker, checker, qs_valid, qg_valid, planner, deadline,
-                                         time_budget, seed, options, attempts, smooth)
-        stages["planner"] += time.perf_counter() - ta
-        path = out.path
-        if _smoothed(out, smooth):
-            ta = time.perf_counter()
-            path = smooth_path(plan_checker, path, np.random.default_rng([seed, 11]), deadline=deadline)
-            stages["shortcut"] += time.perf_counter() - ta
+        out, path, known = _plan_and_shortcut(run, buffer)
         planning_time = time.perf_counter() - t0
         t1 = time.perf_counter()
-        timed, why = _timed_and_validated(robot, checker, out, path, known, speed_scale, dt, label)
+        timed, why = _timed_and_validated(robot, checker, out, path, known, req)
         stages["timing_validation"] += time.perf_counter() - t1
         if timed is not None:
             break
-        attempts.append(Attempt(used, False, time.perf_counter() - t1, f"{why} (planning buffer {1000 * buffer:.1f} mm)"))
-        if time.perf_counter() > deadline or retry == 2:
-            raise MotionPlanningError(f"{used}: {why}")
+        run.attempts.append(Attempt(run.used, False, time.perf_counter() - t1,
+                                    f"{why} (planning buffer {1000 * buffer:.1f} mm)"))
+        if time.perf_counter() > run.deadline or retry == 2:
+            raise MotionPlanningError(f"{run.used}: {why}")
         buffer = max(2.0 * buffer, 0.002)
-    traj, min_clearance = timed.trajectory, timed.min_clearance
+    traj = timed.trajectory
     if rep_s is not None:  # start at the requested configuration: escape segment (not validated) first
-        escape = time_parameterize(np.stack([qs, qs_valid]), robot.joint_limits, speed_scale=speed_scale, dt=dt,
-                               label=label)
+        escape = time_parameterize(np.stack([qs, qs_valid]), robot.joint_limits, speed_scale=req.speed_scale,
+                                   dt=req.dt, label=req.label)
         traj = _concat(escape, traj)
         path = np.concatenate([qs[None], path])
     timing_time = time.perf_counter() - t1
-    stats = dict(out.stats, launches=checker.launches - launches0, configurations_checked=checker.checked - checked0,
-                 transfers=checker.transfers - transfers0, planning_buffer=buffer, stage_times=stages)
-    return MotionResult(path, traj, used, planning_time, timing_time, path_length(traj.positions),
-                        tcp_length(robot, traj.positions), min_clearance, repairs, tuple(attempts), stats)
+    stats = dict(out.stats, launches=checker.launches - counters0[0],
+                 configurations_checked=checker.checked - counters0[1], transfers=checker.transfers - counters0[2],
+                 planning_buffer=buffer, stage_times=stages)
+    return MotionResult(path, traj, run.used, planning_time, timing_time, path_length(traj.positions),
+                        tcp_length(robot, traj.positions), timed.min_clearance,
+                        tuple(r for r in (rep_s, rep_g) if r is not None), tuple(run.attempts), stats)
 
 
 def _buffer(margin: float, endpoint_clearance: float, buffer: float) -> float:
@@ -190,51 +172,73 @@ def _smoothed(out: PlannerOutput, smooth: bool) -> bool:
     return out.smooth and smooth and len(out.path) > 2
 
 
-def check_planner_options(planner: str, options: dict, device) -> None:
-    """InputError for an option that no planner to be tried reads (PlannerUnavailableError for an unknown
-    planner); "auto" passes its options to each planner of its order, so any of theirs is accepted."""
-    if planner != "auto":
-        get_planner(planner).check_options(options)
-        return
-    accepted: set[str] = set()
-    for name in auto_order(device):
-        try:
-            spec = get_planner(name)
-        except PlannerUnavailableError:
-            continue
-        if spec.options is None:
-            return
-        accepted |= spec.options
-    unknown = sorted(set(options) - accepted)
-    if unknown:
-        raise InputError(f"no planner that 'auto' tries ({', '.join(auto_order(device))}) has option "
-                         f"{', '.join(map(repr, unknown))}")
+@dataclasses.dataclass
+class _PlannerRun:
+    """One plan_motion query as the planner loop sees it.
+
+    Attributes:
+        robot, world: the query's; checker: the CollisionChecker at the required margin (final validation).
+        qs, qg: the collision-free endpoints [rad], shape [dof] (repaired where they were slightly in collision).
+        request: the query's MotionOptions; deadline: time.perf_counter() value [s] of the end of the budget.
+        attempts: every planner tried so far; used: the planner whose output is the answer.
+        stages: seconds per stage (endpoints, planner, shortcut, timing_validation) [s].
+    """
+
+    robot: object
+    world: PlanningWorld
+    checker: CollisionChecker
+    qs: np.ndarray
+    qg: np.ndarray
+    request: MotionOptions
+    deadline: float
+    attempts: list[Attempt] = dataclasses.field(default_factory=list)
+    used: str = ""
+    stages: dict = dataclasses.field(
+        default_factory=lambda: {"endpoints": 0.0, "planner": 0.0, "shortcut": 0.0, "timing_validation": 0.0})
 
 
-def _run_planners(robot, world, plan_checker, checker, qs, qg, planner, deadline, time_budget, seed, options,
-                  attempts: list, smooth: bool) -> tuple[PlannerOutput, str, PathCheck | None]:
-    """The first planner output (of `planner`, or of auto_order(device) for "auto") whose path validates, its
-    name, and the path's check with exact clearance when the path is final as it is (not shortcut, not timed
-    by the planner; else None)."""
-    names = list(auto_order(robot.device)) if planner == "auto" else [planner]
+def _plan_and_shortcut(run: _PlannerRun, buffer: float) -> tuple[PlannerOutput, np.ndarray, PathCheck | None]:
+    """Run the planners with `buffer` [m] of extra clearance and shortcut the answer: (output, path, the path's
+    check when final as it is, else None); stage times go to run.stages."""
+    req = run.request
+    plan_checker = run.checker.with_margin(run.checker.margin + buffer)
+    ta = time.perf_counter()
+    out, known = _run_planners(run, plan_checker)
+    run.stages["planner"] += time.perf_counter() - ta
+    path = out.path
+    if _smoothed(out, req.smooth):
+        ta = time.perf_counter()
+        path = smooth_path(plan_checker, path, np.random.default_rng([req.seed, 11]), deadline=run.deadline)
+        run.stages["shortcut"] += time.perf_counter() - ta
+    return out, path, known
+
+
+def _run_planners(run: _PlannerRun, plan_checker: CollisionChecker) -> tuple[PlannerOutput, PathCheck | None]:
+    """The first planner output (of the requested planner, or of auto_order(device) for "auto") whose path
+    validates, and the path's check with exact clearance when the path is final as it is (not shortcut, not timed
+    by the planner; else None); sets run.used to that planner's name and appends to run.attempts."""
+    req = run.request
+    names = list(auto_order(run.robot.device)) if req.planner == "auto" else [req.planner]
     last_error = None
     for name in names:
         ta = time.perf_counter()
         try:
             spec = get_planner(name)
-            if time.perf_counter() > deadline:
-                raise PlanningTimeoutError(f"{name}: no time left in the {time_budget:g} s budget")
-            problem = MotionProblem(robot, world, plan_checker, qs.copy(), qg.copy(), deadline, seed, dict(options or {}))
-            out, check = _checked_output(spec.fn(problem), problem, name, checker, smooth)
-            attempts.append(Attempt(name, True, time.perf_counter() - ta))
-            return out, name, check
+            if time.perf_counter() > run.deadline:
+                raise PlanningTimeoutError(f"{name}: no time left in the {req.time_budget:g} s budget")
+            problem = MotionProblem(run.robot, run.world, plan_checker, run.qs.copy(), run.qg.copy(), run.deadline,
+                                    req.seed, req.planner_options)
+            out, check = _checked_output(spec.fn(problem), problem, name, run.checker, req.smooth)
+            run.attempts.append(Attempt(name, True, time.perf_counter() - ta))
+            run.used = name
+            return out, check
         except MotionPlanningError as e:
-            attempts.append(Attempt(name, False, time.perf_counter() - ta, str(e)))
-            if planner != "auto":
+            run.attempts.append(Attempt(name, False, time.perf_counter() - ta, str(e)))
+            if req.planner != "auto":
                 raise
             last_error = e
     raise type(last_error)("auto: every planner failed: "
-                           + "; ".join(f"{a.planner}: {a.message}" for a in attempts if not a.ok)) from last_error
+                           + "; ".join(f"{a.planner}: {a.message}" for a in run.attempts if not a.ok)) from last_error
 
 
 @dataclasses.dataclass(frozen=True)
@@ -246,7 +250,7 @@ class _Timed:
 
 
 def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, path: np.ndarray,
-                         known: PathCheck | None, speed_scale, dt, label) -> tuple[_Timed | None, str | None]:
+                         known: PathCheck | None, req: MotionOptions) -> tuple[_Timed | None, str | None]:
     """(_Timed, None) when the path (unless the planner timed it) and the timed samples validate at `checker`'s
     margin, else (None, why).
 
@@ -254,7 +258,8 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     checked in one pass with exact clearances (the path alone is skipped when `known` already holds its
     check). Blended samples that fail are replaced by rest-to-rest timing on the polyline, checked again."""
     def timing(blend: bool) -> TrajectoryStep:
-        return time_parameterize(path, robot.joint_limits, speed_scale=speed_scale, dt=dt, label=label, blend=blend)
+        return time_parameterize(path, robot.joint_limits, speed_scale=req.speed_scale, dt=req.dt, label=req.label,
+                                 blend=blend)
 
     traj = out.trajectory if out.trajectory is not None else timing(out.blend)
     check = checker.check_paths([traj.positions] if known is not None else [path, traj.positions], exact=True)
