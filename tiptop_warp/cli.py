@@ -1,84 +1,139 @@
 """`tiptop-warp` command line.
 
     tiptop-warp run SCENARIO [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
-    tiptop-warp replay PLAN.json [--scene SCENARIO] [--json OUT.json] [--html OUT.html]
-    tiptop-warp demo [--device cpu|cuda] [--out out/demo.html]
-    tiptop-warp motion-view PROBLEMS_DIR NAME [--planner P] [--html OUT.html]
-    tiptop-warp motion-bench PROBLEMS_DIR [--planner trajopt|rrtc|rrtstar|prm|auto] [--device cpu|cuda]
+    tiptop-warp replay PLAN.json [--scene SCENARIO] [--seed N] [--json OUT.json] [--html OUT.html]
+    tiptop-warp demo [--device cpu|cuda] [--out out/demo.html] [--no-html] [--seed N]
+    tiptop-warp motion-view PROBLEMS_DIR NAME [--planner P] [--device D] [--time-budget S] [--seed K]
+                            [--option NAME=VALUE ...] [--spheres] [--html OUT.html]
+    tiptop-warp motion-bench PROBLEMS_DIR [--planner auto|trajopt|rrtc|rrtstar|prm] [--device cpu|cuda]
                              [--json OUT] [--limit N] [--time-budget S] [--seed K] [--margin M]
                              [--option NAME=VALUE ...] [-v]
+
+Every argument is checked before any work starts (output paths writable, numbers in range, planner options
+known and of the right type). Exit codes (EXIT_CODES): 0 done and everything succeeded, 1 ran but something
+failed, 2 bad input.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
 
-from tiptop_warp.errors import TiptopError
+from tiptop_warp import cli_checks as chk
+from tiptop_warp.errors import MotionPlanningError, PlannerUnavailableError, SimulationError, TimingError, TiptopError
+
+OK, FAILED, BAD_INPUT = 0, 1, 2
+EXIT_CODES = """exit codes:
+  0  done, and everything succeeded
+  1  ran, but something failed (%s)
+  2  bad input: a named error before any work (bad argument, unreadable or malformed file, unwritable output)"""
+FAILURES = {
+    "run": "the goal does not hold at the end, or planning or execution failed",
+    "replay": "the plan failed during execution",
+    "demo": "an IK target of the grid or the circle was not solved",
+    "motion-view": "no motion was found (an endpoint in collision, no path, out of time)",
+    "motion-bench": "a problem with valid endpoints was not solved, or none was; problems whose start or goal "
+                    "is in collision or outside the joint limits are counted apart",
+}
+PLANNERS = "auto (default: rrtc then trajopt on the CPU, trajopt then rrtc on a GPU), trajopt, rrtc, rrtstar or prm"
+RUN_FAILURES = (MotionPlanningError, SimulationError, TimingError)  # raised by the work, not by a check before it
 
 
 def _demo(args) -> int:
     from tiptop_warp.demo import run_demo
 
-    run_demo(device=args.device, out_html=None if args.no_html else args.out, seed=args.seed)
-    return 0
+    chk.check_seed(args.seed)
+    chk.check_device(args.device)
+    if not args.no_html:
+        chk.check_writable(args.out, "--out")
+    figures = run_demo(device=args.device, out_html=None if args.no_html else args.out, seed=args.seed)
+    solved = figures["ik_solved"] == figures["ik_targets"] and figures["circle_solved"] == figures["circle_points"]
+    return OK if solved else FAILED
+
+
+def _check_outputs(args, *names: str) -> None:
+    for name in names:
+        path = getattr(args, name.replace("-", "_"))
+        if path:
+            chk.check_writable(path, f"--{name}")
 
 
 def _run(args) -> int:
     from tiptop_warp.scenario import run_scenario
 
+    chk.check_seed(args.seed)
+    _check_outputs(args, "html", "json", "save-plan")
     rep = run_scenario(args.scenario, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan)
-    return 0 if rep["success"] else 1
+    return OK if rep["success"] else FAILED
 
 
 def _replay(args) -> int:
     from tiptop_warp.scenario import replay_plan
 
+    chk.check_seed(args.seed)
+    _check_outputs(args, "json", "html")
     rep = replay_plan(args.plan, scene=args.scene, seed=args.seed, json_out=args.json, html=args.html)
-    return 0 if not rep["failure_stage"] else 1
+    return OK if not rep["failure_stage"] else FAILED
+
+
+class _Progress:
+    """motion-bench progress on stderr: every problem with -v, else a line every `every` seconds [s]."""
+
+    def __init__(self, verbose: bool, every: float = 10.0):
+        self.verbose, self.every, self.last = verbose, every, time.perf_counter()
+
+    def __call__(self, k: int, n: int, rec: dict) -> None:
+        if self.verbose:
+            print(f"[{k + 1}/{n}] {rec['name']}: {self._line(rec)}", file=sys.stderr)
+        elif time.perf_counter() - self.last > self.every:
+            self.last = time.perf_counter()
+            print(f"[{k + 1}/{n}] problems done", file=sys.stderr)
+
+    @staticmethod
+    def _line(rec: dict) -> str:
+        if not rec["success"]:
+            return f"FAILED {rec['error']}: {rec['message']}"
+        return (f"world setup {rec['world_setup_time'] * 1e3:6.1f} ms, planning {rec['planning_time'] * 1e3:8.1f} "
+                f"ms, per trajectory {rec['total_time'] * 1e3:8.1f} ms")
 
 
 def _motion_bench(args) -> int:
     from tiptop_warp.planning.motion import bench
 
-    def progress(k, n, rec):
-        if args.verbose:
-            what = (f"world setup {rec['world_setup_time'] * 1e3:6.1f} ms, planning {rec['planning_time'] * 1e3:8.1f} ms, "
-                    f"per trajectory {rec['total_time'] * 1e3:8.1f} ms" if rec["success"]
-                    else f"FAILED {rec['error']}: {rec['message']}")
-            print(f"[{k + 1}/{n}] {rec['name']}: {what}", file=sys.stderr)
-
-    result = bench.run_bench(args.problems, planner=args.planner, device=args.device, limit=args.limit,
-                             time_budget=args.time_budget, seed=args.seed, margin=args.margin,
-                             options=_planner_options(args.option), progress=progress)
+    _check_motion_args(args)
+    limit = chk.check_limit(args.limit)
+    margin = chk.check_margin(args.margin)
+    _check_outputs(args, "json")
+    result = bench.run_bench(args.problems, planner=args.planner, device=args.device, limit=limit,
+                             time_budget=args.time_budget, seed=args.seed, margin=margin,
+                             options=chk.planner_options(args.option), progress=_Progress(args.verbose))
     print(bench.format_report(result))
     if args.json:
         bench.write_json(result, args.json)
         print(f"wrote {args.json}")
-    return 0
+    return OK if bench.all_solved(result["total"]) else FAILED
 
 
-def _planner_options(pairs: list[str] | None) -> dict:
-    """--option NAME=VALUE pairs as a dict (values read as YAML scalars: 0.3, 12, true, retry)."""
-    import yaml
-
-    from tiptop_warp.errors import InputError
-
-    options = {}
-    for pair in pairs or []:
-        name, sep, value = pair.partition("=")
-        if not sep or not name.strip():
-            raise InputError(f"--option wants NAME=VALUE, got {pair!r}")
-        options[name.strip()] = yaml.safe_load(value)
-    return options
+def _check_motion_args(args) -> None:
+    """The arguments motion-bench and motion-view share."""
+    chk.check_seed(args.seed)
+    chk.check_time_budget(args.time_budget)
+    chk.check_device(args.device)
 
 
 def _motion_view(args) -> int:
     from tiptop_warp.errors import InputError
-    from tiptop_warp.planning.motion import bench, plan_motion
+    from tiptop_warp.planning.motion import MotionOptions, bench, plan_motion
+    from tiptop_warp.planning.motion.options import check_planner_options
     from tiptop_warp.robot import load_robot
     from tiptop_warp.viz.motion import write_motion_html
 
+    _check_motion_args(args)
+    _check_outputs(args, "html")
+    request = MotionOptions(planner=args.planner, time_budget=args.time_budget, seed=args.seed,
+                            options=chk.planner_options(args.option))
+    check_planner_options(request.planner, request.planner_options, args.device)
     problems = {p["name"]: p for p in bench.find_problems(args.problems)}
     if args.name not in problems:
         first = {}  # the first problem of each family (the part of the name before "/")
@@ -86,76 +141,102 @@ def _motion_view(args) -> int:
             first.setdefault(name.split("/")[0], name)
         raise InputError(f"no problem {args.name!r} in {args.problems} ({len(problems)} problems, e.g. "
                          f"{', '.join(first.values())})")
-    problem = problems[args.name]
     robot = load_robot("franka_panda", device=args.device)
-    world, qs, qg = bench.load_problem(robot, problem)
-    res = plan_motion(robot, world, qs, qg, planner=args.planner, time_budget=args.time_budget, seed=args.seed,
-                      options=_planner_options(args.option))
+    world, qs, qg = bench.load_problem(robot, problems[args.name])
+    res = plan_motion(robot, world, qs, qg, request)
     traj = res.trajectory
     print(f"{args.name}: {res.planner}, planned in {res.planning_time * 1e3:.1f} ms (+{res.timing_time * 1e3:.1f} ms "
           f"timing and validation); {traj.duration:.2f} s long, TCP path {res.tcp_path_length:.2f} m, "
           f"min clearance {res.min_clearance * 1e3:.1f} mm")
     size = write_motion_html(robot, world, traj.positions, traj.dt, args.html, show_spheres=args.spheres)
     print(f"wrote {args.html} ({size / 1e6:.1f} MB)")
-    return 0
+    return OK
+
+
+def _subparser(sub, name: str, text: str) -> argparse.ArgumentParser:
+    return sub.add_parser(name, help=text, description=text, epilog=EXIT_CODES % FAILURES[name],
+                          formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
+def _seed(ap: argparse.ArgumentParser, what: str) -> None:
+    ap.add_argument("--seed", type=int, default=0, metavar="K", help=f"{what} (0 .. 2**32-1, default 0)")
+
+
+def _device(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--device", default="cpu", help="Warp device: cpu (default), cuda or cuda:N")
+
+
+def _planning(ap: argparse.ArgumentParser, what: str) -> None:
+    """--planner, --device, --time-budget, --seed, --option: motion-bench's and motion-view's."""
+    ap.add_argument("--planner", default="auto", help=PLANNERS)
+    _device(ap)
+    ap.add_argument("--time-budget", type=float, default=5.0, metavar="S",
+                    help=f"planning budget {what} [s], > 0 (default 5)")
+    _seed(ap, "planner random seed: the same seed gives the same result on the CPU")
+    ap.add_argument("--option", action="append", metavar="NAME=VALUE",
+                    help="a planner option, e.g. iterations=30 or range=0.4 (repeatable; values read as YAML "
+                         "scalars, checked against the planner's declared options before any work)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="tiptop-warp", description="Table-top TAMP on Warp kernels.")
+    ap = argparse.ArgumentParser(prog="tiptop-warp", description="Table-top TAMP on Warp kernels.",
+                                 epilog=EXIT_CODES % "see each command's --help",
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
-    demo = sub.add_parser("demo", help="kinematics + collision demo with a Meshcat HTML replay")
-    demo.add_argument("--device", default="cpu", help="Warp device: cpu (default) or cuda")
+    demo = _subparser(sub, "demo", "kinematics + collision demo with a Meshcat HTML replay")
+    _device(demo)
     demo.add_argument("--out", default="out/demo.html", help="where to write the Meshcat HTML replay")
     demo.add_argument("--no-html", action="store_true", help="skip the HTML replay")
-    demo.add_argument("--seed", type=int, default=0)
+    _seed(demo, "IK random seed")
     demo.set_defaults(func=_demo)
 
     from tiptop_warp.scenario import add_run_arguments
 
-    run = sub.add_parser("run", help="run a scenario (scenarios/NAME.py) end to end in simulation")
+    run = _subparser(sub, "run", "run a scenario (scenarios/NAME.py) end to end in simulation")
     run.add_argument("scenario", help="scenario name (e.g. box_to_tray) or path to a scenario .py file")
     add_run_arguments(run)
     run.set_defaults(func=_run)
 
-    replay = sub.add_parser("replay", help="execute a TiPToP plan JSON in simulation and report tracking")
+    replay = _subparser(sub, "replay", "execute a TiPToP plan JSON in simulation and report tracking")
     replay.add_argument("plan", help="plan file (TiPToP plan JSON v1.0.0)")
     replay.add_argument("--scene", default=None, help="scenario whose scene to execute in (default: empty table)")
-    replay.add_argument("--seed", type=int, default=0)
+    _seed(replay, "scene randomization seed of --scene")
     replay.add_argument("--json", default=None, help="write the report as JSON here")
     replay.add_argument("--html", default=None, help="write a Meshcat HTML replay here")
     replay.set_defaults(func=_replay)
 
-    mb = sub.add_parser("motion-bench", help="run the motion planner on a MoveIt-format problem set")
-    mb.add_argument("problems", metavar="PROBLEMS_DIR", help="folder with index.yaml or sceneNNNN/requestNNNN.yaml")
-    mb.add_argument("--planner", default="rrtc", help="trajopt, rrtc (default), rrtstar, prm or auto")
-    mb.add_argument("--device", default="cpu", help="Warp device: cpu (default) or cuda")
+    mb = _subparser(sub, "motion-bench", "run the motion planner on a MoveIt-format problem set")
+    mb.add_argument("problems", metavar="PROBLEMS_DIR",
+                    help="folder with index.yaml, sceneNNNN.yaml/requestNNNN.yaml pairs, or folders of them")
+    _planning(mb, "per problem")
     mb.add_argument("--json", default=None, metavar="OUT", help="write per-problem and total figures as JSON")
-    mb.add_argument("--limit", type=int, default=None, metavar="N", help="only the first N problems")
-    mb.add_argument("--time-budget", type=float, default=5.0, metavar="S", help="planning budget per problem [s]")
-    mb.add_argument("--seed", type=int, default=0)
-    mb.add_argument("--margin", type=float, default=0.0, metavar="M", help="required clearance [m]")
-    mb.add_argument("--option", action="append", metavar="NAME=VALUE",
-                    help="a planner option, e.g. iterations=30 or range=0.4 (repeatable)")
+    mb.add_argument("--limit", type=int, default=None, metavar="N", help="only the first N problems (N >= 1)")
+    mb.add_argument("--margin", type=float, default=0.0, metavar="M", help="required clearance [m], >= 0")
     mb.add_argument("-v", "--verbose", action="store_true", help="one line per problem on stderr")
     mb.set_defaults(func=_motion_bench)
 
-    mv = sub.add_parser("motion-view", help="plan one MoveIt-format problem and write a Meshcat HTML replay")
-    mv.add_argument("problems", metavar="PROBLEMS_DIR", help="folder with index.yaml or sceneNNNN/requestNNNN.yaml")
-    mv.add_argument("name", metavar="NAME", help="problem name, as motion-bench -v lists them")
-    mv.add_argument("--planner", default="auto", help="trajopt, rrtc, rrtstar, prm or auto (default)")
-    mv.add_argument("--device", default="cpu", help="Warp device: cpu (default) or cuda")
-    mv.add_argument("--time-budget", type=float, default=5.0, metavar="S", help="planning budget [s]")
-    mv.add_argument("--seed", type=int, default=0)
-    mv.add_argument("--option", action="append", metavar="NAME=VALUE",
-                    help="a planner option, e.g. iterations=30 or range=0.4 (repeatable)")
+    mv = _subparser(sub, "motion-view", "plan one MoveIt-format problem and write a Meshcat HTML replay")
+    mv.add_argument("problems", metavar="PROBLEMS_DIR",
+                    help="folder with index.yaml, sceneNNNN.yaml/requestNNNN.yaml pairs, or folders of them")
+    mv.add_argument("name", metavar="NAME", help="problem name, as motion-bench -v lists them (e.g. shelf/0003)")
+    _planning(mv, "")
     mv.add_argument("--spheres", action="store_true", help="also draw the robot's collision spheres")
     mv.add_argument("--html", default="out/motion.html", help="where to write the page (default out/motion.html)")
     mv.set_defaults(func=_motion_view)
     return ap
 
 
+def exit_code(error: TiptopError) -> int:
+    """FAILED for an error of the work itself (no motion found, the simulation diverged), else BAD_INPUT."""
+    return FAILED if isinstance(error, RUN_FAILURES) and not isinstance(error, PlannerUnavailableError) else BAD_INPUT
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    """Run one command; returns its exit code (EXIT_CODES): argparse's own errors are BAD_INPUT too."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as e:  # --help (0) or an argument argparse refused (2)
+        return e.code if isinstance(e.code, int) else BAD_INPUT
     import warp as wp
 
     wp.config.log_level = wp.LOG_WARNING
@@ -163,7 +244,7 @@ def main(argv: list[str] | None = None) -> int:
         return args.func(args)
     except TiptopError as e:
         print(f"tiptop-warp {args.command}: error: {e}", file=sys.stderr)
-        return 2
+        return exit_code(e)
 
 
 if __name__ == "__main__":

@@ -66,8 +66,12 @@ def circle_path(robot: Robot, centre, radius: float, steps: int) -> tuple[np.nda
     return np.asarray(path), np.asarray(ok)
 
 
+CIRCLE_POINTS = 60  # chained IK solves around the demo's circle
+
+
 def run_demo(*, device: str = "cpu", out_html: str | None = "out/demo.html", seed: int = 0) -> dict:
-    """Run the demo, print its figures and return them."""
+    """Run the demo, print its figures and return them (a dict: fk_configs_per_s, ik_solved of ik_targets,
+    collision_free, circle_solved of circle_points, html_bytes when `out_html` is written)."""
     t0 = time.perf_counter()
     robot = load_robot("franka_panda", device=device)
     world = DemoWorld()
@@ -92,14 +96,14 @@ def run_demo(*, device: str = "cpu", out_html: str | None = "out/demo.html", see
     print(f"collision check: {free.sum()}/{len(targets)} answers clear of table, box and self "
           f"(min world clearance {clearance.min() * 100:.1f} cm, min self clearance {self_clear.min() * 100:.1f} cm)")
 
-    path, ok = circle_path(robot, centre=(0.5, 0.0, 0.25), radius=0.12, steps=60)
+    path, ok = circle_path(robot, centre=(0.5, 0.0, 0.25), radius=0.12, steps=CIRCLE_POINTS)
     tcp = robot.tcp_pose(path)[:, :3, 3]
     _, path_clear = robot.world_collision(path, cworld)
     print(f"circle of 60 chained IK solves: {ok.sum()}/60 solved, largest joint step "
           f"{np.abs(np.diff(path, axis=0)).max():.3f} rad, min clearance {path_clear.min() * 100:.1f} cm")
 
     figures = dict(fk_configs_per_s=rate, ik_solved=int(success.sum()), ik_targets=len(targets),
-                   collision_free=int(free.sum()), circle_solved=int(ok.sum()))
+                   collision_free=int(free.sum()), circle_solved=int(ok.sum()), circle_points=CIRCLE_POINTS)
     if out_html:
         figures["html_bytes"] = write_html(robot, world, path, tcp, out_html)
         print(f"Meshcat replay: {out_html} ({figures['html_bytes'] / 1e6:.1f} MB)")

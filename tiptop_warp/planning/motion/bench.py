@@ -143,15 +143,25 @@ def summarize(records: list[dict]) -> dict:
                                      "checker_launches", "checker_transfers", *STAGE_KEYS)}}
 
 
-def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit: int | None = None,
+def run_bench(folder: str, *, planner: str = "auto", device: str = "cpu", limit: int | None = None,
               time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, options: dict | None = None,
               progress=None) -> dict:
-    """Run every problem (the first `limit`) with planner `options`; returns {"settings", "total", "problems"}."""
+    """Run every problem (the first `limit`) with planner `options`.
+
+    Every argument is checked before anything loads (InputError: a limit < 1, a negative margin or seed, a
+    budget that is not > 0, a planner option unknown to the planner or of the wrong type or range).
+
+    Returns:
+        {"settings", "total" (`summarize`), "families" (`by_family`), "problems" (one record per problem)}.
+    """
     from tiptop_warp.kernels.warmup import compile_all
-    from tiptop_warp.planning.motion.api import check_planner_options
+    from tiptop_warp.planning.motion.options import MotionOptions, check_int, check_planner_options
     from tiptop_warp.robot import load_robot
 
-    options = dict(options or {})
+    if limit is not None:
+        check_int("limit", limit, least=1)
+    request = MotionOptions(planner=planner, time_budget=time_budget, seed=seed, margin=margin, options=options)
+    options = request.planner_options
     problems = find_problems(folder)[:limit]
     robot = load_robot("franka_panda", device=device)
     check_planner_options(planner, options, robot.device)  # an unknown planner or option fails now, not per problem
@@ -169,6 +179,12 @@ def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit:
     settings = {"folder": folder, "planner": planner, "device": robot.device, "time_budget": time_budget,
                 "seed": seed, "margin": margin, "options": options}
     return {"settings": settings, "total": summarize(records), "families": by_family(records), "problems": records}
+
+
+def all_solved(total: dict) -> bool:
+    """Whether a run succeeded as a whole (`summarize`'s dict): at least one problem solved and every problem with
+    valid endpoints solved (an endpoint in collision or outside the joint limits is the problem's fault)."""
+    return total["solved"] > 0 and total["solved"] == total["problems"] - total["invalid_endpoints"]
 
 
 def by_family(records: list[dict]) -> dict:
