@@ -1,5 +1,6 @@
 """plan_motion's failures and repairs, the planner registry, and approach_retreat."""
 
+import re
 import time
 
 import numpy as np
@@ -271,3 +272,87 @@ def test_planner_options_are_checked(robot_cpu, pair):
     res = plan_motion(robot_cpu, world, *pair, planner="auto", options={"range": 0.4, "iterations": 10})
     assert res.trajectory.positions.shape[1] == robot_cpu.dof
     assert {"iterations", "seeds", "sampling"} <= registry.get_planner("trajopt").options
+
+
+# ---------------------------------------------------------------------------- settings (MotionOptions)
+@pytest.mark.parametrize("kwargs,words", [
+    ({"margin": -0.05}, "margin must be a number >= 0 m, got -0.05"),
+    ({"margin": float("nan")}, "margin"),
+    ({"seed": -1}, "seed must be an integer >= 0"),
+    ({"seed": 1.5}, "seed must be an integer"),
+    ({"seed": True}, "seed must be an integer"),
+    ({"time_budget": 0}, "time_budget must be a number > 0 s"),
+    ({"time_budget": -1.0}, "time_budget"),
+    ({"time_budget": float("nan")}, "time_budget"),
+    ({"time_budget": float("inf")}, "time_budget"),
+    ({"time_budget": "5"}, "time_budget"),
+    ({"speed_scale": 0.0}, "speed_scale"),
+    ({"speed_scale": 1.5}, "speed_scale"),
+    ({"dt": 0.0}, "dt"),
+    ({"dt": 1e-9}, "dt"),
+    ({"repair_threshold": -0.01}, "repair_threshold"),
+    ({"planning_buffer": -0.001}, "planning_buffer"),
+    ({"smooth": "yes"}, "smooth"),
+    ({"options": [("range", 0.3)]}, "options must be a dict"),
+    ({"planner": 3}, "planner must be a planner name"),
+    ({"time_budgte": 1.0}, "plan_motion has no option 'time_budgte'"),
+    ({"options": {"range": -1}}, "option 'range' of planner 'rrtc' must be a number > 0 rad, got -1"),
+    ({"planner": "prm", "options": {"k": 0}}, "option 'k' of planner 'prm' must be an integer >= 1"),
+])
+def test_bad_settings_are_refused_before_any_work(robot_cpu, pair, monkeypatch, kwargs, words):
+    """Each bad value is an InputError naming it; no collision checker is built (no work started)."""
+    from tiptop_warp.planning.motion import api
+
+    monkeypatch.setattr(api, "CollisionChecker", lambda *a, **k: pytest.fail("work started"))
+    kwargs = {"planner": "rrtc", **kwargs}
+    with pytest.raises(InputError, match=re.escape(words)) as e:
+        plan_motion(robot_cpu, PlanningWorld((TABLE,)), *pair, **kwargs)
+    assert len(str(e.value)) < 200  # short messages
+
+
+def test_request_and_keywords_plan_the_same_motion(robot_cpu, pair):
+    """A MotionOptions request, the same settings as keywords, and a request with a keyword replacing one of its
+    fields give the same path (same seed, same CPU)."""
+    from tiptop_warp.planning.motion import MotionOptions
+
+    world = PlanningWorld((TABLE, box("post", [0.45, -0.05, 0.0], [0.55, 0.05, 0.5])))
+    request = MotionOptions(planner="rrtc", seed=4, time_budget=5.0, options={"range": 0.4})
+    a = plan_motion(robot_cpu, world, *pair, request)
+    b = plan_motion(robot_cpu, world, *pair, planner="rrtc", seed=4, time_budget=5.0, options={"range": 0.4})
+    c = plan_motion(robot_cpu, world, *pair, MotionOptions(planner="rrtc", seed=9, options={"range": 0.4}), seed=4)
+    np.testing.assert_array_equal(a.path, b.path)
+    np.testing.assert_array_equal(a.path, c.path)
+    assert a.planner == "rrtc"
+    with pytest.raises(InputError, match="request must be a MotionOptions"):
+        plan_motion(robot_cpu, world, *pair, {"planner": "rrtc"})
+
+
+def test_motion_options_are_keyword_only():
+    from tiptop_warp.planning.motion import MotionOptions
+
+    with pytest.raises(TypeError):
+        MotionOptions("rrtc")  # positional settings are what this replaces
+    assert MotionOptions().planner == "auto" and MotionOptions().planner_options == {}
+
+
+def test_user_planner_option_rules(robot_cpu, pair):
+    """register_option_rules declares a user planner's option values; plan_motion checks them."""
+    from tiptop_warp.planning.motion import OptionRule, register_option_rules
+
+    def straight(problem):
+        return PlannerOutput(np.stack([problem.q_start, problem.q_goal]))
+
+    register_planner("straight_ruled", straight, options={"mode"}, replace=True)
+    register_option_rules("straight_ruled", {"mode": OptionRule("str", choices=("fast", "slow"))})
+    with pytest.raises(InputError, match="option 'mode' of planner 'straight_ruled' must be one of 'fast', 'slow'"):
+        plan_motion(robot_cpu, PlanningWorld(), *pair, planner="straight_ruled", options={"mode": "medium"})
+    res = plan_motion(robot_cpu, PlanningWorld(), *pair, planner="straight_ruled", options={"mode": "fast"})
+    assert res.planner == "straight_ruled"
+
+
+@pytest.mark.parametrize("kwargs,word", [({"margin": -0.01}, "margin"), ({"step": 0.0}, "step"),
+                                         ({"tolerance": -1.0}, "tolerance"), ({"distance": float("nan")}, "distance"),
+                                         ({"distance": 1.0, "step": 1e-6}, "IK points")])
+def test_approach_retreat_refuses_bad_numbers(robot_cpu, pair, kwargs, word):
+    with pytest.raises(InputError, match=word):
+        approach_retreat(robot_cpu, PlanningWorld((TABLE,)), pair[0], **kwargs)

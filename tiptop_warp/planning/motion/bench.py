@@ -162,9 +162,9 @@ def run_bench(folder: str, *, planner: str = "auto", device: str = "cpu", limit:
         check_int("limit", limit, least=1)
     request = MotionOptions(planner=planner, time_budget=time_budget, seed=seed, margin=margin, options=options)
     options = request.planner_options
+    check_planner_options(planner, options, device)  # an unknown planner or option fails now, not per problem
     problems = find_problems(folder)[:limit]
     robot = load_robot("franka_panda", device=device)
-    check_planner_options(planner, options, robot.device)  # an unknown planner or option fails now, not per problem
     compile_all(robot.device)
     if problems:  # warm-up: load every module the planner uses before anything is timed
         run_problem(robot, problems[0], planner=planner, time_budget=time_budget, seed=seed, margin=margin,

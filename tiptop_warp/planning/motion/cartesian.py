@@ -14,9 +14,12 @@ from tiptop_warp.planning.motion.api import MotionResult, tcp_length
 from tiptop_warp.planning.motion.checker import CollisionChecker
 from tiptop_warp.planning.motion.endpoints import endpoint_configuration
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions
+from tiptop_warp.planning.motion.options import check_number
 from tiptop_warp.planning.motion.problem import path_length
 from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
+
+MAX_LINE_POINTS = 10_000  # IK points along one line (0.08 m at the default 5 mm step is 16)
 
 
 def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, direction="tcp_z", *,
@@ -39,9 +42,16 @@ def approach_retreat(robot, world: PlanningWorld, q, distance: float = 0.08, dir
 
     Raises:
         NoPathError: IK fails or jumps branches along the line, or the line is in collision (the message says
-            where and with what). StartInCollisionError: q itself is in collision.
+            where and with what). StartInCollisionError: q itself is in collision. InputError: a non-finite
+            distance, step, tolerance or margin, a negative margin, or more than MAX_LINE_POINTS IK points.
     """
     t0 = time.perf_counter()
+    check_number("distance", distance, unit="m")
+    check_number("step", step, positive=True, unit="m")
+    if abs(distance) / step > MAX_LINE_POINTS:
+        raise InputError(f"{label}: {abs(distance):g} m in steps of {step:g} m is over {MAX_LINE_POINTS} IK points")
+    check_number("tolerance", tolerance, positive=True, unit="m")
+    check_number("margin", margin, least=0.0, unit="m")
     q = endpoint_configuration(robot, q, "start")
     if checker is None:
         checker = CollisionChecker(robot, world, margin=margin)
