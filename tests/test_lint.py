@@ -37,3 +37,32 @@ def test_ci_runs_the_readme_quick_start_verbatim():
     assert len(commands) == 2 and ci == commands
     assert "ruff check ." in commands[1]  # lint runs after the install and before the tests
     assert commands[1].index("ruff check") < commands[1].index("pytest")
+
+
+def test_docs_links_stay_inside_the_repository():
+    """README and docs/ link files that exist in the repository, and nothing outside it (no ../ paths)."""
+    pages = ["README.md"] + [os.path.join("docs", f) for f in os.listdir(os.path.join(REPO, "docs"))
+                             if f.endswith(".md")]
+    assert "docs/architecture.md" in pages
+    for page in pages:
+        with open(os.path.join(REPO, page)) as f:
+            text = f.read()
+        assert "../shared" not in text and "DESIGN.md" not in text, page
+        for target in re.findall(r"\]\(([^)#]+)\)", text):
+            if "://" in target:
+                continue
+            path = os.path.normpath(os.path.join(REPO, os.path.dirname(page), target))
+            assert path.startswith(REPO + os.sep) and os.path.exists(path), f"{page} -> {target}"
+    with open(os.path.join(REPO, "README.md")) as f:
+        assert "(docs/architecture.md)" in f.read()
+
+
+def test_architecture_names_modules_that_exist():
+    """Every repository path that docs/architecture.md names in backticks exists (the page follows the code)."""
+    with open(os.path.join(REPO, "docs", "architecture.md")) as f:
+        text = f.read()
+    named = set(re.findall(r"`((?:tiptop_warp|kernels|robots|planning|benchmarks|tests|scenarios)/[\w/.]+)`", text))
+    assert len(named) > 10
+    for path in sorted(p for p in named if "NAME" not in p):  # NAME: a placeholder
+        candidates = [path, os.path.join("tiptop_warp", path)]  # "planning/..." is short for tiptop_warp/planning
+        assert any(os.path.exists(os.path.join(REPO, c.rstrip("/"))) for c in candidates), path
