@@ -6,6 +6,7 @@ import os
 import pytest
 
 from tiptop_warp.cli import main
+from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion import registry
 from tiptop_warp.planning.motion.bench import find_problems
 
@@ -121,3 +122,28 @@ def test_summary_counts_invalid_endpoints_apart():
     t = summarize(recs)
     assert (t["solved"], t["invalid_endpoints"]) == (1, 2)
     assert t["success_rate"] == pytest.approx(0.25) and t["success_rate_valid"] == pytest.approx(0.5)
+
+
+@pytest.mark.parametrize("content,words", [
+    (b"problems: [", "cannot read it"),
+    (b"\xff\xfe\x00binary", "cannot read it"),
+    (b"- just a list", "a non-empty list under 'problems'"),
+    (b"problems: []", "a non-empty list"),
+    (b"problems: [{name: a, scene: s.yaml}]", "problem 0 needs name, scene and request"),
+    (b"problems: [{name: a, scene: s.yaml, request: 3}]", "problem 0 needs"),
+])
+def test_malformed_index_is_a_named_error(tmp_path, content, words):
+    (tmp_path / "index.yaml").write_bytes(content)
+    with pytest.raises(InputError, match=words) as e:
+        find_problems(str(tmp_path))
+    assert "index.yaml" in str(e.value)
+
+
+def test_problem_folder_that_is_missing_or_a_file(tmp_path, capsys):
+    with pytest.raises(InputError, match="no folder"):
+        find_problems(str(tmp_path / "missing"))
+    (tmp_path / "f.yaml").write_text("{}")
+    with pytest.raises(InputError, match="is not a folder"):
+        find_problems(str(tmp_path / "f.yaml"))
+    assert main(["motion-bench", str(tmp_path / "missing")]) == 2
+    assert "no folder" in capsys.readouterr().err

@@ -31,13 +31,17 @@ from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_plan
 
 
 def find_problems(folder: str) -> list[dict]:
-    """Problems of a set: dicts with name, scene and request paths (sorted by name)."""
+    """Problems of a set: dicts with name, scene and request paths (sorted by name).
+
+    Raises:
+        InputError: `folder` is no folder, holds no problems, or its index.yaml is unreadable or malformed (the
+            message names the file and the entry).
+    """
+    if not os.path.isdir(folder):
+        raise InputError(f"{folder} is not a folder" if os.path.exists(folder) else f"no folder {folder}")
     index = os.path.join(folder, "index.yaml")
     if os.path.exists(index):
-        with open(index) as f:
-            data = yaml.safe_load(f)
-        return [{"name": p["name"], "scene": os.path.join(folder, p["scene"]),
-                 "request": os.path.join(folder, p["request"])} for p in data["problems"]]
+        return _indexed_problems(folder, index)
     out = []
     for scene in sorted(glob.glob(os.path.join(folder, "**", "scene*.yaml"), recursive=True)):
         m = re.fullmatch(r"scene(.*)\.yaml", os.path.basename(scene))
@@ -47,6 +51,26 @@ def find_problems(folder: str) -> list[dict]:
             out.append({"name": os.path.normpath(os.path.join(rel, m.group(1))), "scene": scene, "request": request})
     if not out:
         raise InputError(f"no problems in {folder}: expected index.yaml or sceneNNNN.yaml + requestNNNN.yaml pairs")
+    return out
+
+
+def _indexed_problems(folder: str, index: str) -> list[dict]:
+    """The problems an index.yaml lists ({"problems": [{"name", "scene", "request"}, ...]}, paths relative to it)."""
+    try:
+        with open(index, encoding="utf-8") as f:
+            data = yaml.safe_load(f)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
+        raise InputError(f"{index}: cannot read it ({type(e).__name__})") from None
+    entries = data.get("problems") if isinstance(data, dict) else None
+    if not isinstance(entries, list) or not entries:
+        raise InputError(f"{index}: expected a non-empty list under 'problems'")
+    out = []
+    for k, p in enumerate(entries):
+        if not isinstance(p, dict) or not all(isinstance(p.get(key), str) and p[key] for key in
+                                              ("name", "scene", "request")):
+            raise InputError(f"{index}: problem {k} needs name, scene and request strings")
+        out.append({"name": p["name"], "scene": os.path.join(folder, p["scene"]),
+                    "request": os.path.join(folder, p["request"])})
     return out
 
 
