@@ -204,3 +204,18 @@ def test_one_default_planner_everywhere():
     for name, parser in with_planner.items():
         assert parser.get_default("planner") == "auto", name
     assert inspect.signature(bench.run_bench).parameters["planner"].default == "auto"
+
+
+def test_motion_bench_progress_lines(capsys):
+    """Without -v a progress line appears once `every` seconds have passed; with -v one line per problem."""
+    from tiptop_warp.cli import _Progress
+
+    quiet = _Progress(False, every=3600.0)
+    quiet(0, 5, {"name": "a/1", "success": True})
+    assert capsys.readouterr().err == ""
+    eager = _Progress(False, every=0.0)
+    eager(1, 5, {"name": "a/2", "success": True})
+    assert capsys.readouterr().err == "[2/5] problems done\n"
+    verbose = _Progress(True)
+    verbose(2, 5, {"name": "a/3", "success": False, "error": "NoPathError", "message": "gave up"})
+    assert capsys.readouterr().err == "[3/5] a/3: FAILED NoPathError: gave up\n"
