@@ -31,13 +31,17 @@ from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_plan
 
 
 def find_problems(folder: str) -> list[dict]:
-    """Problems of a set: dicts with name, scene and request paths (sorted by name)."""
+    """Problems of a set: dicts with name, scene and request paths (sorted by name).
+
+    Raises:
+        InputError: `folder` is no folder, holds no problems, or its index.yaml is unreadable or malformed (the
+            message names the file and the entry).
+    """
+    if not os.path.isdir(folder):
+        raise InputError(f"{folder} is not a folder" if os.path.exists(folder) else f"no folder {folder}")
     index = os.path.join(folder, "index.yaml")
     if os.path.exists(index):
-        with open(index) as f:
-            data = yaml.safe_load(f)
-        return [{"name": p["name"], "scene": os.path.join(folder, p["scene"]),
-                 "request": os.path.join(folder, p["request"])} for p in data["problems"]]
+        return _indexed_problems(folder, index)
     out = []
     for scene in sorted(glob.glob(os.path.join(folder, "**", "scene*.yaml"), recursive=True)):
         m = re.fullmatch(r"scene(.*)\.yaml", os.path.basename(scene))
@@ -47,6 +51,26 @@ def find_problems(folder: str) -> list[dict]:
             out.append({"name": os.path.normpath(os.path.join(rel, m.group(1))), "scene": scene, "request": request})
     if not out:
         raise InputError(f"no problems in {folder}: expected index.yaml or sceneNNNN.yaml + requestNNNN.yaml pairs")
+    return out
+
+
+def _indexed_problems(folder: str, index: str) -> list[dict]:
+    """The problems an index.yaml lists ({"problems": [{"name", "scene", "request"}, ...]}, paths relative to it)."""
+    try:
+        with open(index, encoding="utf-8") as f:
+            data = yaml.safe_load(f)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
+        raise InputError(f"{index}: cannot read it ({type(e).__name__})") from None
+    entries = data.get("problems") if isinstance(data, dict) else None
+    if not isinstance(entries, list) or not entries:
+        raise InputError(f"{index}: expected a non-empty list under 'problems'")
+    out = []
+    for k, p in enumerate(entries):
+        if not isinstance(p, dict) or not all(isinstance(p.get(key), str) and p[key] for key in
+                                              ("name", "scene", "request")):
+            raise InputError(f"{index}: problem {k} needs name, scene and request strings")
+        out.append({"name": p["name"], "scene": os.path.join(folder, p["scene"]),
+                    "request": os.path.join(folder, p["request"])})
     return out
 
 
@@ -104,7 +128,8 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
     rec.update(success=True, planner=res.planner, planning_time=res.planning_time, timing_time=res.timing_time,
                total_time=res.total_time, path_length=res.path_length, tcp_path_length=res.tcp_path_length,
                min_clearance=res.min_clearance, duration=tr.duration, waypoints=len(res.path),
-               start_error=float(np.abs(tr.positions[0] - qs).max()), goal_error=float(np.abs(tr.positions[-1] - qg).max()),
+               start_error=float(np.abs(tr.positions[0] - qs).max()),
+               goal_error=float(np.abs(tr.positions[-1] - qg).max()),
                repairs=[r.which for r in res.repairs], wall_time=time.perf_counter() - t0,
                checker_launches=res.stats["launches"], checker_transfers=res.stats["transfers"],
                planner_stats={k: v for k, v in res.stats.items() if isinstance(v, (bool, int, float))},
@@ -142,18 +167,28 @@ def summarize(records: list[dict]) -> dict:
                                      "checker_launches", "checker_transfers", *STAGE_KEYS)}}
 
 
-def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit: int | None = None,
+def run_bench(folder: str, *, planner: str = "auto", device: str = "cpu", limit: int | None = None,
               time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, options: dict | None = None,
               progress=None) -> dict:
-    """Run every problem (the first `limit`) with planner `options`; returns {"settings", "total", "problems"}."""
+    """Run every problem (the first `limit`) with planner `options`.
+
+    Every argument is checked before anything loads (InputError: a limit < 1, a negative margin or seed, a
+    budget that is not > 0, a planner option unknown to the planner or of the wrong type or range).
+
+    Returns:
+        {"settings", "total" (`summarize`), "families" (`by_family`), "problems" (one record per problem)}.
+    """
     from tiptop_warp.kernels.warmup import compile_all
-    from tiptop_warp.planning.motion.api import check_planner_options
+    from tiptop_warp.planning.motion.options import MotionOptions, check_int, check_planner_options
     from tiptop_warp.robot import load_robot
 
-    options = dict(options or {})
+    if limit is not None:
+        check_int("limit", limit, least=1)
+    request = MotionOptions(planner=planner, time_budget=time_budget, seed=seed, margin=margin, options=options)
+    options = request.planner_options
+    check_planner_options(planner, options, device)  # an unknown planner or option fails now, not per problem
     problems = find_problems(folder)[:limit]
     robot = load_robot("franka_panda", device=device)
-    check_planner_options(planner, options, robot.device)  # an unknown planner or option fails now, not per problem
     compile_all(robot.device)
     if problems:  # warm-up: load every module the planner uses before anything is timed
         run_problem(robot, problems[0], planner=planner, time_budget=time_budget, seed=seed, margin=margin,
@@ -168,6 +203,12 @@ def run_bench(folder: str, *, planner: str = "rrtc", device: str = "cpu", limit:
     settings = {"folder": folder, "planner": planner, "device": robot.device, "time_budget": time_budget,
                 "seed": seed, "margin": margin, "options": options}
     return {"settings": settings, "total": summarize(records), "families": by_family(records), "problems": records}
+
+
+def all_solved(total: dict) -> bool:
+    """Whether a run succeeded as a whole (`summarize`'s dict): at least one problem solved and every problem with
+    valid endpoints solved (an endpoint in collision or outside the joint limits is the problem's fault)."""
+    return total["solved"] > 0 and total["solved"] == total["problems"] - total["invalid_endpoints"]
 
 
 def by_family(records: list[dict]) -> dict:
