@@ -24,10 +24,9 @@ def main() -> None:
     ap.add_argument("--examples", type=int, default=2000, help="inputs drawn per surface")
     ap.add_argument("--seed", type=int, default=0, help="random seed of the draws")
     args = ap.parse_args()
-    import warp as wp
-    from hypothesis import HealthCheck, given, seed, settings
-
     import input_surfaces as surfaces
+    import warp as wp
+
     from tiptop_warp.robot import load_robot
 
     wp.config.quiet = True
@@ -37,28 +36,34 @@ def main() -> None:
     table["plan file (load_plan)"] = (surfaces.plan_file_inputs,
                                       lambda c, r: surfaces.feed_plan_file(c, r, tmp))
     for name, (strategy, feed) in table.items():
-        counts, first = collections.Counter(), {}
-        slowest = 0.0
-
-        @seed(args.seed)
-        @settings(max_examples=args.examples, deadline=None, database=None,
-                  suppress_health_check=list(HealthCheck))
-        @given(strategy)
-        def draw(value):
-            nonlocal slowest
-            t = time.perf_counter()
-            kind = surfaces.outcome(feed, value, robot)
-            slowest = max(slowest, time.perf_counter() - t)
-            counts[kind] += 1
-            first.setdefault(kind, repr(value)[:160])
-
-        draw()
+        counts, first, slowest = _count(strategy, feed, robot, args)
         total = sum(counts.values())
         print(f"{name}: {total} inputs, slowest {slowest * 1e3:.0f} ms: "
               + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
         for kind, example in sorted(first.items()):
             if kind.startswith("other"):
                 print(f"    {kind}: e.g. {example}")
+
+
+def _count(strategy, feed, robot, args):
+    """(outcome counts, first example per outcome, slowest input [s]) over args.examples draws."""
+    import input_surfaces as surfaces
+    from hypothesis import HealthCheck, given, seed, settings
+
+    counts, first, slowest = collections.Counter(), {}, [0.0]
+
+    @seed(args.seed)
+    @settings(max_examples=args.examples, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+    @given(strategy)
+    def draw(value):
+        t = time.perf_counter()
+        kind = surfaces.outcome(feed, value, robot)
+        slowest[0] = max(slowest[0], time.perf_counter() - t)
+        counts[kind] += 1
+        first.setdefault(kind, repr(value)[:160])
+
+    draw()
+    return counts, first, slowest[0]
 
 
 if __name__ == "__main__":

@@ -81,7 +81,8 @@ def feed_plan_file(content: bytes, robot, tmp_dir):
 
 
 # ------------------------------------------------------------------------------------------ MoveIt YAML
-VALID_SCENE = {"name": "scene", "robot_model_name": "panda", "fixed_frame_transforms": [{"child_frame_id": "world", "transform": {
+VALID_SCENE = {"name": "scene", "robot_model_name": "panda",
+               "fixed_frame_transforms": [{"child_frame_id": "world", "transform": {
     "translation": [0, 0, 0], "rotation": [0, 0, 0, 1]}}],
     "world": {"collision_objects": [
         {"id": "box", "primitives": [{"type": "box", "dimensions": [0.1, 0.2, 0.3]}],

@@ -3,10 +3,9 @@ valid or raises a TiptopError naming the problem; never another exception, never
 example). The surfaces and their strategies are in input_surfaces.py; benchmarks/fuzz_inputs.py counts the
 outcomes over many more examples."""
 
+import input_surfaces as surfaces
 import pytest
 from hypothesis import HealthCheck, given, settings
-
-import input_surfaces as surfaces
 
 PROPERTY = settings(max_examples=150, deadline=2000, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])

@@ -2,8 +2,9 @@
 
 import pytest
 
+from tiptop_warp.cli_checks import check_seed
 from tiptop_warp.errors import InputError
-from tiptop_warp.scenario import ScenarioError, build_scenario_scene, check_seed, load_scenario, run_scenario
+from tiptop_warp.scenario import ScenarioError, build_scenario_scene, load_scenario, run_scenario
 
 
 def _scenario(tmp_path, body: str) -> str:
@@ -36,15 +37,15 @@ def test_build_scene_must_return_a_scene(tmp_path, body, message):
 
 @pytest.mark.parametrize("seed", [-1, 2**64, 1.5, True, "3"])
 def test_seeds_are_checked(seed):
-    with pytest.raises(InputError, match="seed must be an integer"):
+    with pytest.raises(InputError, match="--seed"):
         check_seed(seed)
-    assert check_seed(2**63 - 1) == 2**63 - 1
+    assert check_seed(2**32 - 1) == 2**32 - 1
 
 
-@pytest.mark.parametrize("kwargs, message", [({"html": "/proc/nope/x.html"}, "html output /proc/nope/x.html"),
-                                             ({"json_out": "/proc/nope/r.json"}, "json output"),
-                                             ({"plan_out": "/proc/nope/p.json"}, "plan output"),
-                                             ({"seed": -1}, "seed must be")])
+@pytest.mark.parametrize("kwargs, message", [({"html": "/proc/nope/x.html"}, "--html: cannot write /proc/nope/x.html"),
+                                             ({"json_out": "/proc/nope/r.json"}, "--json: cannot write"),
+                                             ({"plan_out": "/proc/nope/p.json"}, "--save-plan: cannot write"),
+                                             ({"seed": -1}, "--seed")])
 def test_run_checks_outputs_before_any_work(kwargs, message, monkeypatch):
     """The check comes first: the scenario is never loaded (load_scenario would raise if it were)."""
     import tiptop_warp.scenario as scenario
@@ -58,5 +59,5 @@ def test_run_checks_outputs_before_any_work(kwargs, message, monkeypatch):
 
 
 def test_an_output_that_is_a_directory_is_named(tmp_path):
-    with pytest.raises(InputError, match="is a directory"):
+    with pytest.raises(InputError, match="is a folder, not a file"):
         run_scenario("box_to_tray", json_out=str(tmp_path))

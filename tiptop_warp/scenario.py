@@ -13,9 +13,8 @@ import os
 import sys
 import time
 
-import numpy as np
-
-from tiptop_warp.errors import InputError, TiptopError
+from tiptop_warp.cli_checks import check_seed, check_writable
+from tiptop_warp.errors import TiptopError
 
 SCENARIOS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scenarios")
 
@@ -72,33 +71,12 @@ def build_scenario_scene(module, seed: int):
     return scene
 
 
-def check_output_paths(**paths: str | None) -> None:
-    """Before any work: every output path given (keyword = what it is, e.g. html=...) can be written; its folder
-    is created. InputError naming the output and why otherwise (a report lost after minutes of simulation is
-    worse than an error up front)."""
-    for what, path in paths.items():
-        if not path:
-            continue
-        folder = os.path.dirname(os.path.abspath(path)) or "."
-        try:
-            os.makedirs(folder, exist_ok=True)
-        except OSError as e:
-            raise InputError(f"cannot write the {what} output {path}: {e.strerror or e}") from None
-        if os.path.isdir(path):
-            raise InputError(f"cannot write the {what} output {path}: it is a directory")
-        if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
-            raise InputError(f"cannot write the {what} output {path}: permission denied")
-
-
-MAX_SEED = 2**63 - 1
-
-
-def check_seed(seed) -> int:
-    """A random seed must be an int in [0, 2**63 - 1] (NumPy's generators take no negative seed)."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
-        shown = repr(seed) if len(repr(seed)) <= 40 else repr(seed)[:37] + "..."
-        raise InputError(f"seed must be an integer in [0, 2**63 - 1], got {shown}")
-    return int(seed)
+def check_outputs(**paths: str | None) -> None:
+    """Before any work: each output given (keyword = its option without the dashes, e.g. html=..., save_plan=...)
+    can be written (cli_checks.check_writable); InputError naming the option otherwise."""
+    for option, path in paths.items():
+        if path is not None:
+            check_writable(path, "--" + option.replace("_", "-"))
 
 
 def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, json_out: str | None = None,
@@ -110,7 +88,7 @@ def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, j
 
     t0 = time.perf_counter()
     check_seed(seed)
-    check_output_paths(html=html, json=json_out, plan=plan_out)
+    check_outputs(html=html, json=json_out, save_plan=plan_out)
     module = load_scenario(name_or_path)
     scene = build_scenario_scene(module, seed)
     robot = load_robot("franka_panda")
@@ -132,7 +110,7 @@ def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json
     from tiptop_warp.sim import SceneBuilder
 
     check_seed(seed)
-    check_output_paths(html=html, json=json_out)
+    check_outputs(html=html, json=json_out)
     robot = load_robot("franka_panda")
     plan = load_plan(plan_path, robot.dof)
     check_plan_limits(plan, robot.joint_limits)

@@ -119,7 +119,8 @@ class ObjectSpec:
             raise SceneError(f"object names must be non-empty strings, got {self.name!r:.40}")
         if not isinstance(self.shape, str) or self.shape not in SHAPES:
             raise SceneError(f"{who}: unknown shape {self.shape!r}; known shapes: {', '.join(SHAPES)}")
-        size = finite_floats(self.size, SIZE_LENGTHS[self.shape], f"{who}: {self.shape} size") if self.shape != "mesh" else ()
+        size = () if self.shape == "mesh" else finite_floats(self.size, SIZE_LENGTHS[self.shape],
+                                                             f"{who}: {self.shape} size")
         if any(s <= 0 for s in size):
             raise SceneError(f"{who}: sizes must be positive, got {size!r:.80}")
         if self.shape == "tray" and min(size[0], size[1]) <= 2 * TRAY_WALL + 1e-3 or (
