@@ -146,7 +146,25 @@ def feed_builder(call, robot):
     getattr(SceneBuilder(), f"add_{shape}")(name, **kwargs).build()
 
 
+# ------------------------------------------------------------------------------------------ robot API
+finite_or_not = st.floats(allow_nan=True, allow_infinity=True) | st.floats(-4, 4)
+robot_arrays = (json_values
+                | st.lists(finite_or_not, min_size=0, max_size=9)
+                | st.lists(st.lists(finite_or_not, min_size=7, max_size=7), min_size=0, max_size=3)
+                | st.lists(st.lists(finite_or_not, min_size=4, max_size=4), min_size=4, max_size=4))
+
+
+def feed_robot_fk(data, robot):
+    robot.fk(data)
+
+
+def feed_robot_ik(data, robot):
+    robot.ik(data, num_seeds=2, max_iters=3)
+
+
 SURFACES = {  # name -> (strategy, feed(input, robot))
+    "robot.fk": (robot_arrays, feed_robot_fk),
+    "robot.ik": (robot_arrays, feed_robot_ik),
     "plan JSON (plan_from_dict + check_plan_limits)": (plan_inputs, feed_plan),
     "MoveIt planning scene": (scene_inputs, feed_scene),
     "MoveIt motion plan request": (request_inputs, feed_request),

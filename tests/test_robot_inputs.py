@@ -54,6 +54,19 @@ def test_bad_ik_targets(robot_cpu):
         robot_cpu.ik(nan)
     with pytest.raises(InputError, match="empty"):
         robot_cpu.ik(np.zeros((0, 4, 4)))
+    projective = robot_cpu.tcp_pose(robot_cpu.config.q_home)[0]
+    projective[3] = [1, 2, 3, 4]  # a reachable pose with a projective bottom row was solved as if it were rigid
+    with pytest.raises(InputError, match="bottom row"):
+        robot_cpu.ik(projective)
+
+
+@pytest.mark.parametrize("kwargs, message", [({"seed": -1}, "seed must be an integer"),
+                                             ({"num_seeds": 0}, "num_seeds"), ({"max_iters": 2.5}, "max_iters"),
+                                             ({"pos_tol": float("nan")}, "pos_tol must be a finite"),
+                                             ({"rot_tol": -1.0}, "must be > 0")])
+def test_bad_ik_settings(robot_cpu, kwargs, message):
+    with pytest.raises(InputError, match=message):
+        robot_cpu.ik(robot_cpu.tcp_pose(robot_cpu.config.q_home), **kwargs)
 
 
 def test_bad_device_and_gripper(robot_cpu):

@@ -244,8 +244,14 @@ class Robot:
         """
         T = self._check_targets(target_poses)
         n = T.shape[0]
-        if num_seeds < 1 or max_iters < 1:
-            raise InputError(f"num_seeds and max_iters must be >= 1, got {num_seeds}, {max_iters}")
+        for name, value, least in (("seed", seed, 0), ("num_seeds", num_seeds, 1), ("max_iters", max_iters, 1)):
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not least <= value < 2**32:
+                raise InputError(f"{name} must be an integer in [{least}, 2**32 - 1], got {str(value)[:40]}")
+        for name, value in (("pos_tol", pos_tol), ("rot_tol", rot_tol), ("limit_margin", limit_margin)):
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+                raise InputError(f"{name} must be a finite number, got {str(value)[:40]}")
+        if not (pos_tol > 0 and rot_tol > 0):
+            raise InputError(f"pos_tol and rot_tol must be > 0, got {pos_tol}, {rot_tol}")
         lower, upper = self.joint_limits.lower + limit_margin, self.joint_limits.upper - limit_margin
         if not 0.0 <= limit_margin or (lower >= upper).any():
             raise InputError(f"limit_margin {limit_margin} rad must be >= 0 and leave room inside every joint range")
@@ -274,15 +280,18 @@ class Robot:
             raise InputError("target_poses has NaN or infinite values")
         R = T[:, :3, :3]
         ortho_err = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(axis=(1, 2))
-        bad = (ortho_err > 1e-4) | (np.linalg.det(R) < 0)
+        bad = (ortho_err > 1e-4) | (np.linalg.det(R) < 0) | (np.abs(T[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(axis=1) > 1e-9)
         if bad.any():
             raise InputError(f"target_poses rows {np.flatnonzero(bad)[:10].tolist()} are not rigid transforms "
-                             "(rotation not orthonormal or a reflection)")
+                             "(rotation not orthonormal, a reflection, or a bottom row other than [0, 0, 0, 1])")
         return T
 
 
 def _float_array(x, name: str) -> np.ndarray:
-    a = np.asarray(x)
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError, OverflowError):  # ragged nesting, objects numpy cannot hold
+        raise InputError(f"{name} must be a numeric array of a regular shape") from None
     if a.dtype == object or not (np.issubdtype(a.dtype, np.floating) or np.issubdtype(a.dtype, np.integer)):
         raise InputError(f"{name} must be a numeric array, got dtype {a.dtype}")
     return a
