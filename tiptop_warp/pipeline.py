@@ -148,11 +148,18 @@ def check_goal(scene: SceneSpec, goal) -> tuple[GoalAtom, ...]:
 
 
 def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
-                         settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None) -> Episode:
-    """Build and settle the world, plan (unless `plan` is given), execute, check the goal atoms."""
+                         settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None,
+                         progress=None) -> Episode:
+    """Build and settle the world, plan (unless `plan` is given), execute, check the goal atoms.
+
+    Args:
+        progress: optional `progress(message: str)` called as each stage starts (the stages take seconds).
+    """
     atoms = check_goal(scene, goal)
     robot = robot or load_robot("franka_panda")
+    say = progress or (lambda message: None)
     outcome, timings, recording = Outcome(atoms), {}, Recording()
+    say(f"building and settling the scene ({len(scene.objects)} objects)")
     t = time.perf_counter()
     world = SimWorld(scene, robot.config)
     world.settle(0.5)
@@ -160,6 +167,8 @@ def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
     report = None
     try:
         t = time.perf_counter()
+        if plan is None:
+            say(f"planning {len(atoms)} pick-and-place(s)")
         plan = plan or scripted_plan(robot, scene, world, atoms, settings)
         timings["planning_s"] = time.perf_counter() - t
     except TiptopError as e:
@@ -167,6 +176,7 @@ def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
     if plan is not None and not outcome.failure_stage:
         try:
             t = time.perf_counter()
+            say(f"executing the plan in simulation ({plan.duration:.1f} s of motion, {len(plan.steps)} steps)")
             controller = ImpedanceController.from_config(robot.config)
             # desired states interpolated between plan samples may overshoot a limit by a hair: FK them anyway
             tcp_fk = functools.partial(robot.tcp_pose, check_limits=False)

@@ -92,7 +92,7 @@ def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, j
     module = load_scenario(name_or_path)
     scene = build_scenario_scene(module, seed)
     robot = load_robot("franka_panda")
-    episode = run_scripted_episode(scene, module.GOAL, robot=robot)
+    episode = run_scripted_episode(scene, module.GOAL, robot=robot, progress=_progress)
     report = episode_report(episode, name_or_path, seed)
     if plan_out and episode.plan is not None:
         save_plan(episode.plan, plan_out)
@@ -117,10 +117,14 @@ def replay_plan(plan_path: str, *, scene: str | None = None, seed: int = 0, json
     module = load_scenario(scene) if scene else None
     spec = build_scenario_scene(module, seed) if module else SceneBuilder().robot(plan.q_init).build()
     goal = module.GOAL if module else []
-    episode = run_scripted_episode(spec, goal, robot=robot, plan=plan)
+    episode = run_scripted_episode(spec, goal, robot=robot, plan=plan, progress=_progress)
     rep = episode_report(episode, scene or "empty table", seed)
     rep["plan"] = plan_path
     return _publish(rep, robot, episode, html, json_out)
+
+
+def _progress(message: str) -> None:
+    print(f"... {message}", file=sys.stderr, flush=True)
 
 
 def _publish(rep: dict, robot, episode, html: str | None, json_out: str | None) -> dict:
