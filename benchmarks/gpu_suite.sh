@@ -4,16 +4,21 @@
 #   bash benchmarks/gpu_suite.sh [motion|kernels|tests|all] [OUT_DIR]
 # Writes logs and motion-bench JSON into OUT_DIR (default out/gpu). "all" runs motion, kernels, then
 # tests (figures first: GPU time is scarce; each log is written as it runs). PLANNERS="trajopt rrtc auto" picks
-# the motion-bench planners.
+# the motion-bench planners; SETS="published shipped" the problem sets: the 700 published MotionBenchMaker
+# problems (benchmarks/mbm/problems.tar.bz2, extracted to out/mbm) and the 185 generated ones.
 set -u
 phase="${1:-all}"; out="${2:-out/gpu}"; mkdir -p "$out"
 py="${PYTHON:-python3}"
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee "$out/card.txt"
 run() { echo "+ $*"; "$@"; }
 if [[ $phase == motion || $phase == all ]]; then
-  for p in ${PLANNERS:-trajopt rrtc auto}; do
-    run "$py" -m tiptop_warp.cli motion-bench benchmarks/motion_problems --device cuda --planner "$p" \
-      --json "$out/motion_$p.json" 2>&1 | tee "$out/motion_$p.log"
+  [ -d out/mbm/problems ] || { mkdir -p out/mbm && tar xjf benchmarks/mbm/problems.tar.bz2 -C out/mbm; }
+  for set in ${SETS:-published shipped}; do
+    folder=benchmarks/motion_problems; [[ $set == published ]] && folder=out/mbm/problems
+    for p in ${PLANNERS:-trajopt rrtc auto}; do
+      run "$py" -m tiptop_warp.cli motion-bench "$folder" --device cuda --planner "$p" \
+        --json "$out/motion_${set}_$p.json" 2>&1 | tee "$out/motion_${set}_$p.log"
+    done
   done
 fi
 if [[ $phase == kernels || $phase == all ]]; then
