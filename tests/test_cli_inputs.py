@@ -82,12 +82,13 @@ def test_writable_check_leaves_files_as_they_were(tmp_path):
     (["motion-bench", PROBLEMS, "--seed", str(2**40)], ["--seed", "<= 4294967295"]),
     (["motion-bench", PROBLEMS, "--limit", "-20"], ["--limit must be an integer >= 1, got -20"]),
     (["motion-bench", PROBLEMS, "--limit", "0"], ["--limit"]),
-    (["motion-bench", PROBLEMS, "--time-budget", "0"], ["--time-budget must be a number > 0 s, got 0"]),
+    (["motion-bench", PROBLEMS, "--time-budget", "0"], ["--time-budget must be a number > 0 and <= 3600 s, got 0"]),
+    (["motion-bench", PROBLEMS, "--time-budget", "1e9"], ["--time-budget", "<= 3600 s, got 1e+09"]),
     (["motion-bench", PROBLEMS, "--time-budget", "-1"], ["--time-budget"]),
     (["motion-bench", PROBLEMS, "--time-budget", "nan"], ["--time-budget", "got nan"]),
     (["motion-bench", PROBLEMS, "--time-budget", "inf"], ["--time-budget"]),
     (["motion-view", PROBLEMS, "shelf/0003", "--time-budget", "0"], ["--time-budget"]),
-    (["motion-bench", PROBLEMS, "--margin", "-0.5"], ["--margin must be a number >= 0 m, got -0.5"]),
+    (["motion-bench", PROBLEMS, "--margin", "-0.5"], ["--margin must be a number >= 0 and <= 0.5 m, got -0.5"]),
     (["motion-bench", PROBLEMS, "--device", "nodevice"], ["--device", "'nodevice'"]),
     (["motion-bench", PROBLEMS, "--seed", "abc"], ["--seed", "invalid int value"]),  # argparse's own
 ])

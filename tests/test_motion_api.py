@@ -276,12 +276,12 @@ def test_planner_options_are_checked(robot_cpu, pair):
 
 # ---------------------------------------------------------------------------- settings (MotionOptions)
 @pytest.mark.parametrize("kwargs,words", [
-    ({"margin": -0.05}, "margin must be a number >= 0 m, got -0.05"),
+    ({"margin": -0.05}, "margin must be a number >= 0 and <= 0.5 m, got -0.05"),
     ({"margin": float("nan")}, "margin"),
     ({"seed": -1}, "seed must be an integer >= 0"),
     ({"seed": 1.5}, "seed must be an integer"),
     ({"seed": True}, "seed must be an integer"),
-    ({"time_budget": 0}, "time_budget must be a number > 0 s"),
+    ({"time_budget": 0}, "time_budget must be a number > 0 and <= 3600 s"),
     ({"time_budget": -1.0}, "time_budget"),
     ({"time_budget": float("nan")}, "time_budget"),
     ({"time_budget": float("inf")}, "time_budget"),

@@ -7,7 +7,7 @@ import errno
 import os
 
 from tiptop_warp.errors import InputError
-from tiptop_warp.planning.motion.options import MAX_SEED, check_int, check_number, short
+from tiptop_warp.planning.motion.options import MAX_MARGIN, MAX_SEED, MAX_TIME_BUDGET, check_int, check_number, short
 
 
 def check_writable(path: str, option: str) -> None:
@@ -44,12 +44,12 @@ def check_limit(value) -> int | None:
 
 def check_time_budget(value) -> float:
     """--time-budget S: a finite number of seconds > 0."""
-    return check_number("--time-budget", value, positive=True, unit="s")
+    return check_number("--time-budget", value, positive=True, most=MAX_TIME_BUDGET, unit="s")
 
 
 def check_margin(value) -> float:
     """--margin M: a finite clearance >= 0 [m]."""
-    return check_number("--margin", value, least=0.0, unit="m")
+    return check_number("--margin", value, least=0.0, most=MAX_MARGIN, unit="m")
 
 
 def check_device(device: str) -> str:

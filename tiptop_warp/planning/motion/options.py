@@ -19,6 +19,8 @@ from tiptop_warp.planning.motion.registry import auto_order, get_planner
 
 PLANNING_BUFFER = 0.002  # [m] extra clearance while planning (see MotionOptions.planning_buffer)
 MAX_SEED = 2**32 - 1  # seeds reach Warp kernels as 32-bit unsigned integers
+MAX_TIME_BUDGET = 3600.0  # [s] one motion query; a larger budget is a typo (and an infeasible query would hang)
+MAX_MARGIN = 0.5  # [m] clearance larger than the arm's reach is a typo
 DT_RANGE = (1e-4, 1.0)  # [s] trajectory sample period: 0.1 ms keeps a long motion's samples in the 1e5s
 
 
@@ -94,11 +96,11 @@ class MotionOptions:
     def __post_init__(self) -> None:
         if not isinstance(self.planner, str) or not self.planner:
             raise InputError(f"planner must be a planner name, got {short(self.planner)}")
-        check_number("time_budget", self.time_budget, positive=True, unit="s")
+        check_number("time_budget", self.time_budget, positive=True, most=MAX_TIME_BUDGET, unit="s")
         check_int("seed", self.seed, least=0, most=MAX_SEED)
         check_number("speed_scale", self.speed_scale, positive=True, most=1.0)
         check_number("dt", self.dt, least=DT_RANGE[0], most=DT_RANGE[1], unit="s")
-        check_number("margin", self.margin, least=0.0, unit="m")
+        check_number("margin", self.margin, least=0.0, most=MAX_MARGIN, unit="m")
         check_number("repair_threshold", self.repair_threshold, least=0.0, unit="m")
         check_number("planning_buffer", self.planning_buffer, least=0.0, unit="m")
         if not isinstance(self.smooth, bool):
