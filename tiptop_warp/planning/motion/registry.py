@@ -102,10 +102,12 @@ def planner_names() -> list[str]:
 
 
 def _register_builtin() -> None:
-    from tiptop_warp.planning.motion import prm, rrt
+    from tiptop_warp.planning.motion import prm, rrt, rrt_kernel
 
-    register_planner("rrtc", rrt.rrt_connect, description="RRT-Connect, batched extensions",
-                     options=rrt.RRT_CONNECT_OPTIONS)
+    register_planner("rrtc", rrt_kernel.rrt_connect_kernel, description="RRT-Connect and shortcutting inside "
+                     "Warp kernels, certified edge checks", options=rrt_kernel.RRTC_OPTIONS)
+    register_planner("rrtc_host", rrt.rrt_connect, description="RRT-Connect on the host, batched extensions "
+                     "(the reference of rrtc)", options=rrt.RRT_CONNECT_OPTIONS)
     register_planner("rrtstar", rrt.rrt_star, description="RRT*, k-nearest, batched edge checks",
                      options=rrt.RRT_STAR_OPTIONS)
     register_planner("prm", prm.lazy_prm, description="lazy PRM, batched samples and edge checks",

@@ -1,0 +1,179 @@
+"""Certified collision checks of one configuration and of one straight joint-space edge, as `wp.func`s for
+planners that run whole searches in one kernel (kernels/rrt_connect.py, kernels/shortcut.py).
+
+The collision model is the fused validity kernel's (kernels/validity.py): FK of the link tree, robot
+spheres behind per-link bounding spheres against the world's primitives, self-collision link pairs, and
+the held object against the world and the links not rigid with the TCP. A configuration is in collision
+when any clearance is <= `threshold` [m], as in the validity kernel.
+
+Certified radius. Besides validity, `certified_radius` returns a radius r [m] (a lower bound): every
+configuration q' with sum_j L_j |q'_j - q_j| < r is collision-free too. L_j [m/rad] is the checker's
+per-joint Lipschitz bound (planning/motion/checker.py: no robot or held-object point moves more than
+sum_j L_j |dq_j|), so a clearance d to a fixed obstacle shrinks by at most that much, and a clearance
+between two moving points (self-collision, held object vs robot) by at most twice that much:
+r = min(min_world (d - threshold), min_relative (d - threshold) / 2), capped at `cap` [m] (the kernel
+only looks closer than `cap`, pruning links by their bounding spheres at that level). r > 0 if and only if
+the configuration is valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact
+collision checking of robot paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
+
+Edges. `edge_free` walks an edge from both ends: from a checked configuration with radius r the next one
+is r / Lambda further along t (Lambda = sum_j L_j |b_j - a_j| [m per unit t]), but never less than the
+checker's own sample spacing 1 / n (n = max(max_j |dq_j| / angular_resolution, Lambda / resolution)):
+where the robot is far from everything an edge costs a few configurations, and near obstacles it is
+sampled at the checker's resolution, so it is never checked more coarsely than CollisionChecker checks it.
+"""
+
+from __future__ import annotations
+
+import warp as wp
+
+from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
+from .kinematics import fk_tree
+
+
+@wp.struct
+class CheckModel:
+    """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
+
+    Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
+    names); lipschitz [dof] [m/rad]; threshold, cap, resolution [m]; angular_resolution [rad]."""
+
+    base_pose: wp.transform
+    link_parent: wp.array(dtype=int)
+    link_parent_from_joint: wp.array(dtype=wp.transform)
+    link_joint_type: wp.array(dtype=int)
+    link_joint_axis: wp.array(dtype=wp.vec3)
+    link_q_index: wp.array(dtype=int)
+    link_q_fixed: wp.array(dtype=float)
+    sphere_local: wp.array(dtype=wp.vec3)
+    sphere_radius: wp.array(dtype=float)
+    link_sphere_start: wp.array(dtype=int)
+    link_sphere_count: wp.array(dtype=int)
+    link_bound_local: wp.array(dtype=wp.vec3)
+    link_bound_radius: wp.array(dtype=float)
+    self_link_pairs: wp.array(dtype=wp.vec2i)
+    attach_link: int
+    attached_local: wp.array(dtype=wp.vec3)
+    attached_radius: wp.array(dtype=float)
+    attached_bound_local: wp.vec3
+    attached_bound_radius: float
+    attached_vs_links: wp.array(dtype=int)
+    world: Primitives
+    lipschitz: wp.array(dtype=float)
+    threshold: float
+    cap: float
+    resolution: float
+    angular_resolution: float
+
+
+@wp.func
+def _world_radius(m: CheckModel, T: wp.transform, cb: wp.vec3, rb: float, local: wp.array(dtype=wp.vec3),
+                  radius: wp.array(dtype=float), s0: int, n_s: int, best: float):
+    """`best` lowered by the clearances (minus the threshold) of spheres s0 .. s0 + n_s (frame T) to the world."""
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(m.world, kind)):
+            if best > 0.0:
+                if primitive_clearance(cb, rb, m.world, kind, k) - m.threshold < best:
+                    for s in range(s0, s0 + n_s):
+                        d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], m.world, kind, k)
+                        best = wp.min(best, d - m.threshold)
+    return best
+
+
+@wp.func
+def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
+    """Certified radius [m] of configuration row i of q (module docstring); > 0 if and only if it is valid.
+    Writes the link poses of row i to link_pose[i, :]."""
+    fk_tree(q, i, m.base_pose, m.link_parent, m.link_parent_from_joint, m.link_joint_type, m.link_joint_axis,
+            m.link_q_index, m.link_q_fixed, link_pose)
+    best = float(m.cap)
+    thr = m.threshold
+    for l in range(m.link_parent.shape[0]):
+        n_s = m.link_sphere_count[l]
+        if n_s > 0 and best > 0.0:
+            T = link_pose[i, l]
+            best = _world_radius(m, T, wp.transform_point(T, m.link_bound_local[l]), m.link_bound_radius[l],
+                                 m.sphere_local, m.sphere_radius, m.link_sphere_start[l], n_s, best)
+    for kp in range(m.self_link_pairs.shape[0]):
+        if best > 0.0:
+            la = m.self_link_pairs[kp][0]
+            lb = m.self_link_pairs[kp][1]
+            Ta = link_pose[i, la]
+            Tb = link_pose[i, lb]
+            cb = wp.transform_point(Tb, m.link_bound_local[lb])
+            rb = m.link_bound_radius[lb]
+            db = wp.length(wp.transform_point(Ta, m.link_bound_local[la]) - cb) - m.link_bound_radius[la] - rb
+            if 0.5 * (db - thr) < best:
+                for sa in range(m.link_sphere_start[la], m.link_sphere_start[la] + m.link_sphere_count[la]):
+                    ca = wp.transform_point(Ta, m.sphere_local[sa])
+                    ra = m.sphere_radius[sa]
+                    if 0.5 * (wp.length(ca - cb) - ra - rb - thr) < best:
+                        for sb in range(m.link_sphere_start[lb], m.link_sphere_start[lb] + m.link_sphere_count[lb]):
+                            d = wp.length(ca - wp.transform_point(Tb, m.sphere_local[sb])) - ra - m.sphere_radius[sb]
+                            best = wp.min(best, 0.5 * (d - thr))
+    n_a = m.attached_local.shape[0]
+    if n_a > 0 and best > 0.0:
+        Th = link_pose[i, m.attach_link]
+        ch = wp.transform_point(Th, m.attached_bound_local)
+        best = _world_radius(m, Th, ch, m.attached_bound_radius, m.attached_local, m.attached_radius, 0, n_a, best)
+        for v in range(m.attached_vs_links.shape[0]):
+            if best > 0.0:
+                l = m.attached_vs_links[v]
+                T = link_pose[i, l]
+                db = (wp.length(ch - wp.transform_point(T, m.link_bound_local[l])) - m.attached_bound_radius
+                      - m.link_bound_radius[l])
+                if 0.5 * (db - thr) < best:
+                    for s in range(m.link_sphere_start[l], m.link_sphere_start[l] + m.link_sphere_count[l]):
+                        cs = wp.transform_point(T, m.sphere_local[s])
+                        for a in range(n_a):
+                            d = (wp.length(cs - wp.transform_point(Th, m.attached_local[a])) - m.sphere_radius[s]
+                                 - m.attached_radius[a])
+                            best = wp.min(best, 0.5 * (d - thr))
+    return best
+
+
+@wp.func
+def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.array2d(dtype=float), i: int,
+               link_pose: wp.array2d(dtype=wp.transform)):
+    """certified_radius of configuration src[row] (copied to the scratch row q[i])."""
+    for j in range(q.shape[1]):
+        q[i, j] = src[row, j]
+    return certified_radius(m, q, i, link_pose)
+
+
+@wp.func
+def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r0: float, r1: float,
+              q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
+    """Whether the straight edge nodes[ra] -> nodes[rb] is valid (module docstring), given the certified
+    radii r0, r1 > 0 [m] of its ends; scratch row i of q and link_pose."""
+    lam = float(0.0)
+    widest = float(0.0)
+    for j in range(q.shape[1]):
+        dq = wp.abs(nodes[rb, j] - nodes[ra, j])
+        lam += m.lipschitz[j] * dq
+        widest = wp.max(widest, dq)
+    if lam <= 0.0:
+        return True
+    h = 1.0 / wp.max(1.0, wp.ceil(wp.max(widest / m.angular_resolution, lam / m.resolution) - 1.0e-9))
+    ta = float(0.0)  # last configuration checked from the start, and its reach along t
+    reach_a = r0 / lam
+    tb = float(1.0)  # and from the end
+    reach_b = r1 / lam
+    side = int(0)
+    while tb - ta > wp.max(reach_a + reach_b, h):
+        t = ta + wp.max(reach_a, h)
+        if side == 1:
+            t = tb - wp.max(reach_b, h)
+        for j in range(q.shape[1]):
+            q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
+        r = certified_radius(m, q, i, link_pose)
+        if r <= 0.0:
+            return False
+        if side == 0:
+            ta = t
+            reach_a = r / lam
+        else:
+            tb = t
+            reach_b = r / lam
+        side = 1 - side
+    return True

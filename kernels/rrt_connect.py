@@ -1,0 +1,213 @@
+"""RRT-Connect (Kuffner and LaValle, ICRA 2000) with its whole extend / connect / nearest loop in one kernel.
+
+One thread per tree pair: each pair grows a tree from the start and one from the goal in fixed-capacity
+node arrays. An iteration draws a uniform sample (Warp's counter-based RNG, seeded from the problem seed and
+the pair), extends the nearest node of one tree (brute-force nearest neighbour, Euclidean in joint space)
+by at most `step` [rad] towards it, and if that edge is valid the other tree connects to the new node
+greedily, `step` at a time, until it reaches it (a path) or an edge fails; the trees swap roles every
+iteration. Configurations and edges are checked by kernels/certify.py (the validity kernel's collision
+model, certified radii). The first iteration of a pair checks the direct edge start -> goal first.
+
+A launch runs at most `iterations` iterations per pair and keeps all state (nodes, parents, certified
+radii, node counts, iteration counts, RNG states) in device arrays, so the host can launch again until a
+pair connects or its deadline passes; the result does not depend on how iterations are split among
+launches. A pair that connects stores its ends and lowers `found` to its index (atomic min); the other
+pairs stop at their next iteration (on a GPU many pairs race and the first connection wins, on the CPU the
+threads run one after another, so pair 0 decides and a seed gives one result).
+
+Node rows: pair p, tree t (0 grows from the start, 1 from the goal), node k is row (2 p + t) capacity + k
+of `nodes` [pairs * 2 * capacity, dof]; tree roots (k = 0) are set by the host (`reset`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import warp as wp
+
+from .certify import CheckModel, edge_free, row_radius
+
+RUNNING = wp.constant(0)
+CONNECTED = wp.constant(1)
+FULL = wp.constant(2)
+NO_PAIR = wp.constant(2147483647)
+
+
+@wp.func
+def _nearest(nodes: wp.array2d(dtype=float), base: int, n: int, target: int):
+    """Index k < n of the node row base + k nearest to row `target` (squared Euclidean distance)."""
+    best = int(0)
+    best_d = float(1.0e30)
+    for k in range(n):
+        d = float(0.0)
+        for j in range(nodes.shape[1]):
+            x = nodes[base + k, j] - nodes[target, j]
+            d += x * x
+        if d < best_d:
+            best_d = d
+            best = k
+    return best
+
+
+@wp.func
+def _steer(nodes: wp.array2d(dtype=float), src: int, dst: int, out: int, step: float):
+    """nodes[out] = nodes[src] moved towards nodes[dst] by at most `step` [rad]; whether it reached dst."""
+    d = float(0.0)
+    for j in range(nodes.shape[1]):
+        x = nodes[dst, j] - nodes[src, j]
+        d += x * x
+    d = wp.sqrt(d)
+    s = float(1.0)
+    if d > step:
+        s = step / d
+    for j in range(nodes.shape[1]):
+        nodes[out, j] = nodes[src, j] + s * (nodes[dst, j] - nodes[src, j])
+    return d <= step
+
+
+@wp.kernel(enable_backward=False)
+def rrt_connect_kernel(
+    # In:
+    m: CheckModel,
+    lower: wp.array(dtype=float),                  # [dof] joint limits [rad]
+    upper: wp.array(dtype=float),                  # [dof]
+    seed: int,                                     # RNG seed (pair p draws from stream (seed, p))
+    step: float,                                   # longest tree edge [rad]
+    capacity: int,                                 # nodes per tree
+    iterations: int,                               # most iterations per pair in this launch
+    # In/out: search state
+    nodes: wp.array2d(dtype=float),                # [pairs * 2 * capacity, dof]
+    parent: wp.array(dtype=int),                   # [pairs * 2 * capacity] parent node index, -1 at a root
+    radius: wp.array(dtype=float),                 # [pairs * 2 * capacity] certified radius [m]
+    count: wp.array2d(dtype=int),                  # [pairs, 2] nodes per tree
+    iteration: wp.array(dtype=int),                # [pairs] iterations done
+    rng: wp.array(dtype=wp.uint32),                # [pairs] RNG state (set in a pair's first iteration)
+    status: wp.array2d(dtype=int),                 # [pairs, 3] RUNNING/CONNECTED/FULL, start-tree node, goal-tree node
+    found: wp.array(dtype=int),                    # [1] lowest pair index that connected, NO_PAIR before
+    # Scratch:
+    q: wp.array2d(dtype=float),                    # [pairs, dof]
+    link_pose: wp.array2d(dtype=wp.transform),     # [pairs, L]
+):
+    p = wp.tid()
+    if status[p, 0] != RUNNING:
+        return
+    state = rng[p]
+    root0 = 2 * p * capacity
+    root1 = root0 + capacity
+    for _ in range(iterations):
+        if found[0] != NO_PAIR:
+            break
+        it = iteration[p]
+        iteration[p] = it + 1
+        if it == 0:  # the RNG, the roots' radii and the direct edge
+            state = wp.rand_init(seed, p)
+            radius[root0] = row_radius(m, nodes, root0, q, p, link_pose)
+            radius[root1] = row_radius(m, nodes, root1, q, p, link_pose)
+            if edge_free(m, nodes, root0, root1, radius[root0], radius[root1], q, p, link_pose):
+                status[p, 0] = CONNECTED
+                status[p, 1] = -1  # the direct edge
+                wp.atomic_min(found, 0, p)
+                break
+        ta = it % 2
+        tb = 1 - ta
+        base_a = (2 * p + ta) * capacity
+        base_b = (2 * p + tb) * capacity
+        na = count[p, ta]
+        if na >= capacity or count[p, tb] >= capacity:
+            status[p, 0] = FULL
+            break
+        new = base_a + na  # extend: the sample goes to the free row, then is steered in place
+        for j in range(nodes.shape[1]):
+            nodes[new, j] = wp.randf(state, lower[j], upper[j])
+        near = _nearest(nodes, base_a, na, new)
+        _steer(nodes, base_a + near, new, new, step)
+        r_new = row_radius(m, nodes, new, q, p, link_pose)
+        if r_new > 0.0 and edge_free(m, nodes, base_a + near, new, radius[base_a + near], r_new, q, p, link_pose):
+            radius[new] = r_new
+            parent[new] = near
+            count[p, ta] = na + 1
+            cur = _nearest(nodes, base_b, count[p, tb], new)  # connect the other tree, step by step
+            while count[p, tb] < capacity:
+                nb = count[p, tb]
+                row = base_b + nb
+                reached = _steer(nodes, base_b + cur, new, row, step)
+                r = r_new
+                if not reached:
+                    r = row_radius(m, nodes, row, q, p, link_pose)
+                if r <= 0.0 or not edge_free(m, nodes, base_b + cur, row, radius[base_b + cur], r, q, p, link_pose):
+                    break
+                radius[row] = r
+                parent[row] = cur
+                count[p, tb] = nb + 1
+                cur = nb
+                if reached:
+                    status[p, 0] = CONNECTED
+                    status[p, 1 + ta] = na
+                    status[p, 1 + tb] = nb
+                    wp.atomic_min(found, 0, p)
+                    break
+            if status[p, 0] == CONNECTED:
+                break
+    rng[p] = state
+
+
+@dataclasses.dataclass
+class RRTConnectState:
+    """Device arrays of a search of `pairs` tree pairs with `capacity` nodes per tree (`rrt_connect_kernel`)."""
+
+    pairs: int
+    capacity: int
+    nodes: wp.array
+    parent: wp.array
+    radius: wp.array
+    count: wp.array
+    iteration: wp.array
+    rng: wp.array
+    status: wp.array
+    found: wp.array
+    q: wp.array
+    link_pose: wp.array
+
+    @classmethod
+    def allocate(cls, *, pairs: int, capacity: int, dof: int, links: int, device) -> RRTConnectState:
+        rows = 2 * pairs * capacity
+        return cls(pairs, capacity, wp.zeros((rows, dof), dtype=float, device=device),
+                   wp.full(rows, -1, dtype=int, device=device), wp.zeros(rows, dtype=float, device=device),
+                   wp.zeros((pairs, 2), dtype=int, device=device), wp.zeros(pairs, dtype=int, device=device),
+                   wp.zeros(pairs, dtype=wp.uint32, device=device), wp.zeros((pairs, 3), dtype=int, device=device),
+                   wp.zeros(1, dtype=int, device=device), wp.zeros((pairs, dof), dtype=float, device=device),
+                   wp.zeros((pairs, links), dtype=wp.transform, device=device))
+
+
+@wp.kernel(enable_backward=False)
+def set_roots_kernel(
+    # In:
+    ends: wp.array2d(dtype=float),                 # [2, dof] start, goal [rad]
+    capacity: int,
+    # Out:
+    nodes: wp.array2d(dtype=float),                # [pairs * 2 * capacity, dof]
+):
+    p, t, j = wp.tid()
+    nodes[(2 * p + t) * capacity, j] = ends[t, j]
+
+
+def reset(state: RRTConnectState, q_start: np.ndarray, q_goal: np.ndarray) -> None:
+    """Trees of one root each (start, goal) in every pair, nothing searched yet."""
+    dof = len(q_start)
+    ends = wp.array(np.stack([q_start, q_goal]).astype(np.float32), dtype=float, device=state.nodes.device)
+    wp.launch(set_roots_kernel, dim=(state.pairs, 2, dof), device=state.nodes.device, inputs=[ends, state.capacity],
+              outputs=[state.nodes])
+    state.count.fill_(1)
+    state.iteration.zero_()
+    state.status.zero_()
+    state.found.fill_(int(NO_PAIR))
+
+
+def run(state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int, step: float,
+        iterations: int) -> None:
+    """Launch `iterations` more iterations of every running pair (one kernel launch)."""
+    wp.launch(rrt_connect_kernel, dim=state.pairs, device=state.nodes.device,
+              inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), state.capacity, int(iterations)],
+              outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration, state.rng,
+                       state.status, state.found, state.q, state.link_pose])

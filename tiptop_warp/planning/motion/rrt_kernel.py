@@ -1,0 +1,149 @@
+"""RRT-Connect searched and shortcut inside Warp kernels (kernels/rrt_connect.py, kernels/shortcut.py): the
+planner registered as "rrtc". The host only launches, watches the deadline and reads the path back.
+
+The kernels check configurations and edges with kernels/certify.py against the problem checker's robot,
+held object and world, at its margin (which includes plan_motion's planning buffer) and never more coarsely
+than its resolution, so plan_motion's validation of the path at that resolution passes. A search launch runs
+at most a bounded number of iterations per tree pair (8 at first, doubling up to 1024, and never more than
+the time left allows at the rate measured so far), so the deadline is checked between launches; the state
+stays on the device between launches, so the path does not depend on how the iterations were split. The
+returned path is already shortcut (`smooth` False: plan_motion validates it as final, with one check).
+
+Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
+racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 8192
+on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 64; 0: none), certify [m] (the largest
+certified radius looked for, 0.05: larger steps in free space against less pruning of the checks).
+"""
+
+from __future__ import annotations
+
+import time
+import weakref
+
+import numpy as np
+import warp as wp
+
+from tiptop_warp.errors import NoPathError, PlanningTimeoutError
+from tiptop_warp.kernels import certify, rrt_connect
+from tiptop_warp.kernels import shortcut as kshortcut
+from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
+
+RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify")
+RANGE = 0.6  # [rad]
+SHORTCUT_ATTEMPTS = 64
+CERTIFY = 0.05  # [m]
+FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
+
+_STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
+
+
+def check_model(checker, *, cap: float = CERTIFY) -> certify.CheckModel:
+    """The CheckModel of a CollisionChecker: its kernel arguments (robot, held object, world), Lipschitz
+    bounds, margin (collision at clearance <= margin) and resolution; certified radii capped at `cap` [m]."""
+    m = certify.CheckModel()
+    args = checker._args  # noqa: SLF001 - the checker's kernel arguments are the one collision model
+    for name in certify.CheckModel.vars:
+        if name in args:
+            setattr(m, name, args[name])
+    m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
+    m.threshold, m.cap = float(checker.margin), float(cap)
+    m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
+    return m
+
+
+def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
+    """The robot's search arrays for this size, allocated once and reused by later searches."""
+    per_robot = _STATES.setdefault(robot, {})
+    key = (pairs, capacity)
+    if key not in per_robot:
+        per_robot.clear()
+        per_robot[key] = rrt_connect.RRTConnectState.allocate(pairs=pairs, capacity=capacity, dof=robot.dof,
+                                                                links=len(robot.link_names), device=robot.device)
+    return per_robot[key]
+
+
+def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
+    """RRT-Connect in one kernel launch per batch of iterations, then shortcutting in one launch (module
+    docstring). Raises PlanningTimeoutError at the deadline, NoPathError when every tree pair is full."""
+    robot, t0 = problem.robot, time.perf_counter()
+    step = float(problem.option("range", RANGE))
+    pairs = int(problem.option("pairs", default_batch(robot.device, 1, 64)))
+    capacity = int(problem.option("max_nodes", default_batch(robot.device, 8192, 4096)))
+    model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)))
+    lim = robot.joint_limits
+    lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=robot.device)
+    upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=robot.device)
+    state = _state(robot, pairs, capacity)
+    rrt_connect.reset(state, problem.q_start, problem.q_goal)
+    per_launch, done, launches = FIRST_LAUNCH, 0, 0
+    while True:
+        left = problem.time_left()
+        if left < 0:
+            raise PlanningTimeoutError(f"rrtc: time budget ran out before a path was found ({done} iterations "
+                                       f"per pair, {launches} launches)")
+        if done:  # no more iterations than the time left allows at the rate so far
+            rate = (time.perf_counter() - t0) / done
+            per_launch = int(max(1, min(per_launch, left / max(rate, 1e-9))))
+        rrt_connect.run(state, model, lower, upper, seed=problem.seed, step=step, iterations=per_launch)
+        launches += 1
+        done += per_launch
+        per_launch = min(2 * per_launch, MAX_LAUNCH)
+        winner = int(state.found.numpy()[0])
+        if winner != int(rrt_connect.NO_PAIR):
+            break
+        if (state.status.numpy()[:, 0] == int(rrt_connect.FULL)).all():
+            raise NoPathError(f"rrtc: no path within {capacity} nodes per tree ({pairs} tree pairs)")
+    path, nodes = _path(state, winner, problem)
+    t_search = time.perf_counter() - t0
+    attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
+    raw = len(path)
+    if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
+        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
+    stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "launches": launches,
+             "pairs": pairs, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
+             "shortcut_time": time.perf_counter() - t0 - t_search}
+    return PlannerOutput(path, smooth=False, stats=stats)
+
+
+def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem) -> tuple[np.ndarray, int]:
+    """The winning pair's path start -> goal [M, dof] (float64, exact endpoints) and its two trees' size."""
+    cap = state.capacity
+    status = state.status.numpy()[pair]
+    count = state.count.numpy()[pair]
+    if status[1] < 0:
+        return np.stack([problem.q_start, problem.q_goal]), int(count.sum())
+    rows = slice(2 * pair * cap, (2 * pair + 2) * cap)
+    nodes = state.nodes[rows].numpy().astype(np.float64)
+    parent = state.parent[rows].numpy()
+
+    def chain(tree: int, k: int) -> list[int]:
+        out = []
+        while k >= 0:
+            out.append(tree * cap + k)
+            k = int(parent[tree * cap + k])
+        return out[::-1]
+
+    rows0, rows1 = chain(0, int(status[1])), chain(1, int(status[2]))
+    path = np.concatenate([nodes[rows0], nodes[rows1[::-1][1:]]])  # the joining node is in both trees
+    path[0], path[-1] = problem.q_start, problem.q_goal
+    return path, int(count.sum())
+
+
+def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int) -> np.ndarray:
+    """`path` [M, dof] shortened by kernels/shortcut.py (`attempts` random shortcuts, then bypasses); endpoints
+    kept exact (float64)."""
+    device = model.lipschitz.device
+    dof = path.shape[1]
+    buf = np.zeros((len(path) + attempts + 1, dof), np.float32)
+    buf[:len(path)] = path
+    d_path = wp.array(buf, dtype=float, device=device)
+    length = wp.array([len(path)], dtype=int, device=device)
+    n_links = model.link_parent.shape[0]
+    kshortcut.shortcut(model, d_path, length, wp.zeros(len(buf), dtype=float, device=device),
+                       wp.zeros((2, dof), dtype=float, device=device), wp.zeros((1, dof), dtype=float, device=device),
+                       wp.zeros((1, n_links), dtype=wp.transform, device=device), seed=seed, attempts=attempts)
+    out = d_path.numpy()[:int(length.numpy()[0])].astype(np.float64)
+    out[0], out[-1] = path[0], path[-1]
+    out = out[np.concatenate([[True], np.abs(np.diff(out, axis=0)).max(axis=1) > 1e-9])]
+    out[-1] = path[-1]  # a last waypoint equal to the goal was dropped: the one before it is the goal
+    return out
