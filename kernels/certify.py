@@ -177,3 +177,53 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
             reach_b = r / lam
         side = 1 - side
     return True
+
+
+@wp.kernel(enable_backward=False)
+def certified_radius_kernel(
+    # In:
+    m: CheckModel,
+    q: wp.array2d(dtype=float),                    # [N, dof] configurations [rad]
+    # Scratch:
+    link_pose: wp.array2d(dtype=wp.transform),     # [N, L]
+    # Out:
+    radius: wp.array(dtype=float),                 # [N] certified radius [m]
+):
+    i = wp.tid()
+    radius[i] = certified_radius(m, q, i, link_pose)
+
+
+@wp.kernel(enable_backward=False)
+def edge_free_kernel(
+    # In:
+    m: CheckModel,
+    ends: wp.array2d(dtype=float),                 # [2 E, dof] edge e runs from row 2 e to row 2 e + 1 [rad]
+    # Scratch:
+    q: wp.array2d(dtype=float),                    # [E, dof]
+    link_pose: wp.array2d(dtype=wp.transform),     # [E, L]
+    # Out:
+    free: wp.array(dtype=int),                     # [E] 1 if the edge is valid
+):
+    e = wp.tid()
+    r0 = row_radius(m, ends, 2 * e, q, e, link_pose)
+    r1 = row_radius(m, ends, 2 * e + 1, q, e, link_pose)
+    free[e] = int(r0 > 0.0 and r1 > 0.0 and edge_free(m, ends, 2 * e, 2 * e + 1, r0, r1, q, e, link_pose))
+
+
+def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
+    """Certified radius [m] of each configuration q [N, dof] (a float array [N]), one thread each."""
+    n = q.shape[0]
+    radius = wp.empty(n, dtype=float, device=q.device)
+    link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=q.device)
+    wp.launch(certified_radius_kernel, dim=n, device=q.device, inputs=[model, q, link_pose], outputs=[radius])
+    return radius
+
+
+def edges_free(model: CheckModel, ends: wp.array) -> wp.array:
+    """Whether each straight edge ends[2 e] -> ends[2 e + 1] (ends [2 E, dof]) is valid, int array [E] of 0/1."""
+    n = ends.shape[0] // 2
+    free = wp.empty(n, dtype=int, device=ends.device)
+    q = wp.empty((n, ends.shape[1]), dtype=float, device=ends.device)
+    link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=ends.device)
+    wp.launch(edge_free_kernel, dim=n, device=ends.device, inputs=[model, ends, q, link_pose], outputs=[free])
+    return free

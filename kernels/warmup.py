@@ -8,6 +8,7 @@ def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
     # importing a module registers its kernels with Warp
     from . import (collision, ik, kinematics, optim, rollout, sampling, sdf_grad,  # noqa: F401
                          trajopt_grad, validity)
+    from . import certify, rrt_connect, shortcut  # noqa: F401
 
     for dof in dofs:
         ik.ik_kernels(dof)

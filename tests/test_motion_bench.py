@@ -82,7 +82,7 @@ def test_motion_bench_passes_planner_options(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("planner,option,message", [
-    ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: batch, max_nodes, range"),
+    ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: certify, max_nodes, pairs, range, shortcut"),
     ("trajopt", "iteration=5", "planner 'trajopt' has no option 'iteration'"),
     ("auto", "bogus=1", "no planner that 'auto' tries"),
     ("rrtc", "range", "--option wants NAME=VALUE, got 'range'"),

@@ -90,9 +90,9 @@ def rrt_connect(problem: MotionProblem) -> PlannerOutput:
     it = 0
     while True:
         it += 1
-        problem.check_deadline("rrtc", f"{it} iterations, {trees[0].n} + {trees[1].n} nodes")
+        problem.check_deadline("rrtc_host", f"{it} iterations, {trees[0].n} + {trees[1].n} nodes")
         if trees[0].n + trees[1].n > max_nodes:
-            raise NoPathError(f"rrtc: no path within {max_nodes} tree nodes ({it} iterations)")
+            raise NoPathError(f"rrtc_host: no path within {max_nodes} tree nodes ({it} iterations)")
         ta, tb = trees[a], trees[1 - a]
         q_rand = uniform_samples(problem.robot, rng, batch)
         near = ta.nearest(q_rand)

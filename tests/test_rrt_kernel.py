@@ -1,0 +1,165 @@
+"""The in-kernel RRT-Connect ("rrtc"), its shortcutting and its certified checks (kernels/certify.py), each
+checked against an independent reference: the NumPy signed distances of planning/motion/reference.py, the
+CollisionChecker's sampled edges, and the Lipschitz bound itself (perturbed configurations stay valid)."""
+
+import os
+import time
+
+import numpy as np
+import pytest
+import warp as wp
+
+from tiptop_warp.errors import NoPathError, PlanningTimeoutError
+from tiptop_warp.kernels import certify
+from tiptop_warp.planning.motion import CollisionChecker, plan_motion
+from tiptop_warp.planning.motion.problem import MotionProblem
+from tiptop_warp.planning.motion.reference import reference_clearance
+from tiptop_warp.planning.motion.rrt_kernel import check_model, rrt_connect_kernel, shortcut_path
+from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
+from tiptop_warp.planning.world import Box, PlanningWorld, SphereSet
+from conftest import random_configurations
+
+PROBLEMS = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "motion_problems")
+
+
+def load(robot, name: str):
+    family, k = name.split("/")
+    world = load_planning_scene(os.path.join(PROBLEMS, family, f"scene{k}.yaml"))
+    return (world, *load_motion_plan_request(os.path.join(PROBLEMS, family, f"request{k}.yaml"), robot))
+
+
+def problem(robot, world, qs, qg, *, budget=10.0, seed=0, margin=0.002, **options):
+    checker = CollisionChecker(robot, world, margin=margin)
+    return MotionProblem(robot, world, checker, np.asarray(qs, float), np.asarray(qg, float),
+                         time.perf_counter() + budget, seed, options)
+
+
+def dense_polyline(path: np.ndarray, step: float = 0.005) -> np.ndarray:
+    """Points along a joint polyline no more than `step` [rad] apart (max norm)."""
+    pts = [path[:1]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(1, int(np.ceil(np.abs(b - a).max() / step)))
+        pts.append(a + (np.arange(1, n + 1) / n)[:, None] * (b - a))
+    return np.concatenate(pts)
+
+
+def rigid(robot):
+    return CollisionChecker(robot, PlanningWorld()).rigid_with_tcp
+
+
+@pytest.mark.parametrize("held", [False, True])
+def test_certified_radius_is_a_lipschitz_certificate(robot, held):
+    """r > 0 exactly when the NumPy clearance is above the threshold, r lies between half that clearance's
+    excess and all of it, and configurations moved by less than r (in the checker's Lipschitz norm) stay valid."""
+    world, qs, _ = load(robot, "shelf/0001")
+    if held:
+        world = world.with_attached(SphereSet("cube", [[0.0, 0.0, -0.005], [0.0, 0.02, -0.005]], [0.025, 0.02]))
+    checker = CollisionChecker(robot, world, margin=0.002)
+    model = check_model(checker, cap=0.2)
+    q = np.concatenate([random_configurations(robot, 300, seed=4), qs[None]])
+    r = certify.certified_radii(model, wp.array(q.astype(np.float32), dtype=float, device=robot.device)).numpy()
+    ref = reference_clearance(robot, world, q, rigid_with_tcp=rigid(robot)) - 0.002
+    clear = np.abs(ref) > 1e-4  # float32 kernel vs float64 reference: skip configurations at the boundary
+    assert ((r > 0) == (ref > 0))[clear].all()
+    assert 0 < (r > 0).sum() < len(q)  # both kinds present
+    valid = r > 0  # between half the clearance's excess (self-collision pairs) and all of it, capped
+    assert (r[valid] <= np.minimum(ref[valid], 0.2) + 1e-4).all()
+    assert (r[valid] >= 0.5 * np.minimum(ref[valid], 0.2) - 1e-4).all()
+    rng = np.random.default_rng(0)
+    ok = np.flatnonzero(r > 1e-3)
+    for i in ok[:60]:  # a random move of Lipschitz length 0.99 r
+        d = rng.normal(size=robot.dof)
+        d *= 0.99 * r[i] / (checker.lipschitz @ np.abs(d))
+        moved = np.clip(q[i] + d, robot.joint_limits.lower, robot.joint_limits.upper)
+        assert reference_clearance(robot, world, moved[None], rigid_with_tcp=rigid(robot))[0] > 0.002 - 1e-5
+
+
+def test_certified_edges_agree_with_the_checker(robot):
+    """Random edges: the certified walk and CollisionChecker's sampled check give the same answer (they may
+    differ only for an edge grazing an obstacle between the two checks' samples)."""
+    world, _, _ = load(robot, "cage/0001")
+    checker = CollisionChecker(robot, world, margin=0.002)
+    rng = np.random.default_rng(1)
+    qa = random_configurations(robot, 400, seed=2)
+    qb = np.clip(qa + rng.normal(0.0, 0.3, qa.shape), robot.joint_limits.lower, robot.joint_limits.upper)
+    ends = np.stack([qa, qb], 1).reshape(-1, robot.dof).astype(np.float32)
+    free = certify.edges_free(check_model(checker), wp.array(ends, dtype=float, device=robot.device)).numpy() > 0
+    sampled = checker.edges_valid(qa.astype(np.float32), qb.astype(np.float32))
+    assert 0.2 < sampled.mean() < 0.9
+    assert (free == sampled).mean() >= 0.98
+
+
+@pytest.mark.parametrize("name", ["shelf/0001", "cage/0001"])
+def test_kernel_path_is_collision_free_and_joins_the_ends(robot, name):
+    world, qs, qg = load(robot, name)
+    prob = problem(robot, world, qs, qg, shortcut=0)
+    out = rrt_connect_kernel(prob)
+    path = out.path
+    np.testing.assert_array_equal(path[0], qs)
+    np.testing.assert_array_equal(path[-1], qg)
+    assert np.linalg.norm(np.diff(path, axis=0), axis=1).max() <= 0.6 + 1e-5  # tree edges are at most `range`
+    assert reference_clearance(robot, world, dense_polyline(path), rigid_with_tcp=rigid(robot)).min() > 0.0
+    assert prob.checker.path_valid(path)
+    short = shortcut_path(check_model(prob.checker), path, seed=0, attempts=64)
+    np.testing.assert_array_equal(short[[0, -1]], path[[0, -1]])
+    length = lambda p: np.linalg.norm(np.diff(p, axis=0), axis=1).sum()
+    assert length(short) <= length(path) + 1e-6 and len(short) <= len(path)
+    assert reference_clearance(robot, world, dense_polyline(short), rigid_with_tcp=rigid(robot)).min() > 0.0
+    assert prob.checker.path_valid(short)
+
+
+def test_kernel_rrtc_through_plan_motion_with_a_held_object(robot_cpu):
+    world, qs, qg = load(robot_cpu, "cage/0002")
+    world = world.with_attached(SphereSet("cube", [[0.0, 0.0, -0.005], [0.0, 0.02, -0.005]], [0.025, 0.02]))
+    res = plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=10.0)
+    ref = reference_clearance(robot_cpu, world, dense_polyline(res.trajectory.positions, 0.002),
+                              rigid_with_tcp=rigid(robot_cpu))
+    assert ref.min() > 0.0
+    assert res.stats["shortcut_time"] >= 0 and res.stats["raw_waypoints"] >= len(res.path)
+
+
+def test_same_seed_same_path_other_seed_other_path(robot_cpu):
+    world, qs, qg = load(robot_cpu, "cage/0001")
+    a = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=5)).path
+    b = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=5)).path
+    c = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=6)).path
+    np.testing.assert_array_equal(a, b)
+    assert a.shape != c.shape or not np.array_equal(a, c)
+
+
+def test_direct_edge_in_free_space(robot):
+    qs = np.array([0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.7])
+    qg = qs + 0.3
+    out = rrt_connect_kernel(problem(robot, PlanningWorld(), qs, qg))
+    assert out.stats["direct"] and len(out.path) == 2
+
+
+def walled_off(robot):
+    """A held sphere 15 cm beyond the fingertips and, at the goal, a closed hollow cube around it (8 cm inside,
+    1 cm walls): the goal is valid, but no collision-free path reaches it from outside the cube."""
+    qg = np.array([0.0, 0.2, 0.0, -1.8, 0.0, 2.0, 0.785])
+    held = SphereSet("probe", [[0.0, 0.0, 0.15]], [0.02])
+    centre = (robot.tcp_pose(qg[None])[0] @ np.array([0.0, 0.0, 0.15, 1.0]))[:3]
+    walls = []
+    for axis in range(3):
+        for sign in (-1.0, 1.0):
+            pose = np.eye(4)
+            pose[:3, 3] = centre
+            pose[axis, 3] += sign * 0.045
+            size = np.full(3, 0.1)
+            size[axis] = 0.01
+            walls.append(Box(f"wall{axis}{int(sign)}", pose, size))
+    qs = qg + np.array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    return PlanningWorld(tuple(walls)).with_attached(held), qs, qg
+
+
+def test_walled_off_goal_fails_with_a_named_error(robot_cpu):
+    world, qs, qg = walled_off(robot_cpu)
+    checker = CollisionChecker(robot_cpu, world)
+    assert checker.valid(np.stack([qs, qg])).all()
+    with pytest.raises(NoPathError, match="no path within 256 nodes"):
+        rrt_connect_kernel(problem(robot_cpu, world, qs, qg, max_nodes=256))
+    t0 = time.perf_counter()
+    with pytest.raises(PlanningTimeoutError, match="rrtc: time budget ran out"):
+        rrt_connect_kernel(problem(robot_cpu, world, qs, qg, budget=0.3))
+    assert time.perf_counter() - t0 < 0.3 + 0.25  # the deadline is kept to within a launch
