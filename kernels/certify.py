@@ -16,11 +16,13 @@ only looks closer than `cap`, pruning links by their bounding spheres at that le
 the configuration is valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact
 collision checking of robot paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
 
-Edges. `edge_free` walks an edge from both ends: from a checked configuration with radius r the next one
-is r / Lambda further along t (Lambda = sum_j L_j |b_j - a_j| [m per unit t]), but never less than the
-checker's own sample spacing 1 / n (n = max(max_j |dq_j| / angular_resolution, Lambda / resolution)):
-where the robot is far from everything an edge costs a few configurations, and near obstacles it is
-sampled at the checker's resolution, so it is never checked more coarsely than CollisionChecker checks it.
+Edges. A configuration at t along an edge a -> b with radius r covers t +- r / Lambda (Lambda = sum_j L_j
+|b_j - a_j| [m per unit t]). `edge_free` starts from the edge's two checked ends and splits every interval
+of t that its ends do not cover at the middle of the uncovered gap, depth first, until every interval is
+covered or at most 1 / n long, n = max(max_j |dq_j| / angular_resolution, Lambda / resolution) being the
+checker's own sample count: far from everything an edge costs a few configurations, near obstacles it is
+sampled at least as finely as CollisionChecker samples it, and a collision in the middle of an edge is
+found by its first configuration.
 """
 
 from __future__ import annotations
@@ -36,7 +38,8 @@ class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
     Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
-    names); lipschitz [dof] [m/rad]; threshold, cap, resolution [m]; angular_resolution [rad]."""
+    names); lipschitz [dof] [m/rad]; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
+    a counter per scratch row that certified_radius increments (one row per thread)."""
 
     base_pose: wp.transform
     link_parent: wp.array(dtype=int)
@@ -64,6 +67,7 @@ class CheckModel:
     cap: float
     resolution: float
     angular_resolution: float
+    evaluations: wp.array(dtype=int)  # [rows] configurations evaluated, per scratch row (statistics)
 
 
 @wp.func
@@ -83,7 +87,8 @@ def _world_radius(m: CheckModel, T: wp.transform, cb: wp.vec3, rb: float, local:
 @wp.func
 def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
     """Certified radius [m] of configuration row i of q (module docstring); > 0 if and only if it is valid.
-    Writes the link poses of row i to link_pose[i, :]."""
+    Writes the link poses of row i to link_pose[i, :] and counts the evaluation in m.evaluations[i]."""
+    m.evaluations[i] = m.evaluations[i] + 1
     fk_tree(q, i, m.base_pose, m.link_parent, m.link_parent_from_joint, m.link_joint_type, m.link_joint_axis,
             m.link_q_index, m.link_q_fixed, link_pose)
     best = float(m.cap)
@@ -141,11 +146,16 @@ def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.arra
     return certified_radius(m, q, i, link_pose)
 
 
+STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
+_Stack = wp.types.vector(length=STACK, dtype=float)
+
+
 @wp.func
 def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r0: float, r1: float,
               q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
     """Whether the straight edge nodes[ra] -> nodes[rb] is valid (module docstring), given the certified
-    radii r0, r1 > 0 [m] of its ends; scratch row i of q and link_pose."""
+    radii r0, r1 > 0 [m] of its ends; scratch row i of q and link_pose. Intervals of t whose ends' reaches do
+    not cover them (nor are at most 1 / n long) are split at the middle of their uncovered gap, depth first."""
     lam = float(0.0)
     widest = float(0.0)
     for j in range(q.shape[1]):
@@ -155,27 +165,41 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
     if lam <= 0.0:
         return True
     h = 1.0 / wp.max(1.0, wp.ceil(wp.max(widest / m.angular_resolution, lam / m.resolution) - 1.0e-9))
-    ta = float(0.0)  # last configuration checked from the start, and its reach along t
-    reach_a = r0 / lam
-    tb = float(1.0)  # and from the end
-    reach_b = r1 / lam
-    side = int(0)
-    while tb - ta > wp.max(reach_a + reach_b, h):
-        t = ta + wp.max(reach_a, h)
-        if side == 1:
-            t = tb - wp.max(reach_b, h)
-        for j in range(q.shape[1]):
-            q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
-        r = certified_radius(m, q, i, link_pose)
-        if r <= 0.0:
-            return False
-        if side == 0:
-            ta = t
-            reach_a = r / lam
-        else:
-            tb = t
-            reach_b = r / lam
-        side = 1 - side
+    s_ta = _Stack()
+    s_ra = _Stack()
+    s_tb = _Stack()
+    s_rb = _Stack()
+    s_ta[0] = 0.0
+    s_ra[0] = r0 / lam
+    s_tb[0] = 1.0
+    s_rb[0] = r1 / lam
+    top = int(1)
+    while top > 0:
+        top -= 1
+        ta = s_ta[top]
+        reach_a = s_ra[top]
+        tb = s_tb[top]
+        reach_b = s_rb[top]
+        if tb - ta > wp.max(reach_a + reach_b, h):
+            t = 0.5 * (ta + reach_a + tb - reach_b)
+            if top + 2 > STACK:  # out of stack: step on from the start side instead
+                t = ta + wp.max(reach_a, h)
+            for j in range(q.shape[1]):
+                q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
+            r = certified_radius(m, q, i, link_pose) / lam
+            if r <= 0.0:
+                return False
+            s_ta[top] = t  # [t, tb] stays below [ta, t] on the stack
+            s_ra[top] = r
+            s_tb[top] = tb
+            s_rb[top] = reach_b
+            top += 1
+            if top < STACK:
+                s_ta[top] = ta
+                s_ra[top] = reach_a
+                s_tb[top] = t
+                s_rb[top] = r
+                top += 1
     return True
 
 
@@ -210,9 +234,16 @@ def edge_free_kernel(
     free[e] = int(r0 > 0.0 and r1 > 0.0 and edge_free(m, ends, 2 * e, 2 * e + 1, r0, r1, q, e, link_pose))
 
 
+def _counters(model: CheckModel, n: int) -> None:
+    """Gives `model` an evaluation counter of at least `n` rows (a new one if its own is smaller)."""
+    if model.evaluations is None or model.evaluations.shape[0] < n:
+        model.evaluations = wp.zeros(n, dtype=int, device=model.lipschitz.device)
+
+
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
     """Certified radius [m] of each configuration q [N, dof] (a float array [N]), one thread each."""
     n = q.shape[0]
+    _counters(model, n)
     radius = wp.empty(n, dtype=float, device=q.device)
     link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=q.device)
     wp.launch(certified_radius_kernel, dim=n, device=q.device, inputs=[model, q, link_pose], outputs=[radius])
@@ -222,6 +253,7 @@ def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
 def edges_free(model: CheckModel, ends: wp.array) -> wp.array:
     """Whether each straight edge ends[2 e] -> ends[2 e + 1] (ends [2 E, dof]) is valid, int array [E] of 0/1."""
     n = ends.shape[0] // 2
+    _counters(model, n)
     free = wp.empty(n, dtype=int, device=ends.device)
     q = wp.empty((n, ends.shape[1]), dtype=float, device=ends.device)
     link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=ends.device)

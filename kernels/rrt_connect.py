@@ -74,6 +74,8 @@ def rrt_connect_kernel(
     upper: wp.array(dtype=float),                  # [dof]
     seed: int,                                     # RNG seed (pair p draws from stream (seed, p))
     step: float,                                   # longest tree edge [rad]
+    local: float,                                  # fraction of samples drawn around the extending tree's root
+    sigma: float,                                  # their standard deviation per joint [rad]
     capacity: int,                                 # nodes per tree
     iterations: int,                               # most iterations per pair in this launch
     # In/out: search state
@@ -118,8 +120,12 @@ def rrt_connect_kernel(
             status[p, 0] = FULL
             break
         new = base_a + na  # extend: the sample goes to the free row, then is steered in place
+        around_root = wp.randf(state) < local
         for j in range(nodes.shape[1]):
-            nodes[new, j] = wp.randf(state, lower[j], upper[j])
+            x = wp.randf(state, lower[j], upper[j])
+            if around_root:
+                x = wp.clamp(nodes[base_a, j] + sigma * wp.randn(state), lower[j], upper[j])
+            nodes[new, j] = x
         near = _nearest(nodes, base_a, na, new)
         _steer(nodes, base_a + near, new, new, step)
         r_new = row_radius(m, nodes, new, q, p, link_pose)
@@ -205,9 +211,10 @@ def reset(state: RRTConnectState, q_start: np.ndarray, q_goal: np.ndarray) -> No
 
 
 def run(state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int, step: float,
-        iterations: int) -> None:
+        iterations: int, local: float = 0.0, sigma: float = 0.3) -> None:
     """Launch `iterations` more iterations of every running pair (one kernel launch)."""
     wp.launch(rrt_connect_kernel, dim=state.pairs, device=state.nodes.device,
-              inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), state.capacity, int(iterations)],
+              inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), float(local),
+                      float(sigma), state.capacity, int(iterations)],
               outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration, state.rng,
                        state.status, state.found, state.q, state.link_pose])

@@ -57,6 +57,20 @@ def _segment(path: wp.array2d(dtype=float), n: int, u: float, pts: wp.array2d(dt
     return k
 
 
+@wp.func
+def _bypass(m: CheckModel, path: wp.array2d(dtype=float), radius: wp.array(dtype=float), n: int,
+            q: wp.array2d(dtype=float), link_pose: wp.array2d(dtype=wp.transform)):
+    """Drops, in one pass along path[:n], every interior waypoint whose neighbours see each other; the new n."""
+    k = int(1)
+    while k < n - 1:
+        if edge_free(m, path, k - 1, k + 1, radius[k - 1], radius[k + 1], q, 0, link_pose):
+            _move(path, radius, k + 1, k, n - k - 1)
+            n -= 1
+        else:
+            k += 1
+    return n
+
+
 @wp.kernel(enable_backward=False)
 def shortcut_kernel(
     # In:
@@ -76,6 +90,7 @@ def shortcut_kernel(
     state = wp.rand_init(seed, 0)
     for k in range(n):
         radius[k] = row_radius(m, path, k, q, 0, link_pose)
+    n = _bypass(m, path, radius, n, q, link_pose)
     for _ in range(attempts):
         if n <= 2:
             break
@@ -102,18 +117,13 @@ def shortcut_kernel(
                 radius[ia + 1] = r0
                 radius[ia + 2] = r1
                 n = n + 2 - (ib - ia)
-    k = int(1)
-    while k < n - 1:  # bypasses
-        if edge_free(m, path, k - 1, k + 1, radius[k - 1], radius[k + 1], q, 0, link_pose):
-            _move(path, radius, k + 1, k, n - k - 1)
-            n -= 1
-        else:
-            k += 1
+    n = _bypass(m, path, radius, n, q, link_pose)
     length[0] = n
 
 
 def shortcut(model: CheckModel, path: wp.array, length: wp.array, radius: wp.array, pts: wp.array, q: wp.array,
              link_pose: wp.array, *, seed: int, attempts: int) -> None:
     """Launch `shortcut_kernel` on one thread (see it for the arguments)."""
-    wp.launch(shortcut_kernel, dim=1, device=path.device, inputs=[model, int(seed) & 0x7FFFFFFF, int(attempts)],
+    wp.launch(shortcut_kernel, dim=1, device=path.device,
+              inputs=[model, int(seed) & 0x7FFFFFFF, int(attempts)],
               outputs=[path, length, radius, pts, q, link_pose])

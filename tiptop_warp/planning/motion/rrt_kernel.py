@@ -28,18 +28,20 @@ from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
 
-RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify")
+RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify", "local", "sigma")
 RANGE = 0.6  # [rad]
-SHORTCUT_ATTEMPTS = 64
+SHORTCUT_ATTEMPTS = 32
 CERTIFY = 0.05  # [m]
+LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
 
 
-def check_model(checker, *, cap: float = CERTIFY) -> certify.CheckModel:
+def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
     """The CheckModel of a CollisionChecker: its kernel arguments (robot, held object, world), Lipschitz
-    bounds, margin (collision at clearance <= margin) and resolution; certified radii capped at `cap` [m]."""
+    bounds, margin (collision at clearance <= margin) and resolution; certified radii capped at `cap` [m];
+    evaluation counters for `rows` scratch rows (threads)."""
     m = certify.CheckModel()
     args = checker._args  # noqa: SLF001 - the checker's kernel arguments are the one collision model
     for name in certify.CheckModel.vars:
@@ -48,6 +50,7 @@ def check_model(checker, *, cap: float = CERTIFY) -> certify.CheckModel:
     m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
     m.threshold, m.cap = float(checker.margin), float(cap)
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
+    m.evaluations = wp.zeros(rows, dtype=int, device=checker.device)
     return m
 
 
@@ -68,8 +71,8 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     robot, t0 = problem.robot, time.perf_counter()
     step = float(problem.option("range", RANGE))
     pairs = int(problem.option("pairs", default_batch(robot.device, 1, 64)))
-    capacity = int(problem.option("max_nodes", default_batch(robot.device, 8192, 4096)))
-    model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)))
+    capacity = int(problem.option("max_nodes", default_batch(robot.device, 32768, 4096)))
+    model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)), rows=pairs)
     lim = robot.joint_limits
     lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=robot.device)
     upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=robot.device)
@@ -84,7 +87,8 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
         if done:  # no more iterations than the time left allows at the rate so far
             rate = (time.perf_counter() - t0) / done
             per_launch = int(max(1, min(per_launch, left / max(rate, 1e-9))))
-        rrt_connect.run(state, model, lower, upper, seed=problem.seed, step=step, iterations=per_launch)
+        rrt_connect.run(state, model, lower, upper, seed=problem.seed, step=step, iterations=per_launch,
+                        local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
         launches += 1
         done += per_launch
         per_launch = min(2 * per_launch, MAX_LAUNCH)
@@ -96,12 +100,13 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     path, nodes = _path(state, winner, problem)
     t_search = time.perf_counter() - t0
     attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
-    raw = len(path)
+    raw, searched = len(path), int(model.evaluations.numpy().sum())
     if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
         path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
-    stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "launches": launches,
-             "pairs": pairs, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
-             "shortcut_time": time.perf_counter() - t0 - t_search}
+    stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes,
+             "kernel_launches": launches, "pairs": pairs, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
+             "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
+             "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
     return PlannerOutput(path, smooth=False, stats=stats)
 
 
