@@ -5,7 +5,8 @@ For each problem both planners run back to back on the same warm robot (interlea
 both alike); the ratio of their medians is the figure to quote. For the kernel planner's final path it then
 times the pieces of plan_motion's timing stage one by one: Ruckig timing + sampling (time_parameterize), the
 exact check of the path and of the timed samples (CollisionChecker.check_paths, exact=True, as plan_motion
-runs them) and the same checks without exact clearances, with the configurations each checks.
+runs them), the same checks without exact clearances, and the certified check of the path's edges
+(kernels/certify.py, what rrtc's kernels use), with the configurations each checks.
 
     .venv/bin/python benchmarks/rrtc_kernel.py /work/main/out/mbm/problems --per-family 5
 """
@@ -18,8 +19,12 @@ import time
 
 import numpy as np
 
+import warp as wp
+
+from tiptop_warp.kernels import certify
 from tiptop_warp.planning.motion import CollisionChecker, plan_motion
 from tiptop_warp.planning.motion.bench import find_problems, load_problem
+from tiptop_warp.planning.motion.rrt_kernel import check_model
 from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.robot import load_robot
 
@@ -54,7 +59,13 @@ def timing_stage(robot, checker, res) -> dict:
     """The pieces of plan_motion's timing stage for a result's path, timed alone [s], and their sizes."""
     path, lim = res.path, robot.joint_limits
     traj = time_parameterize(path, lim, dt=res.trajectory.dt)
+    model = check_model(checker)
+    ends = wp.array(np.stack([path[:-1], path[1:]], 1).reshape(-1, path.shape[1]).astype(np.float32), dtype=float)
+    certify.edges_free(model, ends)
+    evaluations = int(model.evaluations.numpy().sum())
     return {"ruckig": timed(lambda: time_parameterize(path, lim, dt=res.trajectory.dt)),
+            "path_certified": timed(lambda: certify.edges_free(model, ends).numpy()),
+            "path_certified_configurations": evaluations,
             "path_exact": timed(lambda: checker.check_paths([path], exact=True)),
             "samples_exact": timed(lambda: checker.check_paths([traj.positions], exact=True)),
             "path_valid": timed(lambda: checker.check_paths([path])),
@@ -106,7 +117,7 @@ def main(argv=None) -> None:
           f"only; rrtc's own kernels evaluate theirs apart)")
     print("rrtc, stage by stage, median:")
     for key, v in stages.items():
-        scale, unit = (1e3, "ms") if key not in ("path_configurations", "sample_configurations", "samples") else (1, "")
+        scale, unit = (1e3, "ms") if not key.endswith(("configurations", "samples")) else (1, "")
         print(f"  {key:34s} {scale * np.median(v):10.2f} {unit}")
 
 

@@ -1,6 +1,7 @@
 """Planner registry: name -> planner function `plan(problem: MotionProblem) -> PlannerOutput`.
 
-Built in: "rrtc" (RRT-Connect), "rrtstar" (RRT*), "prm" (lazy PRM). "trajopt" is looked up lazily in
+Built in: "rrtc" (RRT-Connect and its shortcutting inside Warp kernels, rrt_kernel.py), "rrtc_host" (the
+RRT-Connect on the host, rrt.py: the reference it is compared with), "rrtstar" (RRT*), "prm" (lazy PRM). "trajopt" is looked up lazily in
 tiptop_warp.planning.motion.trajopt (its module-level `PLANNER` PlannerSpec, or a function `plan_trajopt(problem)`),
 so importing Warp's optimizer waits until it is asked for; `register_planner` adds or replaces any other. Each
 spec names the options it reads, and plan_motion rejects any other (`PlannerSpec.check_options`). "auto" tries the
@@ -11,7 +12,8 @@ data-parallel work that a GPU does in a few CUDA-graph launches but the CPU runs
 while RRT-Connect checks few configurations (a handful of short edges per pass). On the CPU rrtc is much the
 faster: on the first 20 problems of benchmarks/motion_problems, a median of 19 ms per timed trajectory against
 125 ms for trajopt (6.5 times; 15 times before trajopt's analytic gradients), so there rrtc goes first and
-trajopt is the fallback. On a GPU both took about the same time (H200: 54 ms trajopt, 58 ms rrtc, before the
+trajopt is the fallback (that comparison predates the in-kernel rrtc, which is several times faster again on
+the CPU: benchmarks/rrtc_kernel.py). On a GPU both took about the same time (H200: 54 ms trajopt, 58 ms rrtc, before the
 host-overhead work) and trajopt's blended motions are smoother, so trajopt goes first and rrtc is the fallback.
 """
 

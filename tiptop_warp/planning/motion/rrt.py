@@ -1,4 +1,5 @@
-"""RRT-Connect (the fallback planner) and RRT*, with batched collision checks.
+"""RRT-Connect on the host (registered as "rrtc_host": the reference of the in-kernel "rrtc" of
+rrt_kernel.py) and RRT*, with batched collision checks.
 
 Both grow trees of joint configurations on the host (NumPy) and hand every edge check to the batched
 CollisionChecker. RRT-Connect extends `batch` random samples per iteration and checks, in one kernel pass,
