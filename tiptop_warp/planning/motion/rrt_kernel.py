@@ -118,7 +118,7 @@ def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem)
     if status[1] < 0:
         return np.stack([problem.q_start, problem.q_goal]), int(count.sum())
     rows = slice(2 * pair * cap, (2 * pair + 2) * cap)
-    nodes = state.nodes[rows].numpy().astype(np.float64)
+    nodes = state.nodes[rows].numpy()  # on the CPU a view of the device array, not a copy
     parent = state.parent[rows].numpy()
 
     def chain(tree: int, k: int) -> list[int]:
@@ -129,7 +129,7 @@ def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem)
         return out[::-1]
 
     rows0, rows1 = chain(0, int(status[1])), chain(1, int(status[2]))
-    path = np.concatenate([nodes[rows0], nodes[rows1[::-1][1:]]])  # the joining node is in both trees
+    path = nodes[rows0 + rows1[::-1][1:]].astype(np.float64)  # the joining node is in both trees
     path[0], path[-1] = problem.q_start, problem.q_goal
     return path, int(count.sum())
 
