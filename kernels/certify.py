@@ -67,73 +67,90 @@ class CheckModel:
     cap: float
     resolution: float
     angular_resolution: float
+    centres: wp.array2d(dtype=wp.vec3)  # [rows, S + L + A + 1] scratch: world centres of one configuration per row
     evaluations: wp.array(dtype=int)  # [rows] configurations evaluated, per scratch row (statistics)
 
 
 @wp.func
-def _world_radius(m: CheckModel, T: wp.transform, cb: wp.vec3, rb: float, local: wp.array(dtype=wp.vec3),
-                  radius: wp.array(dtype=float), s0: int, n_s: int, best: float):
-    """`best` lowered by the clearances (minus the threshold) of spheres s0 .. s0 + n_s (frame T) to the world."""
+def _world_radius(m: CheckModel, i: int, cb: wp.vec3, rb: float, radius: wp.array(dtype=float), c0: int, s0: int,
+                  n_s: int, best: float):
+    """`best` lowered by the clearances (minus the threshold) to the world of spheres s0 .. s0 + n_s of
+    `radius`, whose centres are m.centres[i, c0 ..], behind their bounding sphere (cb, rb)."""
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(m.world, kind)):
             if best > 0.0:
                 if primitive_clearance(cb, rb, m.world, kind, k) - m.threshold < best:
-                    for s in range(s0, s0 + n_s):
-                        d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], m.world, kind, k)
+                    for s in range(n_s):
+                        d = primitive_clearance(m.centres[i, c0 + s], radius[s0 + s], m.world, kind, k)
                         best = wp.min(best, d - m.threshold)
+    return best
+
+
+@wp.func
+def _pair_radius(m: CheckModel, i: int, a0: int, ra: wp.array(dtype=float), sa0: int, n_a: int, ca: wp.vec3,
+                 rba: float, b0: int, rb: wp.array(dtype=float), sb0: int, n_b: int, cb: wp.vec3, rbb: float,
+                 best: float):
+    """`best` lowered by half the clearances (minus the threshold) between two moving sphere sets (centres
+    m.centres[i, a0 ..] and [i, b0 ..], radii ra[sa0 ..] and rb[sb0 ..]) behind their bounding spheres."""
+    thr = m.threshold
+    if 0.5 * (wp.length(ca - cb) - rba - rbb - thr) < best:
+        for u in range(n_a):
+            cu = m.centres[i, a0 + u]
+            ru = ra[sa0 + u]
+            if 0.5 * (wp.length(cu - cb) - ru - rbb - thr) < best:
+                for v in range(n_b):
+                    d = wp.length(cu - m.centres[i, b0 + v]) - ru - rb[sb0 + v]
+                    best = wp.min(best, 0.5 * (d - thr))
     return best
 
 
 @wp.func
 def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
     """Certified radius [m] of configuration row i of q (module docstring); > 0 if and only if it is valid.
-    Writes the link poses of row i to link_pose[i, :] and counts the evaluation in m.evaluations[i]."""
+    Writes the link poses of row i to link_pose[i, :], the world centres to m.centres[i, :] (robot spheres,
+    link bounds, held spheres, held bound) and counts the evaluation in m.evaluations[i]."""
     m.evaluations[i] = m.evaluations[i] + 1
     fk_tree(q, i, m.base_pose, m.link_parent, m.link_parent_from_joint, m.link_joint_type, m.link_joint_axis,
             m.link_q_index, m.link_q_fixed, link_pose)
+    n_s = m.sphere_local.shape[0]
+    n_l = m.link_parent.shape[0]
+    n_a = m.attached_local.shape[0]
+    for l in range(n_l):
+        T = link_pose[i, l]
+        m.centres[i, n_s + l] = wp.transform_point(T, m.link_bound_local[l])
+        for s in range(m.link_sphere_start[l], m.link_sphere_start[l] + m.link_sphere_count[l]):
+            m.centres[i, s] = wp.transform_point(T, m.sphere_local[s])
+    held = n_s + n_l  # the held object's centres, then its bound
+    if n_a > 0:
+        Th = link_pose[i, m.attach_link]
+        for a in range(n_a):
+            m.centres[i, held + a] = wp.transform_point(Th, m.attached_local[a])
+        m.centres[i, held + n_a] = wp.transform_point(Th, m.attached_bound_local)
     best = float(m.cap)
-    thr = m.threshold
-    for l in range(m.link_parent.shape[0]):
-        n_s = m.link_sphere_count[l]
-        if n_s > 0 and best > 0.0:
-            T = link_pose[i, l]
-            best = _world_radius(m, T, wp.transform_point(T, m.link_bound_local[l]), m.link_bound_radius[l],
-                                 m.sphere_local, m.sphere_radius, m.link_sphere_start[l], n_s, best)
+    for l in range(n_l):
+        if m.link_sphere_count[l] > 0 and best > 0.0:
+            s0 = m.link_sphere_start[l]
+            best = _world_radius(m, i, m.centres[i, n_s + l], m.link_bound_radius[l], m.sphere_radius, s0, s0,
+                                 m.link_sphere_count[l], best)
     for kp in range(m.self_link_pairs.shape[0]):
         if best > 0.0:
             la = m.self_link_pairs[kp][0]
             lb = m.self_link_pairs[kp][1]
-            Ta = link_pose[i, la]
-            Tb = link_pose[i, lb]
-            cb = wp.transform_point(Tb, m.link_bound_local[lb])
-            rb = m.link_bound_radius[lb]
-            db = wp.length(wp.transform_point(Ta, m.link_bound_local[la]) - cb) - m.link_bound_radius[la] - rb
-            if 0.5 * (db - thr) < best:
-                for sa in range(m.link_sphere_start[la], m.link_sphere_start[la] + m.link_sphere_count[la]):
-                    ca = wp.transform_point(Ta, m.sphere_local[sa])
-                    ra = m.sphere_radius[sa]
-                    if 0.5 * (wp.length(ca - cb) - ra - rb - thr) < best:
-                        for sb in range(m.link_sphere_start[lb], m.link_sphere_start[lb] + m.link_sphere_count[lb]):
-                            d = wp.length(ca - wp.transform_point(Tb, m.sphere_local[sb])) - ra - m.sphere_radius[sb]
-                            best = wp.min(best, 0.5 * (d - thr))
-    n_a = m.attached_local.shape[0]
+            sa0 = m.link_sphere_start[la]
+            sb0 = m.link_sphere_start[lb]
+            best = _pair_radius(m, i, sa0, m.sphere_radius, sa0, m.link_sphere_count[la], m.centres[i, n_s + la],
+                                m.link_bound_radius[la], sb0, m.sphere_radius, sb0, m.link_sphere_count[lb],
+                                m.centres[i, n_s + lb], m.link_bound_radius[lb], best)
     if n_a > 0 and best > 0.0:
-        Th = link_pose[i, m.attach_link]
-        ch = wp.transform_point(Th, m.attached_bound_local)
-        best = _world_radius(m, Th, ch, m.attached_bound_radius, m.attached_local, m.attached_radius, 0, n_a, best)
+        ch = m.centres[i, held + n_a]
+        best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a, best)
         for v in range(m.attached_vs_links.shape[0]):
             if best > 0.0:
                 l = m.attached_vs_links[v]
-                T = link_pose[i, l]
-                db = (wp.length(ch - wp.transform_point(T, m.link_bound_local[l])) - m.attached_bound_radius
-                      - m.link_bound_radius[l])
-                if 0.5 * (db - thr) < best:
-                    for s in range(m.link_sphere_start[l], m.link_sphere_start[l] + m.link_sphere_count[l]):
-                        cs = wp.transform_point(T, m.sphere_local[s])
-                        for a in range(n_a):
-                            d = (wp.length(cs - wp.transform_point(Th, m.attached_local[a])) - m.sphere_radius[s]
-                                 - m.attached_radius[a])
-                            best = wp.min(best, 0.5 * (d - thr))
+                s0 = m.link_sphere_start[l]
+                best = _pair_radius(m, i, held, m.attached_radius, 0, n_a, ch, m.attached_bound_radius, s0,
+                                    m.sphere_radius, s0, m.link_sphere_count[l], m.centres[i, n_s + l],
+                                    m.link_bound_radius[l], best)
     return best
 
 
@@ -234,16 +251,20 @@ def edge_free_kernel(
     free[e] = int(r0 > 0.0 and r1 > 0.0 and edge_free(m, ends, 2 * e, 2 * e + 1, r0, r1, q, e, link_pose))
 
 
-def _counters(model: CheckModel, n: int) -> None:
-    """Gives `model` an evaluation counter of at least `n` rows (a new one if its own is smaller)."""
-    if model.evaluations is None or model.evaluations.shape[0] < n:
-        model.evaluations = wp.zeros(n, dtype=int, device=model.lipschitz.device)
+def scratch(model: CheckModel, rows: int) -> None:
+    """Gives `model` evaluation counters and centre scratch rows for `rows` threads (new ones if its own are
+    fewer)."""
+    if model.evaluations is None or model.evaluations.shape[0] < rows:
+        device = model.lipschitz.device
+        width = model.sphere_local.shape[0] + model.link_parent.shape[0] + model.attached_local.shape[0] + 1
+        model.evaluations = wp.zeros(rows, dtype=int, device=device)
+        model.centres = wp.zeros((rows, width), dtype=wp.vec3, device=device)
 
 
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
     """Certified radius [m] of each configuration q [N, dof] (a float array [N]), one thread each."""
     n = q.shape[0]
-    _counters(model, n)
+    scratch(model, n)
     radius = wp.empty(n, dtype=float, device=q.device)
     link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=q.device)
     wp.launch(certified_radius_kernel, dim=n, device=q.device, inputs=[model, q, link_pose], outputs=[radius])
@@ -253,7 +274,7 @@ def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
 def edges_free(model: CheckModel, ends: wp.array) -> wp.array:
     """Whether each straight edge ends[2 e] -> ends[2 e + 1] (ends [2 E, dof]) is valid, int array [E] of 0/1."""
     n = ends.shape[0] // 2
-    _counters(model, n)
+    scratch(model, n)
     free = wp.empty(n, dtype=int, device=ends.device)
     q = wp.empty((n, ends.shape[1]), dtype=float, device=ends.device)
     link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=ends.device)

@@ -50,7 +50,8 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
     m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
     m.threshold, m.cap = float(checker.margin), float(cap)
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
-    m.evaluations = wp.zeros(rows, dtype=int, device=checker.device)
+    m.evaluations = None
+    certify.scratch(m, rows)
     return m
 
 
