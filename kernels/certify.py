@@ -9,12 +9,15 @@ when any clearance is <= `threshold` [m], as in the validity kernel.
 Certified radius. Besides validity, `certified_radius` returns a radius r [m] (a lower bound): every
 configuration q' with sum_j L_j |q'_j - q_j| < r is collision-free too. L_j [m/rad] is the checker's
 per-joint Lipschitz bound (planning/motion/checker.py: no robot or held-object point moves more than
-sum_j L_j |dq_j|), so a clearance d to a fixed obstacle shrinks by at most that much, and a clearance
-between two moving points (self-collision, held object vs robot) by at most twice that much:
-r = min(min_world (d - threshold), min_relative (d - threshold) / 2), capped at `cap` [m] (the kernel
-only looks closer than `cap`, pruning links by their bounding spheres at that level). r > 0 if and only if
-the configuration is valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact
-collision checking of robot paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
+sum_j L_j |dq_j|). A point of link l moves at most kappa_l times that, kappa_l = max_j L_lj / L_j in [0, 1]
+with L_lj the same walk's bound for joint j and link l alone (0 for joints that do not move l; kappa of
+the fixed base link is 0, of the hand 1), so its clearance d to a fixed obstacle shrinks by at most
+kappa_l sum_j L_j |dq_j|, and a clearance between two moving parts a, b (self-collision, held object vs
+robot) by at most (kappa_a + kappa_b) times it: r = min(min_world (d - threshold) / kappa_l,
+min_pairs (d - threshold) / (kappa_a + kappa_b)), capped at `cap` [m] (the kernel only looks closer than
+`cap`, pruning links by their bounding spheres at that level). r > 0 if and only if the configuration is
+valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact collision checking of robot
+paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
 
 Edges. A configuration at t along an edge a -> b with radius r covers t +- r / Lambda (Lambda = sum_j L_j
 |b_j - a_j| [m per unit t]). `edge_free` starts from the edge's two checked ends and splits every interval
@@ -33,12 +36,16 @@ from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primiti
 from .kinematics import fk_tree
 
 
+KAPPA_MIN = wp.constant(1.0e-3)  # a link that no joint moves (kappa 0) counts as kappa 1e-3
+
+
 @wp.struct
 class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
     Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
-    names); lipschitz [dof] [m/rad]; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
+    names); lipschitz [dof] [m/rad]; link_kappa [L], held_kappa: the motion scales of the links and the
+    held object (module docstring); threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
     a counter per scratch row that certified_radius increments (one row per thread)."""
 
     base_pose: wp.transform
@@ -63,6 +70,8 @@ class CheckModel:
     attached_vs_links: wp.array(dtype=int)
     world: Primitives
     lipschitz: wp.array(dtype=float)
+    link_kappa: wp.array(dtype=float)
+    held_kappa: float
     threshold: float
     cap: float
     resolution: float
@@ -73,34 +82,35 @@ class CheckModel:
 
 @wp.func
 def _world_radius(m: CheckModel, i: int, cb: wp.vec3, rb: float, radius: wp.array(dtype=float), c0: int, s0: int,
-                  n_s: int, best: float):
-    """`best` lowered by the clearances (minus the threshold) to the world of spheres s0 .. s0 + n_s of
-    `radius`, whose centres are m.centres[i, c0 ..], behind their bounding sphere (cb, rb)."""
+                  n_s: int, scale: float, best: float):
+    """`best` lowered by `scale` times the clearances (minus the threshold) to the world of spheres s0 ..
+    s0 + n_s of `radius`, whose centres are m.centres[i, c0 ..], behind their bounding sphere (cb, rb)."""
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(m.world, kind)):
             if best > 0.0:
-                if primitive_clearance(cb, rb, m.world, kind, k) - m.threshold < best:
+                if scale * (primitive_clearance(cb, rb, m.world, kind, k) - m.threshold) < best:
                     for s in range(n_s):
                         d = primitive_clearance(m.centres[i, c0 + s], radius[s0 + s], m.world, kind, k)
-                        best = wp.min(best, d - m.threshold)
+                        best = wp.min(best, scale * (d - m.threshold))
     return best
 
 
 @wp.func
 def _pair_radius(m: CheckModel, i: int, a0: int, ra: wp.array(dtype=float), sa0: int, n_a: int, ca: wp.vec3,
                  rba: float, b0: int, rb: wp.array(dtype=float), sb0: int, n_b: int, cb: wp.vec3, rbb: float,
-                 best: float):
-    """`best` lowered by half the clearances (minus the threshold) between two moving sphere sets (centres
-    m.centres[i, a0 ..] and [i, b0 ..], radii ra[sa0 ..] and rb[sb0 ..]) behind their bounding spheres."""
+                 scale: float, best: float):
+    """`best` lowered by `scale` times the clearances (minus the threshold) between two moving sphere sets
+    (centres m.centres[i, a0 ..] and [i, b0 ..], radii ra[sa0 ..] and rb[sb0 ..]) behind their bounding
+    spheres."""
     thr = m.threshold
-    if 0.5 * (wp.length(ca - cb) - rba - rbb - thr) < best:
+    if scale * (wp.length(ca - cb) - rba - rbb - thr) < best:
         for u in range(n_a):
             cu = m.centres[i, a0 + u]
             ru = ra[sa0 + u]
-            if 0.5 * (wp.length(cu - cb) - ru - rbb - thr) < best:
+            if scale * (wp.length(cu - cb) - ru - rbb - thr) < best:
                 for v in range(n_b):
                     d = wp.length(cu - m.centres[i, b0 + v]) - ru - rb[sb0 + v]
-                    best = wp.min(best, 0.5 * (d - thr))
+                    best = wp.min(best, scale * (d - thr))
     return best
 
 
@@ -131,7 +141,7 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
         if m.link_sphere_count[l] > 0 and best > 0.0:
             s0 = m.link_sphere_start[l]
             best = _world_radius(m, i, m.centres[i, n_s + l], m.link_bound_radius[l], m.sphere_radius, s0, s0,
-                                 m.link_sphere_count[l], best)
+                                 m.link_sphere_count[l], 1.0 / wp.max(m.link_kappa[l], KAPPA_MIN), best)
     for kp in range(m.self_link_pairs.shape[0]):
         if best > 0.0:
             la = m.self_link_pairs[kp][0]
@@ -140,17 +150,20 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
             sb0 = m.link_sphere_start[lb]
             best = _pair_radius(m, i, sa0, m.sphere_radius, sa0, m.link_sphere_count[la], m.centres[i, n_s + la],
                                 m.link_bound_radius[la], sb0, m.sphere_radius, sb0, m.link_sphere_count[lb],
-                                m.centres[i, n_s + lb], m.link_bound_radius[lb], best)
+                                m.centres[i, n_s + lb], m.link_bound_radius[lb],
+                                1.0 / wp.max(m.link_kappa[la] + m.link_kappa[lb], KAPPA_MIN), best)
     if n_a > 0 and best > 0.0:
         ch = m.centres[i, held + n_a]
-        best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a, best)
+        best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a,
+                             1.0 / wp.max(m.held_kappa, KAPPA_MIN), best)
         for v in range(m.attached_vs_links.shape[0]):
             if best > 0.0:
                 l = m.attached_vs_links[v]
                 s0 = m.link_sphere_start[l]
                 best = _pair_radius(m, i, held, m.attached_radius, 0, n_a, ch, m.attached_bound_radius, s0,
                                     m.sphere_radius, s0, m.link_sphere_count[l], m.centres[i, n_s + l],
-                                    m.link_bound_radius[l], best)
+                                    m.link_bound_radius[l],
+                                    1.0 / wp.max(m.held_kappa + m.link_kappa[l], KAPPA_MIN), best)
     return best
 
 

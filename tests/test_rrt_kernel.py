@@ -49,8 +49,8 @@ def rigid(robot):
 
 @pytest.mark.parametrize("held", [False, True])
 def test_certified_radius_is_a_lipschitz_certificate(robot, held):
-    """r > 0 exactly when the NumPy clearance is above the threshold, r lies between half that clearance's
-    excess and all of it, and configurations moved by less than r (in the checker's Lipschitz norm) stay valid."""
+    """r > 0 exactly when the NumPy clearance is above the threshold, r is at least half that clearance's
+    excess, and configurations moved by less than r (in the checker's Lipschitz norm) stay valid."""
     world, qs, _ = load(robot, "shelf/0001")
     if held:
         world = world.with_attached(SphereSet("cube", [[0.0, 0.0, -0.005], [0.0, 0.02, -0.005]], [0.025, 0.02]))
@@ -62,16 +62,16 @@ def test_certified_radius_is_a_lipschitz_certificate(robot, held):
     clear = np.abs(ref) > 1e-4  # float32 kernel vs float64 reference: skip configurations at the boundary
     assert ((r > 0) == (ref > 0))[clear].all()
     assert 0 < (r > 0).sum() < len(q)  # both kinds present
-    valid = r > 0  # between half the clearance's excess (self-collision pairs) and all of it, capped
-    assert (r[valid] <= np.minimum(ref[valid], 0.2) + 1e-4).all()
-    assert (r[valid] >= 0.5 * np.minimum(ref[valid], 0.2) - 1e-4).all()
+    valid = r > 0  # at least half the clearance's excess (pairs: kappa_a + kappa_b <= 2), at most the cap
+    assert (r[valid] >= 0.5 * np.minimum(ref[valid], 0.2) - 1e-4).all() and (r <= 0.2 + 1e-6).all()
+    assert (r[valid] > np.minimum(ref[valid], 0.2) + 1e-3).any()  # the links' motion scales enlarge some
     rng = np.random.default_rng(0)
-    ok = np.flatnonzero(r > 1e-3)
-    for i in ok[:60]:  # a random move of Lipschitz length 0.99 r
-        d = rng.normal(size=robot.dof)
-        d *= 0.99 * r[i] / (checker.lipschitz @ np.abs(d))
-        moved = np.clip(q[i] + d, robot.joint_limits.lower, robot.joint_limits.upper)
-        assert reference_clearance(robot, world, moved[None], rigid_with_tcp=rigid(robot))[0] > 0.002 - 1e-5
+    for i in np.flatnonzero(r > 1e-3)[:80]:  # moves of Lipschitz length 0.99 r: random, and along one joint
+        j = i % robot.dof
+        for d in (rng.normal(size=robot.dof), np.eye(robot.dof)[j] * rng.choice([-1.0, 1.0])):
+            d *= 0.99 * r[i] / (checker.lipschitz @ np.abs(d))
+            moved = np.clip(q[i] + d, robot.joint_limits.lower, robot.joint_limits.upper)
+            assert reference_clearance(robot, world, moved[None], rigid_with_tcp=rigid(robot))[0] > 0.002 - 1e-5
 
 
 def test_certified_edges_agree_with_the_checker(robot):

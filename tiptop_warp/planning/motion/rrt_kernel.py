@@ -48,11 +48,34 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
         if name in args:
             setattr(m, name, args[name])
     m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
+    link_kappa, m.held_kappa = motion_scales(checker)
+    m.link_kappa = wp.array(link_kappa.astype(np.float32), dtype=float, device=checker.device)
     m.threshold, m.cap = float(checker.margin), float(cap)
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
     m.evaluations = None
     certify.scratch(m, rows)
     return m
+
+
+def motion_scales(checker) -> tuple[np.ndarray, float]:
+    """kappa_l = max_j L_lj / L_j per link [L] and the held object's kappa (kernels/certify.py): the checker's
+    Lipschitz walk (CollisionChecker._lipschitz_bounds) for each link alone, over the checker's bounds L_j
+    (which take the held object in)."""
+    r, t = checker.robot, checker.tables
+    depth = t.ancestors @ (t.joint_offset + np.abs(r._joint_fixed_values()))  # noqa: SLF001 - as the checker
+    q_index = r._q_index  # noqa: SLF001
+    L = np.asarray(checker.lipschitz, np.float64)
+
+    def kappa(reach: float, link: int) -> float:
+        """max over the actuated links a from the root to `link` of (reach + depth[link] - depth[a]) / L."""
+        a = np.flatnonzero(t.ancestors[link] & (q_index >= 0))
+        return float(((reach + depth[link] - depth[a]) / L[q_index[a]]).max()) if len(a) else 0.0
+
+    links = np.array([kappa(t.reach[l], l) for l in range(len(t.reach))])
+    att = checker.world.attached
+    held = 0.0 if att is None else kappa(float((np.linalg.norm(att.centres, axis=1) + att.radii).max()),
+                                         int(r.tcp_index))
+    return links, held
 
 
 def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
