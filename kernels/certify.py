@@ -11,10 +11,11 @@ configuration q' with sum_j L_j |q'_j - q_j| < r is collision-free too. L_j [m/r
 per-joint Lipschitz bound (planning/motion/checker.py: no robot or held-object point moves more than
 sum_j L_j |dq_j|). A point of link l moves at most kappa_l times that, kappa_l = max_j L_lj / L_j in [0, 1]
 with L_lj the same walk's bound for joint j and link l alone (0 for joints that do not move l; kappa of
-the fixed base link is 0, of the hand 1), so its clearance d to a fixed obstacle shrinks by at most
-kappa_l sum_j L_j |dq_j|, and a clearance between two moving parts a, b (self-collision, held object vs
-robot) by at most (kappa_a + kappa_b) times it: r = min(min_world (d - threshold) / kappa_l,
-min_pairs (d - threshold) / (kappa_a + kappa_b)), capped at `cap` [m] (the kernel only looks closer than
+the fixed base link is 0, of the hand about 0.9), so its clearance d to a fixed obstacle shrinks by at
+most kappa_l sum_j L_j |dq_j|. A clearance between two moving parts a, b (self-collision, held object vs
+robot) depends only on the joints below their deepest common ancestor link (the others move both rigidly
+together) and shrinks by at most kappa_ab times it, kappa_ab = max_j (L_aj + L_bj) / L_j over those
+joints (at most 2): r = min(min_world (d - threshold) / kappa_l, min_pairs (d - threshold) / kappa_ab), capped at `cap` [m] (the kernel only looks closer than
 `cap`, pruning links by their bounding spheres at that level). r > 0 if and only if the configuration is
 valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact collision checking of robot
 paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
@@ -44,8 +45,9 @@ class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
     Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
-    names); lipschitz [dof] [m/rad]; link_kappa [L], held_kappa: the motion scales of the links and the
-    held object (module docstring); threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
+    names); lipschitz [dof] [m/rad]; link_kappa [L], held_kappa, pair_kappa [K], held_pair_kappa [V]: the
+    motion scales of the links, the held object, the self-collision link pairs and the held-object-vs-link
+    pairs (module docstring); threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
     a counter per scratch row that certified_radius increments (one row per thread)."""
 
     base_pose: wp.transform
@@ -72,6 +74,8 @@ class CheckModel:
     lipschitz: wp.array(dtype=float)
     link_kappa: wp.array(dtype=float)
     held_kappa: float
+    pair_kappa: wp.array(dtype=float)
+    held_pair_kappa: wp.array(dtype=float)
     threshold: float
     cap: float
     resolution: float
@@ -151,7 +155,7 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
             best = _pair_radius(m, i, sa0, m.sphere_radius, sa0, m.link_sphere_count[la], m.centres[i, n_s + la],
                                 m.link_bound_radius[la], sb0, m.sphere_radius, sb0, m.link_sphere_count[lb],
                                 m.centres[i, n_s + lb], m.link_bound_radius[lb],
-                                1.0 / wp.max(m.link_kappa[la] + m.link_kappa[lb], KAPPA_MIN), best)
+                                1.0 / wp.max(m.pair_kappa[kp], KAPPA_MIN), best)
     if n_a > 0 and best > 0.0:
         ch = m.centres[i, held + n_a]
         best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a,
@@ -163,7 +167,7 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
                 best = _pair_radius(m, i, held, m.attached_radius, 0, n_a, ch, m.attached_bound_radius, s0,
                                     m.sphere_radius, s0, m.link_sphere_count[l], m.centres[i, n_s + l],
                                     m.link_bound_radius[l],
-                                    1.0 / wp.max(m.held_kappa + m.link_kappa[l], KAPPA_MIN), best)
+                                    1.0 / wp.max(m.held_pair_kappa[v], KAPPA_MIN), best)
     return best
 
 
