@@ -20,8 +20,11 @@ joints (at most 2): r = min(min_world (d - threshold) / kappa_l, min_pairs (d - 
 valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact collision checking of robot
 paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
 
-Edges. A configuration at t along an edge a -> b with radius r covers t +- r / Lambda (Lambda = sum_j L_j
-|b_j - a_j| [m per unit t]). `edge_free` starts from the edge's two checked ends and splits every interval
+Edges. Along an edge a -> b the motion of each term is known, so inside an edge the clearance excess of
+term T is divided by its own rate Lambda_T = sum_j L_Tj |b_j - a_j| [m per unit t] (L_Tj: `term_bounds`,
+the walk's bound of that clearance per joint) instead of kappa_T sum_j L_j |dq_j|: a configuration at t
+with such a radius rho [in t] covers t +- rho; the edge's ends keep their stored radii r, which cover
+r / Lambda (Lambda = sum_j L_j |b_j - a_j|). `edge_free` starts from the two ends and splits every interval
 of t that its ends do not cover at the middle of the uncovered gap, depth first, until every interval is
 covered or at most 1 / n long, n = max(max_j |dq_j| / angular_resolution, Lambda / resolution) being the
 checker's own sample count: far from everything an edge costs a few configurations, near obstacles it is
@@ -37,17 +40,15 @@ from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primiti
 from .kinematics import fk_tree
 
 
-KAPPA_MIN = wp.constant(1.0e-3)  # a link that no joint moves (kappa 0) counts as kappa 1e-3
-
-
 @wp.struct
 class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
     Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
-    names); lipschitz [dof] [m/rad]; link_kappa [L], held_kappa, pair_kappa [K], held_pair_kappa [V]: the
-    motion scales of the links, the held object, the self-collision link pairs and the held-object-vs-link
-    pairs (module docstring); threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
+    names); lipschitz [dof] [m/rad]; term_bounds [T, dof] [m/rad]: per term (L links vs the world, K
+    self-collision pairs, the held object vs the world, V held-object-vs-link pairs) the Lipschitz bound of
+    its clearance per joint; kappa_scale [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 /
+    each term's motion per unit t along the edge a row checks; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
     a counter per scratch row that certified_radius increments (one row per thread)."""
 
     base_pose: wp.transform
@@ -72,10 +73,9 @@ class CheckModel:
     attached_vs_links: wp.array(dtype=int)
     world: Primitives
     lipschitz: wp.array(dtype=float)
-    link_kappa: wp.array(dtype=float)
-    held_kappa: float
-    pair_kappa: wp.array(dtype=float)
-    held_pair_kappa: wp.array(dtype=float)
+    term_bounds: wp.array2d(dtype=float)
+    kappa_scale: wp.array2d(dtype=float)
+    edge_scale: wp.array2d(dtype=float)
     threshold: float
     cap: float
     resolution: float
@@ -119,8 +119,11 @@ def _pair_radius(m: CheckModel, i: int, a0: int, ra: wp.array(dtype=float), sa0:
 
 
 @wp.func
-def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
-    """Certified radius [m] of configuration row i of q (module docstring); > 0 if and only if it is valid.
+def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
+                     scales: wp.array2d(dtype=float), srow: int, level: float):
+    """Certified radius of configuration row i of q (module docstring): the smallest clearance excess of
+    every term t (links vs the world, self-collision pairs, held object vs the world and vs links, in that
+    order) times scales[srow, t], looked for up to `level`; > 0 if and only if the configuration is valid.
     Writes the link poses of row i to link_pose[i, :], the world centres to m.centres[i, :] (robot spheres,
     link bounds, held spheres, held bound) and counts the evaluation in m.evaluations[i]."""
     m.evaluations[i] = m.evaluations[i] + 1
@@ -140,13 +143,14 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
         for a in range(n_a):
             m.centres[i, held + a] = wp.transform_point(Th, m.attached_local[a])
         m.centres[i, held + n_a] = wp.transform_point(Th, m.attached_bound_local)
-    best = float(m.cap)
+    best = float(level)
+    n_k = m.self_link_pairs.shape[0]
     for l in range(n_l):
         if m.link_sphere_count[l] > 0 and best > 0.0:
             s0 = m.link_sphere_start[l]
             best = _world_radius(m, i, m.centres[i, n_s + l], m.link_bound_radius[l], m.sphere_radius, s0, s0,
-                                 m.link_sphere_count[l], 1.0 / wp.max(m.link_kappa[l], KAPPA_MIN), best)
-    for kp in range(m.self_link_pairs.shape[0]):
+                                 m.link_sphere_count[l], scales[srow, l], best)
+    for kp in range(n_k):
         if best > 0.0:
             la = m.self_link_pairs[kp][0]
             lb = m.self_link_pairs[kp][1]
@@ -155,11 +159,11 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
             best = _pair_radius(m, i, sa0, m.sphere_radius, sa0, m.link_sphere_count[la], m.centres[i, n_s + la],
                                 m.link_bound_radius[la], sb0, m.sphere_radius, sb0, m.link_sphere_count[lb],
                                 m.centres[i, n_s + lb], m.link_bound_radius[lb],
-                                1.0 / wp.max(m.pair_kappa[kp], KAPPA_MIN), best)
+                                scales[srow, n_l + kp], best)
     if n_a > 0 and best > 0.0:
         ch = m.centres[i, held + n_a]
         best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a,
-                             1.0 / wp.max(m.held_kappa, KAPPA_MIN), best)
+                             scales[srow, n_l + n_k], best)
         for v in range(m.attached_vs_links.shape[0]):
             if best > 0.0:
                 l = m.attached_vs_links[v]
@@ -167,7 +171,7 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
                 best = _pair_radius(m, i, held, m.attached_radius, 0, n_a, ch, m.attached_bound_radius, s0,
                                     m.sphere_radius, s0, m.link_sphere_count[l], m.centres[i, n_s + l],
                                     m.link_bound_radius[l],
-                                    1.0 / wp.max(m.held_pair_kappa[v], KAPPA_MIN), best)
+                                    scales[srow, n_l + n_k + 1 + v], best)
     return best
 
 
@@ -177,7 +181,7 @@ def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.arra
     """certified_radius of configuration src[row] (copied to the scratch row q[i])."""
     for j in range(q.shape[1]):
         q[i, j] = src[row, j]
-    return certified_radius(m, q, i, link_pose)
+    return certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
 
 
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
@@ -199,6 +203,12 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
     if lam <= 0.0:
         return True
     h = 1.0 / wp.max(1.0, wp.ceil(wp.max(widest / m.angular_resolution, lam / m.resolution) - 1.0e-9))
+    for term in range(m.term_bounds.shape[0]):  # each term's motion per unit t along this edge [m]
+        rate = float(0.0)
+        for j in range(q.shape[1]):
+            rate += m.term_bounds[term, j] * wp.abs(nodes[rb, j] - nodes[ra, j])
+        m.edge_scale[i, term] = 1.0 / wp.max(rate, 1.0e-9)
+    level = m.cap / lam
     s_ta = _Stack()
     s_ra = _Stack()
     s_tb = _Stack()
@@ -220,7 +230,7 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
                 t = ta + wp.max(reach_a, h)
             for j in range(q.shape[1]):
                 q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
-            r = certified_radius(m, q, i, link_pose) / lam
+            r = certified_radius(m, q, i, link_pose, m.edge_scale, i, level)  # in units of t
             if r <= 0.0:
                 return False
             s_ta[top] = t  # [t, tb] stays below [ta, t] on the stack
@@ -248,7 +258,7 @@ def certified_radius_kernel(
     radius: wp.array(dtype=float),                 # [N] certified radius [m]
 ):
     i = wp.tid()
-    radius[i] = certified_radius(m, q, i, link_pose)
+    radius[i] = certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
 
 
 @wp.kernel(enable_backward=False)
@@ -275,6 +285,7 @@ def scratch(model: CheckModel, rows: int) -> None:
         device = model.lipschitz.device
         width = model.sphere_local.shape[0] + model.link_parent.shape[0] + model.attached_local.shape[0] + 1
         model.evaluations = wp.zeros(rows, dtype=int, device=device)
+        model.edge_scale = wp.zeros((rows, model.term_bounds.shape[0]), dtype=float, device=device)
         model.centres = wp.zeros((rows, width), dtype=wp.vec3, device=device)
 
 

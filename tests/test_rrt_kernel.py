@@ -87,6 +87,10 @@ def test_certified_edges_agree_with_the_checker(robot):
     sampled = checker.edges_valid(qa.astype(np.float32), qb.astype(np.float32))
     assert 0.2 < sampled.mean() < 0.9
     assert (free == sampled).mean() >= 0.98
+    t = np.linspace(0.0, 1.0, 101)[None, :, None]  # edges found free: valid at a fine sampling of their own
+    k = np.flatnonzero(free)[:60]
+    dense = (qa[k, None] + t * (qb[k, None] - qa[k, None])).reshape(-1, robot.dof)
+    assert reference_clearance(robot, world, dense, rigid_with_tcp=rigid(robot)).min() > 0.002 - 2e-4
 
 
 @pytest.mark.parametrize("name", ["shelf/0001", "cage/0001"])

@@ -12,7 +12,7 @@ returned path is already shortcut (`smooth` False: plan_motion validates it as f
 Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
 racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 8192
 on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 64; 0: none), certify [m] (the largest
-certified radius looked for, 0.1: larger steps in free space against less pruning of the checks).
+certified radius looked for, 0.2: larger steps in free space against less pruning of the checks).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, de
 RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify", "local", "sigma")
 RANGE = 0.6  # [rad]
 SHORTCUT_ATTEMPTS = 32
-CERTIFY = 0.1  # [m]
+CERTIFY = 0.2  # [m]
 LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 
@@ -48,10 +48,11 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
         if name in args:
             setattr(m, name, args[name])
     m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
-    scales = motion_scales(checker)
-    for name in ("link_kappa", "pair_kappa", "held_pair_kappa"):
-        setattr(m, name, wp.array(scales[name].astype(np.float32), dtype=float, device=checker.device))
-    m.held_kappa = scales["held_kappa"]
+    bounds = term_bounds(checker)
+    kappa = (bounds / np.asarray(checker.lipschitz)).max(axis=1)
+    m.term_bounds = wp.array(bounds.astype(np.float32), dtype=float, device=checker.device)
+    m.kappa_scale = wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float,
+                             device=checker.device)
     m.threshold, m.cap = float(checker.margin), float(cap)
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
     m.evaluations = None
@@ -59,43 +60,37 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
     return m
 
 
-def motion_scales(checker) -> dict:
-    """The motion scales of kernels/certify.py from the checker's Lipschitz walk
-    (CollisionChecker._lipschitz_bounds) over the checker's bounds L_j (which take the held object in):
-    link_kappa [L] and held_kappa, max_j L_lj / L_j of each link and of the held object, and pair_kappa [K]
-    and held_pair_kappa [V] of the kernel's self-collision link pairs and held-object-vs-link pairs,
-    max_j (L_aj + L_bj) / L_j counting only the joints below the pair's deepest common ancestor link (the
-    others move both parts rigidly together)."""
+def term_bounds(checker) -> np.ndarray:
+    """Per clearance term of kernels/certify.py (L links vs the world, the K self-collision link pairs, the
+    held object vs the world, the V held-object-vs-link pairs of the checker's kernel arguments) the
+    Lipschitz bound [m/rad] of that clearance per joint, shape [T, dof], from the checker's walk
+    (CollisionChecker._lipschitz_bounds): the points of a link (or of the held object) within their reach,
+    moved by the actuated joints from the root down; for a pair, the sum of both parts' bounds counting only
+    the joints below their deepest common ancestor link (the others move both rigidly together)."""
     r, t, args = checker.robot, checker.tables, checker._args  # noqa: SLF001 - the checker's own walk and args
     depth = t.ancestors @ (t.joint_offset + np.abs(r._joint_fixed_values()))  # noqa: SLF001
-    q_index, L, tcp = r._q_index, np.asarray(checker.lipschitz, np.float64), int(r.tcp_index)  # noqa: SLF001
+    q_index, dof, tcp = r._q_index, r.dof, int(r.tcp_index)  # noqa: SLF001
     att = checker.world.attached
     held_reach = 0.0 if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
 
     def bounds(link: int, reach: float, below: int = -1) -> np.ndarray:
-        """Per joint [dof]: the walk's bound for the points within `reach` of `link`'s origin, counting the
-        actuated ancestors of `link` that are not ancestors of `below` (-1: all of them)."""
         a = t.ancestors[link] & (q_index >= 0)
         if below >= 0:
             a &= ~t.ancestors[below]
-        out = np.zeros(len(L))
+        out = np.zeros(dof)
         np.maximum.at(out, q_index[a], reach + depth[link] - depth[a])
         return out
 
-    def common(a: int, b: int) -> int:
+    def pair(a: int, ra: float, b: int, rb: float) -> np.ndarray:
         both = np.flatnonzero(t.ancestors[a] & t.ancestors[b])
-        return int(both[np.argmax(depth[both])]) if len(both) else -1
+        c = int(both[np.argmax(depth[both])]) if len(both) else -1
+        return bounds(a, ra, c) + bounds(b, rb, c)
 
-    def pair(a: int, ra: float, b: int, rb: float) -> float:
-        c = common(a, b)
-        return float(((bounds(a, ra, c) + bounds(b, rb, c)) / L).max())
-
-    link_kappa = np.array([(bounds(l, t.reach[l]) / L).max() for l in range(len(t.reach))])
-    pairs = args["self_link_pairs"].numpy().reshape(-1, 2)
-    vs = args["attached_vs_links"].numpy()
-    return {"link_kappa": link_kappa, "held_kappa": float((bounds(tcp, held_reach) / L).max()),
-            "pair_kappa": np.array([pair(a, t.reach[a], b, t.reach[b]) for a, b in pairs]),
-            "held_pair_kappa": np.array([pair(tcp, held_reach, int(l), t.reach[l]) for l in vs])}
+    rows = [bounds(l, t.reach[l]) for l in range(len(t.reach))]
+    rows += [pair(int(a), t.reach[a], int(b), t.reach[b]) for a, b in args["self_link_pairs"].numpy().reshape(-1, 2)]
+    rows.append(bounds(tcp, held_reach))
+    rows += [pair(tcp, held_reach, int(l), t.reach[l]) for l in args["attached_vs_links"].numpy()]
+    return np.array(rows)
 
 
 def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
