@@ -9,10 +9,16 @@ the time left allows at the rate measured so far), so the deadline is checked be
 stays on the device between launches, so the path does not depend on how the iterations were split. The
 returned path is already shortcut (`smooth` False: plan_motion validates it as final, with one check).
 
+Sampling: a fraction `local` of the samples is drawn around the root of the tree that extends (normal,
+`sigma` per joint, clipped to the limits), the rest uniformly: start and goal often sit in narrow places
+(a shelf compartment, a cage) that uniform samples rarely reach; on bookshelf problems of the published set
+40 % at 0.5 rad found paths 5-100 times sooner than uniform sampling alone.
+
 Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
-racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 8192
-on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 64; 0: none), certify [m] (the largest
-certified radius looked for, 0.2: larger steps in free space against less pruning of the checks).
+racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 32768
+on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), certify [m] (the largest
+certified radius looked for, 0.2: larger steps in free space against less pruning of the checks), local
+(0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
 """
 
 from __future__ import annotations
@@ -94,7 +100,8 @@ def term_bounds(checker) -> np.ndarray:
 
 
 def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
-    """The robot's search arrays for this size, allocated once and reused by later searches."""
+    """The robot's search arrays for this size, allocated once and reused by later searches (so, as the
+    checker's buffers, not to be used from several threads at once)."""
     per_robot = _STATES.setdefault(robot, {})
     key = (pairs, capacity)
     if key not in per_robot:
@@ -108,14 +115,32 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     """RRT-Connect in one kernel launch per batch of iterations, then shortcutting in one launch (module
     docstring). Raises PlanningTimeoutError at the deadline, NoPathError when every tree pair is full."""
     robot, t0 = problem.robot, time.perf_counter()
-    step = float(problem.option("range", RANGE))
     pairs = int(problem.option("pairs", default_batch(robot.device, 1, 64)))
     capacity = int(problem.option("max_nodes", default_batch(robot.device, 32768, 4096)))
     model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)), rows=pairs)
-    lim = robot.joint_limits
-    lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=robot.device)
-    upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=robot.device)
     state = _state(robot, pairs, capacity)
+    winner, launches = _search(problem, model, state)
+    path, nodes = _path(state, winner, problem)
+    t_search = time.perf_counter() - t0
+    attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
+    raw, searched = len(path), int(model.evaluations.numpy().sum())
+    if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
+        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
+    stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
+             "pairs": pairs, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
+             "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
+             "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
+    return PlannerOutput(path, smooth=False, stats=stats)
+
+
+def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
+    """Launches search iterations until a tree pair connects: (the winning pair, launches). Each launch runs
+    at most as many iterations as the time left allows at the rate measured so far (and 8, 16, ... 1024)."""
+    lim, device, t0 = problem.robot.joint_limits, problem.robot.device, time.perf_counter()
+    lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=device)
+    upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=device)
+    options = dict(seed=problem.seed, step=float(problem.option("range", RANGE)),
+                   local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
     rrt_connect.reset(state, problem.q_start, problem.q_goal)
     per_launch, done, launches = FIRST_LAUNCH, 0, 0
     while True:
@@ -123,30 +148,18 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
         if left < 0:
             raise PlanningTimeoutError(f"rrtc: time budget ran out before a path was found ({done} iterations "
                                        f"per pair, {launches} launches)")
-        if done:  # no more iterations than the time left allows at the rate so far
+        if done:
             rate = (time.perf_counter() - t0) / done
             per_launch = int(max(1, min(per_launch, left / max(rate, 1e-9))))
-        rrt_connect.run(state, model, lower, upper, seed=problem.seed, step=step, iterations=per_launch,
-                        local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
+        rrt_connect.run(state, model, lower, upper, iterations=per_launch, **options)
         launches += 1
         done += per_launch
         per_launch = min(2 * per_launch, MAX_LAUNCH)
         winner = int(state.found.numpy()[0])
         if winner != int(rrt_connect.NO_PAIR):
-            break
+            return winner, launches
         if (state.status.numpy()[:, 0] == int(rrt_connect.FULL)).all():
-            raise NoPathError(f"rrtc: no path within {capacity} nodes per tree ({pairs} tree pairs)")
-    path, nodes = _path(state, winner, problem)
-    t_search = time.perf_counter() - t0
-    attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
-    raw, searched = len(path), int(model.evaluations.numpy().sum())
-    if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
-        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
-    stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes,
-             "kernel_launches": launches, "pairs": pairs, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
-             "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
-             "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
-    return PlannerOutput(path, smooth=False, stats=stats)
+            raise NoPathError(f"rrtc: no path within {state.capacity} nodes per tree ({state.pairs} tree pairs)")
 
 
 def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem) -> tuple[np.ndarray, int]:
