@@ -23,6 +23,7 @@ certified radius looked for, 0.2: larger steps in free space against less prunin
 
 from __future__ import annotations
 
+import collections
 import time
 import weakref
 
@@ -42,28 +43,58 @@ LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
+MODEL_CACHE = 4
+_MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker._args) -> (its args, CheckModel)
+_BOUNDS: dict = {}  # (id(tables), held reach, id(pairs), id(vs links)) -> (tables, term_bounds)
 
 
 def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
     """The CheckModel of a CollisionChecker: its kernel arguments (robot, held object, world), Lipschitz
     bounds, margin (collision at clearance <= margin) and resolution; certified radii capped at `cap` [m];
-    evaluation counters for `rows` scratch rows (threads)."""
-    m = certify.CheckModel()
+    zeroed evaluation counters and scratch for `rows` threads. Built once per checker and its `with_margin`
+    copies (they share the kernel arguments; building takes milliseconds, most of a short search) and
+    cached for the last MODEL_CACHE checkers."""
     args = checker._args  # noqa: SLF001 - the checker's kernel arguments are the one collision model
+    hit = _MODELS.get(id(args))
+    if hit is None or hit[0] is not args:
+        hit = _MODELS[id(args)] = (args, _build_model(checker, args))
+        while len(_MODELS) > MODEL_CACHE:
+            _MODELS.popitem(last=False)
+    _MODELS.move_to_end(id(args))
+    m = hit[1]
+    m.threshold, m.cap = float(checker.margin), float(cap)
+    m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
+    certify.scratch(m, rows)
+    m.evaluations.zero_()
+    return m
+
+
+def _build_model(checker, args: dict) -> certify.CheckModel:
+    m = certify.CheckModel()
     for name in certify.CheckModel.vars:
         if name in args:
             setattr(m, name, args[name])
     m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
-    bounds = term_bounds(checker)
+    bounds = _cached_term_bounds(checker, args)
     kappa = (bounds / np.asarray(checker.lipschitz)).max(axis=1)
     m.term_bounds = wp.array(bounds.astype(np.float32), dtype=float, device=checker.device)
     m.kappa_scale = wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float,
                              device=checker.device)
-    m.threshold, m.cap = float(checker.margin), float(cap)
-    m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
     m.evaluations = None
-    certify.scratch(m, rows)
     return m
+
+
+def _cached_term_bounds(checker, args: dict) -> np.ndarray:
+    """term_bounds, computed once per robot tables, held-object reach and pair lists."""
+    att = checker.world.attached
+    reach = None if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
+    key = (id(checker.tables), reach, id(args["self_link_pairs"]), id(args["attached_vs_links"]))
+    hit = _BOUNDS.get(key)
+    if hit is None or hit[0] is not checker.tables:
+        hit = _BOUNDS[key] = (checker.tables, term_bounds(checker))
+        while len(_BOUNDS) > 4 * MODEL_CACHE:
+            _BOUNDS.pop(next(iter(_BOUNDS)))
+    return hit[1]
 
 
 def term_bounds(checker) -> np.ndarray:
