@@ -31,6 +31,7 @@ from .certify import CheckModel, edge_free, row_radius
 RUNNING = wp.constant(0)
 CONNECTED = wp.constant(1)
 FULL = wp.constant(2)
+BLOCKED = wp.constant(3)  # the start or the goal is in collision at the model's threshold
 NO_PAIR = wp.constant(2147483647)
 
 
@@ -85,7 +86,7 @@ def rrt_connect_kernel(
     count: wp.array2d(dtype=int),                  # [pairs, 2] nodes per tree
     iteration: wp.array(dtype=int),                # [pairs] iterations done
     rng: wp.array(dtype=wp.uint32),                # [pairs] RNG state (set in a pair's first iteration)
-    status: wp.array2d(dtype=int),                 # [pairs, 3] RUNNING/CONNECTED/FULL, start-tree node, goal-tree node
+    status: wp.array2d(dtype=int),                 # [pairs, 3] RUNNING/CONNECTED/FULL/BLOCKED, start-, goal-tree node
     found: wp.array(dtype=int),                    # [1] lowest pair index that connected, NO_PAIR before
     # Scratch:
     q: wp.array2d(dtype=float),                    # [pairs, dof]
@@ -106,6 +107,9 @@ def rrt_connect_kernel(
             state = wp.rand_init(seed, p)
             radius[root0] = row_radius(m, nodes, root0, q, p, link_pose)
             radius[root1] = row_radius(m, nodes, root1, q, p, link_pose)
+            if radius[root0] <= 0.0 or radius[root1] <= 0.0:
+                status[p, 0] = BLOCKED
+                break
             if edge_free(m, nodes, root0, root1, radius[root0], radius[root1], q, p, link_pose):
                 status[p, 0] = CONNECTED
                 status[p, 1] = -1  # the direct edge

@@ -167,3 +167,5 @@ def test_walled_off_goal_fails_with_a_named_error(robot_cpu):
     with pytest.raises(PlanningTimeoutError, match="rrtc: time budget ran out"):
         rrt_connect_kernel(problem(robot_cpu, world, qs, qg, budget=0.3))
     assert time.perf_counter() - t0 < 0.3 + 0.25  # the deadline is kept to within a launch
+    with pytest.raises(NoPathError, match="the start or the goal is in collision"):  # the probe is 2 cm from a wall
+        rrt_connect_kernel(problem(robot_cpu, world, qg, qs, margin=0.5))

@@ -189,7 +189,11 @@ def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connec
         winner = int(state.found.numpy()[0])
         if winner != int(rrt_connect.NO_PAIR):
             return winner, launches
-        if (state.status.numpy()[:, 0] == int(rrt_connect.FULL)).all():
+        status = state.status.numpy()[:, 0]
+        if (status == int(rrt_connect.BLOCKED)).any():
+            raise NoPathError(f"rrtc: the start or the goal is in collision at the planning margin "
+                              f"({1000 * problem.checker.margin:.1f} mm)")
+        if (status == int(rrt_connect.FULL)).all():
             raise NoPathError(f"rrtc: no path within {state.capacity} nodes per tree ({state.pairs} tree pairs)")
 
 
