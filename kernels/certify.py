@@ -15,8 +15,9 @@ the fixed base link is 0, of the hand about 0.9), so its clearance d to a fixed 
 most kappa_l sum_j L_j |dq_j|. A clearance between two moving parts a, b (self-collision, held object vs
 robot) depends only on the joints below their deepest common ancestor link (the others move both rigidly
 together) and shrinks by at most kappa_ab times it, kappa_ab = max_j (L_aj + L_bj) / L_j over those
-joints (at most 2): r = min(min_world (d - threshold) / kappa_l, min_pairs (d - threshold) / kappa_ab), capped at `cap` [m] (the kernel only looks closer than
-`cap`, pruning links by their bounding spheres at that level). r > 0 if and only if the configuration is
+joints (at most 2): r = min(min_world (d - threshold) / kappa_l, min_pairs (d - threshold) / kappa_ab),
+capped at `cap` [m] (the kernel only looks closer than `cap`, pruning links by their bounding spheres at
+that level). r > 0 if and only if the configuration is
 valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact collision checking of robot
 paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
 
@@ -48,8 +49,9 @@ class CheckModel:
     names); lipschitz [dof] [m/rad]; term_bounds [T, dof] [m/rad]: per term (L links vs the world, K
     self-collision pairs, the held object vs the world, V held-object-vs-link pairs) the Lipschitz bound of
     its clearance per joint; kappa_scale [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 /
-    each term's motion per unit t along the edge a row checks; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations:
-    a counter per scratch row that certified_radius increments (one row per thread)."""
+    each term's motion per unit t along the edge a row checks; threshold, cap, resolution [m];
+    angular_resolution [rad]; evaluations: a counter per scratch row that certified_radius increments (one
+    row per thread)."""
 
     base_pose: wp.transform
     link_parent: wp.array(dtype=int)
