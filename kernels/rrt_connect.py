@@ -12,8 +12,9 @@ A launch runs at most `iterations` iterations per pair and keeps all state (node
 radii, node counts, iteration counts, RNG states) in device arrays, so the host can launch again until a
 pair connects or its deadline passes; the result does not depend on how iterations are split among
 launches. A pair that connects stores its ends and lowers `found` to its index (atomic min); the other
-pairs stop at their next iteration (on a GPU many pairs race and the first connection wins, on the CPU the
-threads run one after another, so pair 0 decides and a seed gives one result).
+pairs stop at their next iteration (on a GPU many pairs race and the first connection wins; on the CPU the
+threads run one after another, each its whole launch, so the first pair in index order that connects within
+a launch wins, and a seed gives one result).
 
 Node rows: pair p, tree t (0 grows from the start, 1 from the goal), node k is row (2 p + t) capacity + k
 of `nodes` [pairs * 2 * capacity, dof]; tree roots (k = 0) are set by the host (`reset`).

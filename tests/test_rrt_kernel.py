@@ -169,3 +169,29 @@ def test_walled_off_goal_fails_with_a_named_error(robot_cpu):
     assert time.perf_counter() - t0 < 0.3 + 0.25  # the deadline is kept to within a launch
     with pytest.raises(NoPathError, match="the start or the goal is in collision"):  # the probe is 2 cm from a wall
         rrt_connect_kernel(problem(robot_cpu, world, qg, qs, margin=0.5))
+
+
+def test_path_does_not_depend_on_how_iterations_are_split(robot_cpu, monkeypatch):
+    """The search state stays on the device between launches: 1, 2, 3, 3, ... iterations per launch give the
+    path that 8, 16, ... give."""
+    from tiptop_warp.planning.motion import rrt_kernel
+
+    world, qs, qg = load(robot_cpu, "cage/0001")
+    a = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=2, shortcut=0))
+    monkeypatch.setattr(rrt_kernel, "FIRST_LAUNCH", 1)
+    monkeypatch.setattr(rrt_kernel, "MAX_LAUNCH", 3)
+    b = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=2, shortcut=0))
+    assert b.stats["kernel_launches"] > a.stats["kernel_launches"] and b.stats["iterations"] == a.stats["iterations"]
+    np.testing.assert_array_equal(a.path, b.path)
+
+
+def test_several_tree_pairs_race_and_one_wins(robot_cpu):
+    """Four pairs in one launch (the GPU layout; on the CPU the threads run one after another, so the first
+    pair that connects in a launch wins, the same one every time): a valid path, the same for the same seed."""
+    world, qs, qg = load(robot_cpu, "cage/0001")
+    a = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=4, shortcut=0, pairs=4))
+    b = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=4, shortcut=0, pairs=4))
+    assert a.stats["pairs"] == 4 and 0 <= a.stats["winner"] < 4
+    np.testing.assert_array_equal(a.path, b.path)
+    np.testing.assert_array_equal(a.path[[0, -1]], np.stack([qs, qg]))
+    assert reference_clearance(robot_cpu, world, dense_polyline(a.path), rigid_with_tcp=rigid(robot_cpu)).min() > 0

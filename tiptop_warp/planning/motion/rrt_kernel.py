@@ -158,7 +158,7 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
         path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
     stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
-             "pairs": pairs, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
+             "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
              "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
              "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
     return PlannerOutput(path, smooth=False, stats=stats)
