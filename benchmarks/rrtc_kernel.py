@@ -18,7 +18,6 @@ import collections
 import time
 
 import numpy as np
-
 import warp as wp
 
 from tiptop_warp.kernels import certify

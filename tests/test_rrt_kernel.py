@@ -8,16 +8,16 @@ import time
 import numpy as np
 import pytest
 import warp as wp
+from conftest import random_configurations
 
 from tiptop_warp.errors import NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify
 from tiptop_warp.planning.motion import CollisionChecker, plan_motion
-from tiptop_warp.planning.motion.problem import MotionProblem
+from tiptop_warp.planning.motion.problem import MotionProblem, path_length
 from tiptop_warp.planning.motion.reference import reference_clearance
 from tiptop_warp.planning.motion.rrt_kernel import check_model, rrt_connect_kernel, shortcut_path
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
 from tiptop_warp.planning.world import Box, PlanningWorld, SphereSet
-from conftest import random_configurations
 
 PROBLEMS = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "motion_problems")
 
@@ -106,8 +106,7 @@ def test_kernel_path_is_collision_free_and_joins_the_ends(robot, name):
     assert prob.checker.path_valid(path)
     short = shortcut_path(check_model(prob.checker), path, seed=0, attempts=64)
     np.testing.assert_array_equal(short[[0, -1]], path[[0, -1]])
-    length = lambda p: np.linalg.norm(np.diff(p, axis=0), axis=1).sum()
-    assert length(short) <= length(path) + 1e-6 and len(short) <= len(path)
+    assert path_length(short) <= path_length(path) + 1e-6 and len(short) <= len(path)
     assert reference_clearance(robot, world, dense_polyline(short), rigid_with_tcp=rigid(robot)).min() > 0.0
     assert prob.checker.path_valid(short)
 

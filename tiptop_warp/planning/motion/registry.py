@@ -3,9 +3,10 @@
 Built in: "rrtc" (RRT-Connect and its shortcutting inside Warp kernels, rrt_kernel.py), "rrtc_host" (the
 RRT-Connect on the host, rrt.py: the reference it is compared with), "rrtstar" (RRT*), "prm" (lazy PRM).
 "trajopt" is looked up lazily in tiptop_warp.planning.motion.trajopt (its module-level `PLANNER` PlannerSpec, or
-a function `plan_trajopt(problem)`), so importing Warp's optimizer waits until it is asked for; `register_planner` adds or replaces any other. Each
-spec names the options it reads, and plan_motion rejects any other (`PlannerSpec.check_options`). "auto" tries the
-planners of `auto_order(device)` that are available, in order, each on the time left.
+a function `plan_trajopt(problem)`), so importing Warp's optimizer waits until it is asked for;
+`register_planner` adds or replaces any other. Each spec names the options it reads, and plan_motion rejects
+any other (`PlannerSpec.check_options`). "auto" tries the planners of `auto_order(device)` that are available,
+in order, each on the time left.
 
 Why the order depends on the device: trajectory optimization runs K seeds x T waypoints x iterations, wide
 data-parallel work that a GPU does in a few CUDA-graph launches but the CPU runs one thread after another,
