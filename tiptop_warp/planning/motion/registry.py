@@ -1,17 +1,20 @@
 """Planner registry: name -> planner function `plan(problem: MotionProblem) -> PlannerOutput`.
 
-Built in: "rrtc" (RRT-Connect), "rrtstar" (RRT*), "prm" (lazy PRM). "trajopt" is looked up lazily in
-tiptop_warp.planning.motion.trajopt (its module-level `PLANNER` PlannerSpec, or a function `plan_trajopt(problem)`),
-so importing Warp's optimizer waits until it is asked for; `register_planner` adds or replaces any other. Each
-spec names the options it reads, and plan_motion rejects any other (`PlannerSpec.check_options`). "auto" tries the
-planners of `auto_order(device)` that are available, in order, each on the time left.
+Built in: "rrtc" (RRT-Connect and its shortcutting inside Warp kernels, rrt_kernel.py), "rrtc_host" (the
+RRT-Connect on the host, rrt.py: the reference it is compared with), "rrtstar" (RRT*), "prm" (lazy PRM).
+"trajopt" is looked up lazily in tiptop_warp.planning.motion.trajopt (its module-level `PLANNER` PlannerSpec, or
+a function `plan_trajopt(problem)`), so importing Warp's optimizer waits until it is asked for;
+`register_planner` adds or replaces any other. Each spec names the options it reads, and plan_motion rejects
+any other (`PlannerSpec.check_options`). "auto" tries the planners of `auto_order(device)` that are available,
+in order, each on the time left.
 
 Why the order depends on the device: trajectory optimization runs K seeds x T waypoints x iterations, wide
 data-parallel work that a GPU does in a few CUDA-graph launches but the CPU runs one thread after another,
 while RRT-Connect checks few configurations (a handful of short edges per pass). On the CPU rrtc is much the
 faster: on the first 20 problems of benchmarks/motion_problems, a median of 19 ms per timed trajectory against
 125 ms for trajopt (6.5 times; 15 times before trajopt's analytic gradients), so there rrtc goes first and
-trajopt is the fallback. On a GPU both took about the same time (H200: 54 ms trajopt, 58 ms rrtc, before the
+trajopt is the fallback (that comparison predates the in-kernel rrtc, which is several times faster again on
+the CPU: benchmarks/rrtc_kernel.py). On a GPU both took about the same time (H200: 54 ms trajopt, 58 ms rrtc, before the
 host-overhead work) and trajopt's blended motions are smoother, so trajopt goes first and rrtc is the fallback.
 """
 
@@ -102,10 +105,12 @@ def planner_names() -> list[str]:
 
 
 def _register_builtin() -> None:
-    from tiptop_warp.planning.motion import prm, rrt
+    from tiptop_warp.planning.motion import prm, rrt, rrt_kernel
 
-    register_planner("rrtc", rrt.rrt_connect, description="RRT-Connect, batched extensions",
-                     options=rrt.RRT_CONNECT_OPTIONS)
+    register_planner("rrtc", rrt_kernel.rrt_connect_kernel, description="RRT-Connect and shortcutting inside "
+                     "Warp kernels, certified edge checks", options=rrt_kernel.RRTC_OPTIONS)
+    register_planner("rrtc_host", rrt.rrt_connect, description="RRT-Connect on the host, batched extensions "
+                     "(the reference of rrtc)", options=rrt.RRT_CONNECT_OPTIONS)
     register_planner("rrtstar", rrt.rrt_star, description="RRT*, k-nearest, batched edge checks",
                      options=rrt.RRT_STAR_OPTIONS)
     register_planner("prm", prm.lazy_prm, description="lazy PRM, batched samples and edge checks",

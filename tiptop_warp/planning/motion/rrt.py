@@ -1,4 +1,5 @@
-"""RRT-Connect (the fallback planner) and RRT*, with batched collision checks.
+"""RRT-Connect on the host (registered as "rrtc_host": the reference of the in-kernel "rrtc" of
+rrt_kernel.py) and RRT*, with batched collision checks.
 
 Both grow trees of joint configurations on the host (NumPy) and hand every edge check to the batched
 CollisionChecker. RRT-Connect extends `batch` random samples per iteration and checks, in one kernel pass,
@@ -90,9 +91,9 @@ def rrt_connect(problem: MotionProblem) -> PlannerOutput:
     it = 0
     while True:
         it += 1
-        problem.check_deadline("rrtc", f"{it} iterations, {trees[0].n} + {trees[1].n} nodes")
+        problem.check_deadline("rrtc_host", f"{it} iterations, {trees[0].n} + {trees[1].n} nodes")
         if trees[0].n + trees[1].n > max_nodes:
-            raise NoPathError(f"rrtc: no path within {max_nodes} tree nodes ({it} iterations)")
+            raise NoPathError(f"rrtc_host: no path within {max_nodes} tree nodes ({it} iterations)")
         ta, tb = trees[a], trees[1 - a]
         q_rand = uniform_samples(problem.robot, rng, batch)
         near = ta.nearest(q_rand)

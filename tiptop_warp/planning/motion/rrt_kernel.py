@@ -1,0 +1,241 @@
+"""RRT-Connect searched and shortcut inside Warp kernels (kernels/rrt_connect.py, kernels/shortcut.py): the
+planner registered as "rrtc". The host only launches, watches the deadline and reads the path back.
+
+The kernels check configurations and edges with kernels/certify.py against the problem checker's robot,
+held object and world, at its margin (which includes plan_motion's planning buffer) and never more coarsely
+than its resolution, so plan_motion's validation of the path at that resolution passes. A search launch runs
+at most a bounded number of iterations per tree pair (8 at first, doubling up to 1024, and never more than
+the time left allows at the rate measured so far), so the deadline is checked between launches; the state
+stays on the device between launches, so the path does not depend on how the iterations were split. The
+returned path is already shortcut (`smooth` False: plan_motion validates it as final, with one check).
+
+Sampling: a fraction `local` of the samples is drawn around the root of the tree that extends (normal,
+`sigma` per joint, clipped to the limits), the rest uniformly: start and goal often sit in narrow places
+(a shelf compartment, a cage) that uniform samples rarely reach; on bookshelf problems of the published set
+40 % at 0.5 rad found paths 5-100 times sooner than uniform sampling alone.
+
+Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
+racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 32768
+on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), certify [m] (the largest
+certified radius looked for, 0.2: larger steps in free space against less pruning of the checks), local
+(0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
+"""
+
+from __future__ import annotations
+
+import collections
+import time
+import weakref
+
+import numpy as np
+import warp as wp
+
+from tiptop_warp.errors import NoPathError, PlanningTimeoutError
+from tiptop_warp.kernels import certify, rrt_connect
+from tiptop_warp.kernels import shortcut as kshortcut
+from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
+
+RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify", "local", "sigma")
+RANGE = 0.6  # [rad]
+SHORTCUT_ATTEMPTS = 32
+CERTIFY = 0.2  # [m]
+LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
+FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
+
+_STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
+MODEL_CACHE = 4
+_MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker._args) -> (its args, CheckModel)
+_BOUNDS: dict = {}  # (id(tables), held reach, id(pairs), id(vs links)) -> (tables, term_bounds)
+
+
+def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
+    """The CheckModel of a CollisionChecker: its kernel arguments (robot, held object, world), Lipschitz
+    bounds, margin (collision at clearance <= margin) and resolution; certified radii capped at `cap` [m];
+    zeroed evaluation counters and scratch for `rows` threads. Built once per checker and its `with_margin`
+    copies (they share the kernel arguments; building takes milliseconds, most of a short search) and
+    cached for the last MODEL_CACHE checkers."""
+    args = checker._args  # noqa: SLF001 - the checker's kernel arguments are the one collision model
+    hit = _MODELS.get(id(args))
+    if hit is None or hit[0] is not args:
+        hit = _MODELS[id(args)] = (args, _build_model(checker, args))
+        while len(_MODELS) > MODEL_CACHE:
+            _MODELS.popitem(last=False)
+    _MODELS.move_to_end(id(args))
+    m = hit[1]
+    m.threshold, m.cap = float(checker.margin), float(cap)
+    m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
+    certify.scratch(m, rows)
+    m.evaluations.zero_()
+    return m
+
+
+def _build_model(checker, args: dict) -> certify.CheckModel:
+    m = certify.CheckModel()
+    for name in certify.CheckModel.vars:
+        if name in args:
+            setattr(m, name, args[name])
+    m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
+    bounds = _cached_term_bounds(checker, args)
+    kappa = (bounds / np.asarray(checker.lipschitz)).max(axis=1)
+    m.term_bounds = wp.array(bounds.astype(np.float32), dtype=float, device=checker.device)
+    m.kappa_scale = wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float,
+                             device=checker.device)
+    m.evaluations = None
+    return m
+
+
+def _cached_term_bounds(checker, args: dict) -> np.ndarray:
+    """term_bounds, computed once per robot tables, held-object reach and pair lists."""
+    att = checker.world.attached
+    reach = None if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
+    key = (id(checker.tables), reach, id(args["self_link_pairs"]), id(args["attached_vs_links"]))
+    hit = _BOUNDS.get(key)
+    if hit is None or hit[0] is not checker.tables:
+        hit = _BOUNDS[key] = (checker.tables, term_bounds(checker))
+        while len(_BOUNDS) > 4 * MODEL_CACHE:
+            _BOUNDS.pop(next(iter(_BOUNDS)))
+    return hit[1]
+
+
+def term_bounds(checker) -> np.ndarray:
+    """Per clearance term of kernels/certify.py (L links vs the world, the K self-collision link pairs, the
+    held object vs the world, the V held-object-vs-link pairs of the checker's kernel arguments) the
+    Lipschitz bound [m/rad] of that clearance per joint, shape [T, dof], from the checker's walk
+    (CollisionChecker._lipschitz_bounds): the points of a link (or of the held object) within their reach,
+    moved by the actuated joints from the root down; for a pair, the sum of both parts' bounds counting only
+    the joints below their deepest common ancestor link (the others move both rigidly together)."""
+    r, t, args = checker.robot, checker.tables, checker._args  # noqa: SLF001 - the checker's own walk and args
+    depth = t.ancestors @ (t.joint_offset + np.abs(r._joint_fixed_values()))  # noqa: SLF001
+    q_index, dof, tcp = r._q_index, r.dof, int(r.tcp_index)  # noqa: SLF001
+    att = checker.world.attached
+    held_reach = 0.0 if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
+
+    def bounds(link: int, reach: float, below: int = -1) -> np.ndarray:
+        a = t.ancestors[link] & (q_index >= 0)
+        if below >= 0:
+            a &= ~t.ancestors[below]
+        out = np.zeros(dof)
+        np.maximum.at(out, q_index[a], reach + depth[link] - depth[a])
+        return out
+
+    def pair(a: int, ra: float, b: int, rb: float) -> np.ndarray:
+        both = np.flatnonzero(t.ancestors[a] & t.ancestors[b])
+        c = int(both[np.argmax(depth[both])]) if len(both) else -1
+        return bounds(a, ra, c) + bounds(b, rb, c)
+
+    rows = [bounds(l, t.reach[l]) for l in range(len(t.reach))]
+    rows += [pair(int(a), t.reach[a], int(b), t.reach[b]) for a, b in args["self_link_pairs"].numpy().reshape(-1, 2)]
+    rows.append(bounds(tcp, held_reach))
+    rows += [pair(tcp, held_reach, int(l), t.reach[l]) for l in args["attached_vs_links"].numpy()]
+    return np.array(rows)
+
+
+def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
+    """The robot's search arrays for this size, allocated once and reused by later searches (so, as the
+    checker's buffers, not to be used from several threads at once)."""
+    per_robot = _STATES.setdefault(robot, {})
+    key = (pairs, capacity)
+    if key not in per_robot:
+        per_robot.clear()
+        per_robot[key] = rrt_connect.RRTConnectState.allocate(pairs=pairs, capacity=capacity, dof=robot.dof,
+                                                                links=len(robot.link_names), device=robot.device)
+    return per_robot[key]
+
+
+def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
+    """RRT-Connect in one kernel launch per batch of iterations, then shortcutting in one launch (module
+    docstring). Raises PlanningTimeoutError at the deadline, NoPathError when every tree pair is full."""
+    robot, t0 = problem.robot, time.perf_counter()
+    pairs = int(problem.option("pairs", default_batch(robot.device, 1, 64)))
+    capacity = int(problem.option("max_nodes", default_batch(robot.device, 32768, 4096)))
+    model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)), rows=pairs)
+    state = _state(robot, pairs, capacity)
+    winner, launches = _search(problem, model, state)
+    path, nodes = _path(state, winner, problem)
+    t_search = time.perf_counter() - t0
+    attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
+    raw, searched = len(path), int(model.evaluations.numpy().sum())
+    if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
+        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
+    stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
+             "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
+             "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
+             "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
+    return PlannerOutput(path, smooth=False, stats=stats)
+
+
+def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
+    """Launches search iterations until a tree pair connects: (the winning pair, launches). Each launch runs
+    at most as many iterations as the time left allows at the rate measured so far (and 8, 16, ... 1024)."""
+    lim, device, t0 = problem.robot.joint_limits, problem.robot.device, time.perf_counter()
+    lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=device)
+    upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=device)
+    options = dict(seed=problem.seed, step=float(problem.option("range", RANGE)),
+                   local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
+    rrt_connect.reset(state, problem.q_start, problem.q_goal)
+    per_launch, done, launches = FIRST_LAUNCH, 0, 0
+    while True:
+        left = problem.time_left()
+        if left < 0:
+            raise PlanningTimeoutError(f"rrtc: time budget ran out before a path was found ({done} iterations "
+                                       f"per pair, {launches} launches)")
+        if done:
+            rate = (time.perf_counter() - t0) / done
+            per_launch = int(max(1, min(per_launch, left / max(rate, 1e-9))))
+        rrt_connect.run(state, model, lower, upper, iterations=per_launch, **options)
+        launches += 1
+        done += per_launch
+        per_launch = min(2 * per_launch, MAX_LAUNCH)
+        winner = int(state.found.numpy()[0])
+        if winner != int(rrt_connect.NO_PAIR):
+            return winner, launches
+        status = state.status.numpy()[:, 0]
+        if (status == int(rrt_connect.BLOCKED)).any():
+            raise NoPathError(f"rrtc: the start or the goal is in collision at the planning margin "
+                              f"({1000 * problem.checker.margin:.1f} mm)")
+        if (status == int(rrt_connect.FULL)).all():
+            raise NoPathError(f"rrtc: no path within {state.capacity} nodes per tree ({state.pairs} tree pairs)")
+
+
+def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem) -> tuple[np.ndarray, int]:
+    """The winning pair's path start -> goal [M, dof] (float64, exact endpoints) and its two trees' size."""
+    cap = state.capacity
+    status = state.status.numpy()[pair]
+    count = state.count.numpy()[pair]
+    if status[1] < 0:
+        return np.stack([problem.q_start, problem.q_goal]), int(count.sum())
+    rows = slice(2 * pair * cap, (2 * pair + 2) * cap)
+    nodes = state.nodes[rows].numpy()  # on the CPU a view of the device array, not a copy
+    parent = state.parent[rows].numpy()
+
+    def chain(tree: int, k: int) -> list[int]:
+        out = []
+        while k >= 0:
+            out.append(tree * cap + k)
+            k = int(parent[tree * cap + k])
+        return out[::-1]
+
+    rows0, rows1 = chain(0, int(status[1])), chain(1, int(status[2]))
+    path = nodes[rows0 + rows1[::-1][1:]].astype(np.float64)  # the joining node is in both trees
+    path[0], path[-1] = problem.q_start, problem.q_goal
+    return path, int(count.sum())
+
+
+def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int) -> np.ndarray:
+    """`path` [M, dof] shortened by kernels/shortcut.py (`attempts` random shortcuts, then bypasses); endpoints
+    kept exact (float64)."""
+    device = model.lipschitz.device
+    dof = path.shape[1]
+    buf = np.zeros((len(path) + attempts + 1, dof), np.float32)
+    buf[:len(path)] = path
+    d_path = wp.array(buf, dtype=float, device=device)
+    length = wp.array([len(path)], dtype=int, device=device)
+    n_links = model.link_parent.shape[0]
+    kshortcut.shortcut(model, d_path, length, wp.zeros(len(buf), dtype=float, device=device),
+                       wp.zeros((2, dof), dtype=float, device=device), wp.zeros((1, dof), dtype=float, device=device),
+                       wp.zeros((1, n_links), dtype=wp.transform, device=device), seed=seed, attempts=attempts)
+    out = d_path.numpy()[:int(length.numpy()[0])].astype(np.float64)
+    out[0], out[-1] = path[0], path[-1]
+    out = out[np.concatenate([[True], np.abs(np.diff(out, axis=0)).max(axis=1) > 1e-9])]
+    out[-1] = path[-1]  # a last waypoint equal to the goal was dropped: the one before it is the goal
+    return out
