@@ -101,8 +101,9 @@ def test_bad_numbers_are_refused_before_any_work(argv, words, capsys, no_work):
     ("rrtc", "range=0", ["'range'", "got 0"]),
     ("rrtc", "range=-1", ["'range'", "got -1"]),
     ("rrtc", "range=.nan", ["'range'", "got nan"]),
-    ("rrtc", "batch=0", ["option 'batch' of planner 'rrtc' must be an integer >= 1, got 0"]),
-    ("rrtc", "batch=2.5", ["'batch'", "integer"]),
+    ("rrtc_host", "batch=0", ["option 'batch' of planner 'rrtc_host' must be an integer >= 1, got 0"]),
+    ("rrtc", "pairs=0", ["option 'pairs' of planner 'rrtc' must be an integer >= 1, got 0"]),
+    ("rrtc_host", "batch=2.5", ["'batch'", "integer"]),
     ("rrtc", "range=true", ["'range'", "got True"]),  # a bool is no number
     ("auto", "range=abc", ["option 'range' of planner 'rrtc'"]),  # auto: checked by the planner that reads it
     ("rrtstar", "refine_iterations=-1", ["'refine_iterations'"]),
