@@ -179,13 +179,14 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     res = plan_motion(robot_cpu, world, *pair, planner="rrtc", checker=checker)
     s = res.stats
     assert s["transfers"] == 2 * s["launches"]  # every pass: one upload, one download
-    # endpoints, one pass per rrtc iteration, the planner's path, shortcut rounds, path + timed samples
+    # endpoints, one pass per rrtc iteration, the planner's path, shortcut rounds, the path (samples lie on it)
     assert s["launches"] <= 1 + max(1, s["iterations"]) + 1 + SmoothSettings.for_device("cpu").rounds + 1
     p = res.trajectory.positions
     tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK; tcp_length runs on the host
     assert res.tcp_path_length == pytest.approx(np.linalg.norm(np.diff(tcp, axis=0), axis=1).sum(), abs=1e-5)
     final = checker.check_paths([res.path, p], exact=True)
-    assert final.valid.all() and res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-9)
+    # the samples lie on the checked path: float32 clearances at their configurations agree to about 1e-7 m
+    assert final.valid.all() and res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-6)
 
     monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
     register_planner("direct", lambda problem: PlannerOutput(np.stack([problem.q_start, problem.q_goal]),
@@ -193,9 +194,9 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     free = PlanningWorld((TABLE,))
     checker = CollisionChecker(robot_cpu, free)
     res = plan_motion(robot_cpu, free, *pair, planner="direct", checker=checker)
-    assert res.stats["launches"] == 3  # endpoints, the path (exact: it is final), the timed samples
+    assert res.stats["launches"] == 2  # endpoints, the path (exact: it is final); the rest-to-rest samples lie on it
     final = checker.check_paths([res.path, res.trajectory.positions], exact=True)
-    assert res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-9)
+    assert res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-6)  # (float32, as above)
 
 
 # ---------------------------------------------------------------------------- approach / retreat
@@ -356,3 +357,26 @@ def test_user_planner_option_rules(robot_cpu, pair):
 def test_approach_retreat_refuses_bad_numbers(robot_cpu, pair, kwargs, word):
     with pytest.raises(InputError, match=word):
         approach_retreat(robot_cpu, PlanningWorld((TABLE,)), pair[0], **kwargs)
+
+
+def test_rest_to_rest_samples_lie_on_the_polyline(robot_cpu):
+    """Ruckig's phase-synchronized rest-to-rest timing moves along the straight segments (so the path's check is
+    the motion's, and plan_motion skips re-checking the samples); blended timing leaves the polyline, and a
+    sample moved 2e-6 rad off it is seen."""
+    from tiptop_warp.planning.motion.api import on_polyline
+    from tiptop_warp.planning.timing import time_parameterize
+
+    rng = np.random.default_rng(4)
+    lim = robot_cpu.joint_limits
+    mid, half = 0.5 * (lim.lower + lim.upper), 0.35 * (lim.upper - lim.lower)
+    for n in (2, 4, 7):
+        path = rng.uniform(mid - half, mid + half, size=(n, 7))
+        rest = time_parameterize(path, lim, dt=0.002)
+        assert on_polyline(rest.positions, path)
+        off = rest.positions.copy()
+        off[len(off) // 3, 2] += 1e-4
+        assert not on_polyline(off, path)
+        off[len(off) // 3, 2] -= 1e-4 - 1e-7  # within the tolerance
+        assert on_polyline(off, path)
+        if n > 2:
+            assert not on_polyline(time_parameterize(path, lim, dt=0.002, blend=True).positions, path)

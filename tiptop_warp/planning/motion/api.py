@@ -251,29 +251,53 @@ class _Timed:
 
 def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, path: np.ndarray,
                          known: PathCheck | None, req: MotionOptions) -> tuple[_Timed | None, str | None]:
-    """(_Timed, None) when the path (unless the planner timed it) and the timed samples validate at `checker`'s
+    """(_Timed, None) when the path (unless the planner timed it) and the timed motion validate at `checker`'s
     margin, else (None, why).
 
-    The path is timed first, then the path and the timed samples (the straight pieces between them) are
-    checked in one pass with exact clearances (the path alone is skipped when `known` already holds its
-    check). Blended samples that fail are replaced by rest-to-rest timing on the polyline, checked again."""
+    The path is timed first. Rest-to-rest timing (Ruckig, phase-synchronized) moves along the polyline itself,
+    so when every timed sample lies on the path (within ON_PATH_TOL) the path's exact check is the motion's.
+    Otherwise (blended or planner-timed motions) the path and the timed samples (the straight pieces between
+    them) are checked in one pass with exact clearances (the path alone is skipped when `known` already holds
+    its check). Blended samples that fail are replaced by rest-to-rest timing on the polyline."""
     def timing(blend: bool) -> TrajectoryStep:
         return time_parameterize(path, robot.joint_limits, speed_scale=req.speed_scale, dt=req.dt, label=req.label,
                                  blend=blend)
 
-    traj = out.trajectory if out.trajectory is not None else timing(out.blend)
+    planner_timed = out.trajectory is not None
+    traj = out.trajectory if planner_timed else timing(out.blend)
+    if not planner_timed and not out.blend and on_polyline(traj.positions, path):
+        path_check = known if known is not None else checker.check_paths([path], exact=True)
+        if not path_check.valid[0]:
+            return None, "the path failed validation at the checker's resolution"
+        return _Timed(traj, float(path_check.clearance[0])), None
     check = checker.check_paths([traj.positions] if known is not None else [path, traj.positions], exact=True)
     path_check = known if known is not None else check
-    if out.trajectory is None and not path_check.valid[0]:
+    if not planner_timed and not path_check.valid[0]:
         return None, "the path failed validation at the checker's resolution"
     samples_ok, samples_clearance = bool(check.valid[-1]), float(check.clearance[-1])
-    if not samples_ok and out.trajectory is None and out.blend:  # rest-to-rest on the validated polyline
+    if not samples_ok and not planner_timed and out.blend:  # rest-to-rest on the validated polyline
         traj = timing(False)
-        check = checker.check_paths([traj.positions], exact=True)
-        samples_ok, samples_clearance = bool(check.valid[0]), float(check.clearance[0])
+        if on_polyline(traj.positions, path):
+            samples_ok, samples_clearance = True, float(path_check.clearance[0])
+        else:
+            check = checker.check_paths([traj.positions], exact=True)
+            samples_ok, samples_clearance = bool(check.valid[0]), float(check.clearance[0])
     if not samples_ok:
         return None, "the timed trajectory failed validation at the checker's resolution"
     return _Timed(traj, min(float(path_check.clearance[0]), samples_clearance)), None
+
+
+ON_PATH_TOL = 1e-6  # [rad] largest distance (per joint) of a rest-to-rest sample from the polyline
+
+
+def on_polyline(samples: np.ndarray, path: np.ndarray, tol: float = ON_PATH_TOL) -> bool:
+    """Whether every configuration of `samples` [T, dof] lies within `tol` [rad] (max norm) of one of the straight
+    segments of `path` [M, dof]; the samples of a rest-to-rest timing do (they only move along the segments)."""
+    a, d = path[:-1], np.diff(path, axis=0)  # [S, dof] segment starts and directions
+    dd = np.maximum(np.einsum("sd,sd->s", d, d), 1e-300)
+    u = np.clip(np.einsum("tsd,sd->ts", samples[:, None, :] - a[None], d) / dd, 0.0, 1.0)  # [T, S]
+    gap = np.abs(samples[:, None, :] - (a[None] + u[..., None] * d[None])).max(axis=2)  # [T, S]
+    return bool(gap.min(axis=1).max() <= tol)
 
 
 def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionChecker,
