@@ -35,6 +35,10 @@ class TrajOptConfig:
         retries: optimization rounds that follow a round in which no seed is certified, each from new seeds
             chosen for their clearance among random-via and endpoint-retract paths (`seeding.retry_seed_paths`).
         retry_candidates: random via configurations among the candidates of a retry round.
+        guide: "rrtc" or "off": with "rrtc", where no seed is certified after `guide_after` retry rounds, the
+            registry entry (`planner.plan_trajopt`) runs RRT-Connect and optimizes one more round from seeds
+            around its shortcut path (`TrajectoryOptimizer.optimize_guided`); results say so (stats "guided").
+        guide_after: retry rounds before the guided round (at most `retries`).
         straight_line_first: return the straight line without optimizing when its dense check is free.
         sampling: when the sampling update (kernels/sampling.py, STOMP-like noisy rollouts) runs before a
             round's Adam iterations: "off", "retry" (retry rounds only) or "always".
@@ -72,6 +76,8 @@ class TrajOptConfig:
     via_home: bool = True
     retries: int = 6  # 3 left one of the 185 shipped problems unsolved on the CPU (table_under_pick/0021)
     retry_candidates: int = 128
+    guide: str = "rrtc"
+    guide_after: int = 2
     straight_line_first: bool = True
     sampling: str = "off"  # on the 12 slowest shipped problems (CPU) "retry" solved no more and took 1.8x longer
     sampling_iterations: int = 8
@@ -95,7 +101,7 @@ class TrajOptConfig:
         """Raises InputError naming the first setting out of range."""
         ints = {"seeds": 1, "waypoints": 3, "iterations": 0, "substeps": 1, "check_substeps": 1, "graph_chunk": 1,
                 "check_every": 1, "sampling_iterations": 0, "sampling_rollouts": 2, "sampling_modes": 1,
-                "retries": 0, "retry_candidates": 1}
+                "retries": 0, "retry_candidates": 1, "guide_after": 0}
         for name, least in ints.items():
             value = getattr(self, name)
             if not isinstance(value, (int, np.integer)) or value < least:
@@ -111,6 +117,8 @@ class TrajOptConfig:
                                  f"got {value!r}")
         if self.sampling not in ("off", "retry", "always"):
             raise InputError(f"TrajOptConfig.sampling must be 'off', 'retry' or 'always', got {self.sampling!r}")
+        if self.guide not in ("rrtc", "off"):
+            raise InputError(f"TrajOptConfig.guide must be 'rrtc' or 'off', got {self.guide!r}")
         if self.gradient not in ("analytic", "tape"):
             raise InputError(f"TrajOptConfig.gradient must be 'analytic' or 'tape', got {self.gradient!r}")
         for name in ("beta1", "beta2"):

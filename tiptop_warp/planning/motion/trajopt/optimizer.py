@@ -13,7 +13,8 @@ from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, refine_clearance
 from tiptop_warp.planning.motion.trajopt.config import TrajOptResult
 from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
-from tiptop_warp.planning.motion.trajopt.seeding import endpoint_retracts, random_via_points, retry_seed_paths
+from tiptop_warp.planning.motion.trajopt.seeding import (endpoint_retracts, guide_seed_paths, random_via_points,
+                                                          retry_seed_paths)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -47,8 +48,8 @@ class TrajectoryOptimizer(TrajOptPipeline):
     def _set_query(self, qs: np.ndarray, qg: np.ndarray, offsets: np.ndarray, u: np.ndarray) -> None:
         self.query.assign(np.concatenate([qs, qg, offsets.ravel(), u]).astype(np.float32))
 
-    def optimize(self, q_start, q_goal, *, seed: int = 0, margin: float = 0.0,
-                 deadline: float | None = None) -> TrajOptResult:
+    def optimize(self, q_start, q_goal, *, seed: int = 0, margin: float = 0.0, deadline: float | None = None,
+                 retries: int | None = None) -> TrajOptResult:
         """Plan a trajectory from q_start to q_goal (each [dof] rad, inside the limits) in the current world.
 
         Args:
@@ -84,7 +85,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
         deadline = float("inf") if deadline is None else float(deadline)
         best = self._optimize_round(margin, sample=c.sampling == "always", deadline=deadline)
         iterations, retracts = best.iterations, None
-        for round_ in range(1, c.retries + 1):  # between rounds only
+        for round_ in range(1, (c.retries if retries is None else retries) + 1):  # between rounds only
             if best.ok.any() or time.perf_counter() > deadline:
                 break
             rng = np.random.default_rng([seed, round_])
@@ -96,6 +97,45 @@ class TrajectoryOptimizer(TrajOptPipeline):
             iterations += candidate.iterations
             if candidate.ok.any() or np.nanmax(candidate.clearance) > np.nanmax(best.clearance):
                 best = candidate
+        return self._result(best, qs, qg, iterations, t0)
+
+    def optimize_guided(self, q_start, q_goal, guide, *, seed: int = 0, margin: float = 0.0,
+                        deadline: float | None = None) -> TrajOptResult:
+        """One optimization round from seeds around a guide path (`seeding.guide_seed_paths`), e.g. the path of a
+        sampling planner where the seeds of `optimize` found no way: the cost then smooths a path that already
+        passes, and success is certified by the same dense check. The seeds are checked before the first Adam
+        iteration too: where no seed is certified after the round but one was before it (the smoothness energy
+        of a long guide can outweigh the collision cost of a thin passage), that one is the answer.
+
+        Args:
+            q_start, q_goal: endpoint configurations, shape [dof] [rad].
+            guide: joint path [M, dof] [rad] from q_start to q_goal (M >= 2).
+            seed, margin, deadline: as for `optimize`.
+
+        Raises:
+            InputError: wrong shapes, NaN values, or a guide that does not join q_start to q_goal.
+        """
+        t0 = time.perf_counter()
+        qs, qg = self._endpoint(q_start, "q_start"), self._endpoint(q_goal, "q_goal")
+        guide = np.asarray(guide, dtype=np.float64)
+        if guide.ndim != 2 or guide.shape[0] < 2 or guide.shape[1] != self.robot.dof or not np.isfinite(guide).all():
+            raise InputError(f"guide must be a finite path of shape [M >= 2, {self.robot.dof}], got {guide.shape}")
+        if np.abs(guide[0] - qs).max() > 1e-6 or np.abs(guide[-1] - qg).max() > 1e-6:
+            raise InputError("guide must start at q_start and end at q_goal")
+        c = self.config
+        self._set_query(qs, qg, *random_via_points(self.robot, c, qs, qg, np.random.default_rng(seed)))
+        self._run("seed", self._seed)  # bounds and Adam state; then the waypoints from the host
+        seeds = guide_seed_paths(self.robot, c, guide, np.random.default_rng([seed, 1 << 20]))
+        self.x.assign(seeds.ravel().astype(np.float32))
+        deadline = float("inf") if deadline is None else float(deadline)
+        first = self._evaluate(margin)
+        best = self._optimize_round(margin, deadline=deadline)
+        if not best.ok.any() and first[3].any():  # the optimization lost what the guide had: keep the guide
+            best = _Round(*first, best.iterations)
+        return self._result(best, qs, qg, best.iterations, t0)
+
+    def _result(self, best: _Round, qs: np.ndarray, qg: np.ndarray, iterations: int, t0: float) -> TrajOptResult:
+        """The answer of a query from its best round: the cheapest certified seed, else the least penetrating."""
         if best.ok.any():
             k = int(np.flatnonzero(best.ok)[np.argmin(best.costs[best.ok])])
         else:  # nothing free: report the least penetrating seed

@@ -1,15 +1,39 @@
-"""Planner-registry adapter of the trajectory optimizer: `plan_trajopt(problem)` (registry name "trajopt")."""
+"""Planner-registry adapter of the trajectory optimizer: `plan_trajopt(problem)` (registry name "trajopt").
+
+Where the optimizer's own seeds find no certified path within `TrajOptConfig.guide_after` retry rounds, and
+`TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt, on the same checker and deadline) finds a
+geometric path, shortcutting shortens it, and one more optimization round starts from seeds around it
+(`TrajectoryOptimizer.optimize_guided`); the answer is certified by trajopt's own dense check like any other,
+and its stats say that it was guided (`guided`, `guide_time`). cuRobo seeds its trajectory optimization from
+a geometric planner in the same way on hard problems (Sundaralingam et al., "cuRobo: Parallelized
+Collision-Free Robot Motion Generation", ICRA 2023, section on graph-search seeds).
+"""
 
 from __future__ import annotations
 
 import dataclasses
+import time
+
+import numpy as np
 
 from tiptop_warp.kernels import collision as col
-from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.registry import PlannerSpec
+from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
 
-_OPTIMIZERS: dict[tuple[int, TrajOptConfig], tuple[object, TrajectoryOptimizer]] = {}
+_CACHE_ATTRIBUTE = "_trajopt_optimizers"
+"""Attribute of a robot that holds its optimizers {TrajOptConfig: TrajectoryOptimizer}: they live and die with
+the robot (a global table keyed by id(robot) could hand one robot's buffers to another that reused the id)."""
+
+
+def optimizer_for(robot, config: TrajOptConfig) -> TrajectoryOptimizer:
+    """The TrajectoryOptimizer (buffers, CUDA graphs) of this robot and config, made on first use and kept on
+    the robot (`vars(robot)`), so that it is freed with it."""
+    cache = vars(robot).setdefault(_CACHE_ATTRIBUTE, {})
+    opt = cache.get(config)
+    if opt is None:
+        opt = cache[config] = TrajectoryOptimizer(robot, config)
+    return opt
 
 
 def plan_trajopt(problem):
@@ -20,7 +44,8 @@ def plan_trajopt(problem):
     margin + 2 cm so that the cost pushes past it.
 
     Raises:
-        NoPathError: no seed is collision-free at its dense check after every round.
+        NoPathError: no seed is collision-free at its dense check after every round (or the guide planner
+            found no path).
         PlanningTimeoutError: the deadline passed before a seed was certified (no further round was started).
     """
     from tiptop_warp.errors import NoPathError
@@ -33,24 +58,45 @@ def plan_trajopt(problem):
     config = TrajOptConfig.for_device(problem.robot.device, **overrides)
     if config.eta < margin + 0.02:
         config = dataclasses.replace(config, eta=margin + 0.02)
-    key = (id(problem.robot), config)
-    entry = _OPTIMIZERS.get(key)
-    if entry is None or entry[0] is not problem.robot:
-        entry = _OPTIMIZERS[key] = (problem.robot, TrajectoryOptimizer(problem.robot, config))
-    opt = entry[1]
+    opt = optimizer_for(problem.robot, config)
     attached = problem.world.attached
     opt.set_attached(None if attached is None else attached.centres, None if attached is None else attached.radii)
     world = getattr(problem.checker, "collision_world", None)  # already on the device
     opt.set_world(world if isinstance(world, col.CollisionWorld) else problem.world.collision_world(str(opt.device)))
-    res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed, margin=max(0.0, margin),
-                       deadline=problem.deadline)
+    margin = max(0.0, margin)
+    guided = config.guide == "rrtc"
+    res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed, margin=margin, deadline=problem.deadline,
+                       retries=min(config.retries, config.guide_after) if guided else None)
+    stats = {}
+    if not res.success and guided:
+        problem.check_deadline("trajopt", f"best clearance {1000 * res.min_clearance:.1f} mm, before its guide")
+        iterations, t_guide = res.iterations, time.perf_counter()
+        guide = guide_path(problem)
+        stats = {"guided": True, "guide_time": time.perf_counter() - t_guide, "guide_waypoints": len(guide)}
+        res = opt.optimize_guided(problem.q_start, problem.q_goal, guide, seed=problem.seed, margin=margin,
+                                  deadline=problem.deadline)
+        res = dataclasses.replace(res, iterations=iterations + res.iterations)
     if not res.success:
         problem.check_deadline("trajopt", f"best clearance {1000 * res.min_clearance:.1f} mm")
         raise NoPathError(f"trajopt: no seed is collision-free at its dense check (best clearance "
-                          f"{1000 * res.min_clearance:.1f} mm, margin {1000 * margin:.1f} mm)")
+                          f"{1000 * res.min_clearance:.1f} mm, margin {1000 * margin:.1f} mm"
+                          + (", guided by rrtc)" if guided else ")"))
     return PlannerOutput(res.path, smooth=False, blend=True,
                          stats={"iterations": int(res.iterations), "cost": float(res.cost),
-                                "trajopt_time": float(res.wall_time), "best_seed": int(res.best_seed)})
+                                "trajopt_time": float(res.wall_time), "best_seed": int(res.best_seed), **stats})
+
+
+def guide_path(problem) -> np.ndarray:
+    """A collision-free joint path [M, dof] [rad] of the problem by RRT-Connect, shortcut (the guide of
+    `optimize_guided`). Raises what rrt_connect raises (PlanningTimeoutError, NoPathError)."""
+    from tiptop_warp.planning.motion.rrt import rrt_connect
+    from tiptop_warp.planning.motion.shortcut import smooth
+
+    sub = dataclasses.replace(problem, options={})  # rrtc's own defaults, not trajopt's options
+    path = rrt_connect(sub).path
+    if len(path) > 2:
+        path = smooth(problem.checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
+    return np.asarray(path, dtype=np.float64)
 
 
 PLANNER = PlannerSpec("trajopt", plan_trajopt, "batched trajectory optimization in Warp kernels",

@@ -111,3 +111,46 @@ def retry_seed_paths(robot, config: TrajOptConfig, q_start: np.ndarray, q_goal: 
     x = paths[pick][:, ::2].copy()  # every other sample: the T waypoints
     x[:, 0], x[:, -1] = q_start, q_goal
     return x
+
+
+def guide_waypoints(guide: np.ndarray, T: int) -> np.ndarray:
+    """A joint path guide [M, dof] [rad] (e.g. a sampling planner's polyline) as T waypoints [T, dof].
+
+    With M <= T every vertex of the guide becomes a waypoint (at indices spread by joint-space arc length, each
+    segment at least one interval) and the waypoints between two vertices lie on their segment, so the T
+    waypoints trace exactly the guide's polyline. Longer guides are resampled at T equal arc-length steps.
+    """
+    guide = np.asarray(guide, dtype=np.float64)
+    seg = np.linalg.norm(np.diff(guide, axis=0), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(seg)])
+    if arc[-1] <= 0.0:
+        return np.repeat(guide[:1], T, axis=0)
+    M = len(guide)
+    if M > T:
+        s = np.linspace(0.0, arc[-1], T)
+        return np.stack([np.interp(s, arc, guide[:, j]) for j in range(guide.shape[1])], axis=1)
+    index = np.round(arc / arc[-1] * (T - 1)).astype(int)
+    for i in range(1, M):  # at least one interval per segment, the last vertex on T - 1
+        index[i] = max(index[i], index[i - 1] + 1)
+    index[-1] = T - 1
+    for i in range(M - 2, -1, -1):
+        index[i] = min(index[i], index[i + 1] - 1)
+    return knot_path(guide, index / (T - 1), T)
+
+
+def guide_seed_paths(robot, config: TrajOptConfig, guide: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Seed trajectories [K, T, dof] [rad] around a guide path [M, dof]: seed 0 is `guide_waypoints` itself,
+    seed k adds a smooth bump through a random offset of up to 0.1 * seed_noise * k / (K - 1) of the joint
+    ranges at a random time (endpoints pinned, clipped to the limits)."""
+    lim, K, T = robot.joint_limits, config.seeds, config.waypoints
+    base = guide_waypoints(guide, T)
+    s = np.linspace(0.0, 1.0, T)
+    x = np.repeat(base[None], K, axis=0)
+    span = lim.upper - lim.lower
+    for k in range(1, K):
+        scale = 0.1 * config.seed_noise * k / max(1, K - 1)
+        offset = scale * span * rng.uniform(-1.0, 1.0, robot.dof)
+        x[k] += via_bump(s, rng.uniform(0.3, 0.7))[:, None] * offset
+    x = np.clip(x, lim.lower, lim.upper)
+    x[:, 0], x[:, -1] = base[0], base[-1]
+    return x
