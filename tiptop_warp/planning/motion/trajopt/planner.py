@@ -1,8 +1,8 @@
 """Planner-registry adapter of the trajectory optimizer: `plan_trajopt(problem)` (registry name "trajopt").
 
 Where the optimizer's own seeds find no certified path within `TrajOptConfig.guide_after` retry rounds, and
-`TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt, on the same checker and deadline) finds a
-geometric path, shortcutting shortens it, and one more optimization round starts from seeds around it
+`TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt, on the same checker and deadline, rooted at
+retracts of the endpoints: `guide_path`) finds a geometric path, shortcutting shortens it, and one more optimization round starts from seeds around it
 (`TrajectoryOptimizer.optimize_guided`); the answer is certified by trajopt's own dense check like any other,
 and its stats say that it was guided (`guided`, `guide_time`). cuRobo seeds its trajectory optimization from
 a geometric planner in the same way on hard problems (Sundaralingam et al., "cuRobo: Parallelized
@@ -20,6 +20,7 @@ from tiptop_warp.kernels import collision as col
 from tiptop_warp.planning.motion.registry import PlannerSpec
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
+from tiptop_warp.planning.motion.trajopt.seeding import endpoint_retracts
 
 _CACHE_ATTRIBUTE = "_trajopt_optimizers"
 """Attribute of a robot that holds its optimizers {TrajOptConfig: TrajectoryOptimizer}: they live and die with
@@ -87,16 +88,38 @@ def plan_trajopt(problem):
 
 
 def guide_path(problem) -> np.ndarray:
-    """A collision-free joint path [M, dof] [rad] of the problem by RRT-Connect, shortcut (the guide of
-    `optimize_guided`). Raises what rrt_connect raises (PlanningTimeoutError, NoPathError)."""
+    """A collision-free joint path [M, dof] [rad] of the problem (the guide of `optimize_guided`): RRT-Connect
+    between two roots, each endpoint's retract (`seeding.endpoint_retracts`: the TCP backed out along its
+    approach axis, towards the base or up) of largest clearance among those joined to it by a valid edge, or the
+    endpoint itself where none is; then shortcut. An endpoint deep in a shelf compartment or under a table
+    leaves RRT-Connect's tree there almost no room to grow, its retract does. Raises what rrt_connect raises
+    (PlanningTimeoutError, NoPathError)."""
     from tiptop_warp.planning.motion.rrt import rrt_connect
     from tiptop_warp.planning.motion.shortcut import smooth
 
-    sub = dataclasses.replace(problem, options={})  # rrtc's own defaults, not trajopt's options
-    path = rrt_connect(sub).path
+    qs, qg = problem.q_start, problem.q_goal
+    roots = [root_near(problem.checker, q, near[1:])
+             for q, near in zip((qs, qg), endpoint_retracts(problem.robot, qs, qg))]
+    sub = dataclasses.replace(problem, q_start=roots[0], q_goal=roots[1], options={})  # rrtc's own defaults
+    middle = rrt_connect(sub).path
+    path = np.concatenate([qs[None], middle, qg[None]])
+    path = path[np.r_[True, np.abs(np.diff(path, axis=0)).max(axis=1) > 1e-9]]  # a root that is an endpoint
+    path[-1] = qg
     if len(path) > 2:
         path = smooth(problem.checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
     return np.asarray(path, dtype=np.float64)
+
+
+def root_near(checker, q: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    """The candidate configuration [dof] of largest clearance that is valid and joined to q by a valid edge
+    (checker.edges_valid), else q itself."""
+    clearance = checker.clearance(candidates)
+    ok = clearance >= checker.margin
+    if ok.any():
+        ok[ok] = checker.edges_valid(np.repeat(q[None], int(ok.sum()), axis=0), candidates[ok])
+    if not ok.any():
+        return q
+    return candidates[np.flatnonzero(ok)[np.argmax(clearance[ok])]]
 
 
 PLANNER = PlannerSpec("trajopt", plan_trajopt, "batched trajectory optimization in Warp kernels",
