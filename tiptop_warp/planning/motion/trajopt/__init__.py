@@ -29,6 +29,12 @@ samples are all free get their too-coarse segments subdivided (`certify`). When 
 answer is the cheapest certified seed. With `straight_line_first` the straight line is checked first and
 returned as is when it is certified.
 
+Guide (`guide="rrtc"`, the default; declared in the planner's stats as `guided`): where no seed is certified
+after `guide_after` retry rounds, the registry entry (`planner`) runs RRT-Connect between retracts of the
+endpoints, shortcuts its path and optimizes one more round from seeds around it
+(`TrajectoryOptimizer.optimize_guided`), certified like any other; the guide itself is kept where smoothing
+loses it. cuRobo seeds its trajectory optimization from a geometric planner on hard problems the same way.
+
 On CUDA each iteration (gradient kernels, Adam) is captured into a CUDA graph and replayed; the world
 is copied into padded fixed-capacity buffers so that graphs survive `set_world` (re-captured only when a
 primitive type outgrows its buffer, or when the robot's sphere count changes with `set_attached`). Inside a
@@ -37,7 +43,8 @@ the same launches run directly.
 
 Modules: `config` (TrajOptConfig, TrajOptResult), `spheres` (sphere model, self-collision groups, Lipschitz
 bound), `buffers` (padded world, arenas), `pipeline` (buffers, launches, graphs), `seeding` (via points),
-`certify` (refined certification), `optimizer` (TrajectoryOptimizer), `planner` (registry adapter).
+`certify` (refined certification), `optimizer` (TrajectoryOptimizer), `planner` (registry adapter, guide, the
+optimizers kept on their robot).
 """
 
 from tiptop_warp.planning.motion.trajopt.buffers import FAR, WORLD_MIN_CAPACITY, padded_world

@@ -77,7 +77,7 @@ class TrajOptConfig:
     retries: int = 6  # 3 left one of the 185 shipped problems unsolved on the CPU (table_under_pick/0021)
     retry_candidates: int = 128
     guide: str = "rrtc"
-    guide_after: int = 2
+    guide_after: int = 0  # on 105 published problems (CPU) 0 solved 99 (p95 3.2 s), 2 solved 97 (p95 3.3 s)
     straight_line_first: bool = True
     sampling: str = "off"  # on the 12 slowest shipped problems (CPU) "retry" solved no more and took 1.8x longer
     sampling_iterations: int = 8

@@ -104,8 +104,9 @@ class TrajectoryOptimizer(TrajOptPipeline):
         """One optimization round from seeds around a guide path (`seeding.guide_seed_paths`), e.g. the path of a
         sampling planner where the seeds of `optimize` found no way: the cost then smooths a path that already
         passes, and success is certified by the same dense check. The seeds are checked before the first Adam
-        iteration too: where no seed is certified after the round but one was before it (the smoothness energy
-        of a long guide can outweigh the collision cost of a thin passage), that one is the answer.
+        iteration too: when one is, the round runs one block only, and where no seed is certified after it (the
+        smoothness energy of a long guide can outweigh the collision cost of a thin passage), that one is the
+        answer.
 
         Args:
             q_start, q_goal: endpoint configurations, shape [dof] [rad].
@@ -129,7 +130,8 @@ class TrajectoryOptimizer(TrajOptPipeline):
         self.x.assign(seeds.ravel().astype(np.float32))
         deadline = float("inf") if deadline is None else float(deadline)
         first = self._evaluate(margin)
-        best = self._optimize_round(margin, deadline=deadline)
+        best = self._optimize_round(margin, deadline=deadline,  # one block when the guide is certified already
+                                    iterations=c.check_every if first[3].any() else None)
         if not best.ok.any() and first[3].any():  # the optimization lost what the guide had: keep the guide
             best = _Round(*first, best.iterations)
         return self._result(best, qs, qg, best.iterations, t0)
@@ -161,21 +163,24 @@ class TrajectoryOptimizer(TrajOptPipeline):
                                          self._lipschitz_host, self._clearances_of)
         return clearance
 
-    def _optimize_round(self, margin: float, *, sample: bool = False, deadline: float = float("inf")) -> _Round:
+    def _optimize_round(self, margin: float, *, sample: bool = False, deadline: float = float("inf"),
+                        iterations: int | None = None) -> _Round:
         """With `sample`, `config.sampling_iterations` sampling updates first; then Adam iterations from the
         seeded buffers in blocks of `config.check_every`, each followed by the dense check of every seed; stops
-        at the first block after which a seed is certified, or once `deadline` (time.perf_counter) has passed."""
+        at the first block after which a seed is certified, after `iterations` (None: `config.iterations`), or once
+        `deadline` (time.perf_counter) has passed."""
         c = self.config
         if sample and c.sampling_iterations > 0:
             self._sampler()  # allocate the rollout pipeline outside any graph capture
             for _ in range(c.sampling_iterations):
                 self._run("sample", self._sample)
         done = 0
+        total = c.iterations if iterations is None else min(iterations, c.iterations)
         while True:
-            block = min(c.check_every, c.iterations - done)
+            block = min(c.check_every, total - done)
             self._iterations(block)
             done += block
-            last = done >= c.iterations or time.perf_counter() > deadline
+            last = done >= total or time.perf_counter() > deadline
             x, costs, clearance, ok = self._evaluate(margin)
             if ok.any() or last:
                 return _Round(x, costs, clearance, ok, done)
