@@ -266,7 +266,7 @@ def test_free_space_returns_straight_line(robot_cpu, endpoints, straight_line_fi
         np.testing.assert_allclose(res.path, line, atol=1e-12)
     else:
         assert res.best_seed == 0 and res.iterations == c.check_every  # certified after the first block
-        assert np.abs(res.path - line).max() < 0.02  # [rad]: Adam noise only
+        assert np.abs(res.path - line).max() < 0.03  # [rad]: Adam noise only (a 10-iteration block, lr not yet decayed)
 
 
 def test_same_seed_same_path(robot_cpu, endpoints, optimizer):

@@ -51,11 +51,11 @@ class TrajOptConfig:
         graph_chunk: at most this many iterations per captured graph (the largest divisor of a block).
     """
 
-    seeds: int = 8
+    seeds: int = 4  # CPU: 4 seeds, 2 sub-steps and blocks of 10 took 0.40x the time of 8, 4 and 20 (same success)
     waypoints: int = 12
     iterations: int = 40
-    check_every: int = 20
-    substeps: int = 4
+    check_every: int = 10
+    substeps: int = 2
     check_substeps: int = 16
     learning_rate: float = 0.05
     final_lr_ratio: float = 0.1
@@ -94,7 +94,7 @@ class TrajOptConfig:
         """Defaults for a device: the CPU defaults, or more seeds / waypoints / iterations on CUDA."""
         if wp.get_device(device).is_cuda:
             overrides = {"seeds": 32, "waypoints": 24, "iterations": 60, "check_every": 10, "graph_chunk": 10,
-                         "check_substeps": 8, **overrides}
+                         "substeps": 4, "check_substeps": 8, **overrides}
         return cls(**overrides)
 
     def validate(self) -> None:

@@ -2,8 +2,8 @@
 
 Where the optimizer's own seeds find no certified path within `TrajOptConfig.guide_after` retry rounds, and
 `TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt, on the same checker and deadline, rooted at
-retracts of the endpoints: `guide_path`) finds a geometric path, shortcutting shortens it, and one more optimization round starts from seeds around it
-(`TrajectoryOptimizer.optimize_guided`); the answer is certified by trajopt's own dense check like any other,
+retracts of the endpoints: `guide_path`) finds a geometric path, shortcutting shortens it, and one more
+optimization round starts from seeds around it (`TrajectoryOptimizer.optimize_guided`); the answer is certified by trajopt's own dense check like any other,
 and its stats say that it was guided (`guided`, `guide_time`, `guide_waypoints`). cuRobo's MotionGen does the
 same: it "fall[s] back to using a graph planner when linear interpolated trajectory optimization seeds are not
 successful" and optimizes from the graph planner's seeds (curobo.wrap.reacher.motion_gen documentation).
