@@ -470,7 +470,7 @@ def test_sparse_check_is_refined_after_the_first_block(robot_cpu, endpoints):
     shift = robot_cpu.world_collision(qg, make_world("cpu", wall))[1][0] - 0.015
     world = make_world("cpu", (wall[0] - np.array([0.0, shift, 0, 0, 0, 0, 0]), wall[1]))
     c = TrajOptConfig(waypoints=6, check_substeps=1, iterations=40, check_every=10, straight_line_first=False,
-                      retries=0)
+                      retries=0, dense_check="all")  # the device check fills seed_clearance
     opt = TrajectoryOptimizer(robot_cpu, c, world=world)
     res = opt.optimize(qs, qg)
     assert res.success and res.iterations == c.check_every
@@ -483,7 +483,7 @@ def test_graph_path_replays_like_plain_launches_on_cpu(robot_cpu, endpoints):
     logic that CUDA uses: device-side Adam step counter, padded world buffers kept across set_world (no
     re-capture), re-capture when a primitive type outgrows its buffer."""
     qs, qg = endpoints
-    c = TrajOptConfig(iterations=20, graph_chunk=10, straight_line_first=False)
+    c = TrajOptConfig(iterations=20, graph_chunk=10, straight_line_first=False, dense_check="all")
     post2 = (OBSTACLE[0] + np.array([0.05, 0.05, 0, 0, 0, 0, 0]), OBSTACLE[1])
     many = [(np.array([0.3 + 0.1 * i, -0.5, 0.1, 0, 0, 0, 1.0]), np.full(3, 0.02)) for i in range(5)]
     worlds = [make_world("cpu", OBSTACLE), make_world("cpu", post2), make_world("cpu", OBSTACLE, *many)]
@@ -541,3 +541,29 @@ def test_retry_round_rescues_a_failed_query(robot_cpu, endpoints, use_graph):
     assert res.success and res.iterations == 0
     dense = resample(res.path, 40)
     assert robot_cpu.world_collision(dense, world)[1].min() > 0 and robot_cpu.self_collision(dense)[1].min() > 0
+
+
+def test_candidate_check_certifies_like_the_device_check(robot_cpu, endpoints):
+    """dense_check="candidates" (only seeds free at their cost samples, certified on the host) gives the same
+    certified seeds and, for the seeds it checks, the same certified clearance as the device check of every
+    seed; for the others it reports an upper bound of it. Seeds: the line through the post and bumps around it."""
+    from tiptop_warp.planning.motion.trajopt.seeding import random_via_points
+
+    qs, qg = endpoints
+    world = make_world("cpu", OBSTACLE)
+    out = {}
+    for mode in ("all", "candidates"):
+        c = TrajOptConfig(seeds=8, seed_noise=0.9, dense_check=mode)
+        opt = TrajectoryOptimizer(robot_cpu, c, world=world)
+        opt._set_query(qs, qg, *random_via_points(robot_cpu, c, qs, qg, np.random.default_rng(4)))
+        opt._seed()
+        out[mode] = opt._evaluate(0.002)
+        cost_samples = opt.world_min.numpy().reshape(c.seeds, -1).min(axis=1)
+    (xa, ca, cla, oka), (xb, cb, clb, okb) = out["all"], out["candidates"]
+    np.testing.assert_array_equal(xa, xb)
+    np.testing.assert_allclose(ca, cb, rtol=1e-6)
+    checked = cost_samples >= 0.002
+    assert checked.any() and not checked.all() and oka.any()  # the seeds cover both cases
+    np.testing.assert_array_equal(oka, okb)
+    np.testing.assert_allclose(clb[checked], cla[checked], atol=1e-5)
+    assert (clb[~checked] >= cla[~checked] - 1e-6).all() and (clb[~checked] < 0.002).all()

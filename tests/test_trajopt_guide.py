@@ -18,9 +18,10 @@ from tiptop_warp.planning.motion import plan_motion  # noqa: E402
 from tiptop_warp.planning.motion.trajopt import TrajOptConfig, TrajectoryOptimizer  # noqa: E402
 from tiptop_warp.planning.motion.trajopt.planner import optimizer_for  # noqa: E402
 from tiptop_warp.planning.motion.trajopt.seeding import guide_seed_paths, guide_waypoints  # noqa: E402
+from tiptop_warp.planning.motion.reference import reference_clearance  # noqa: E402
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene  # noqa: E402
 
-from test_motion_planners import assert_trajectory_ok  # noqa: E402
+from test_motion_planners import _rigid, dense  # noqa: E402
 
 MBM = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "mbm", "problems.tar.bz2")
 
@@ -121,4 +122,8 @@ def test_guided_round_solves_a_published_narrow_passage(published_problem):
                     options={"guide": "off", "retries": 0})
     res = plan_motion(robot, world, qs, qg, planner="trajopt", time_budget=30.0, options={"guide_after": 0})
     assert res.planner == "trajopt" and res.stats["guided"] and res.stats["guide_waypoints"] >= 3
-    assert_trajectory_ok(robot, world, res, qs, qg)
+    p, lim = res.trajectory.positions, robot.joint_limits
+    np.testing.assert_allclose(p[[0, -1]], np.stack([qs, qg]), atol=1e-9)
+    assert ((p >= lim.lower - 1e-9) & (p <= lim.upper + 1e-9)).all()
+    clearance = reference_clearance(robot, world, dense(p), rigid_with_tcp=_rigid(robot))  # NumPy, independent
+    assert clearance.min() > 0.0, f"independent check: penetration {-1000 * clearance.min():.3f} mm"

@@ -22,6 +22,9 @@ class TrajOptConfig:
             as a seed is certified (one device-to-host copy per block).
         substeps: linear sub-steps per interval in the optimized collision cost (S).
         check_substeps: sub-steps per interval of the final dense collision check.
+        dense_check: which seeds a block's dense check covers: "all" (on the device, one copy back) or
+            "candidates" (only those free at their cost samples, certified on the host; the CPU default, where
+            the check of every seed costs about as much as ten iterations).
         learning_rate: Adam step size [rad]; final_lr_ratio: the rate decays geometrically to this fraction.
         beta1, beta2, adam_eps: Adam moments' decay rates and denominator epsilon.
         eta: activation distance of the world collision cost [m]: clearances below it cost something.
@@ -57,6 +60,7 @@ class TrajOptConfig:
     check_every: int = 10
     substeps: int = 2
     check_substeps: int = 16
+    dense_check: str = "candidates"
     learning_rate: float = 0.05
     final_lr_ratio: float = 0.1
     beta1: float = 0.9
@@ -94,7 +98,7 @@ class TrajOptConfig:
         """Defaults for a device: the CPU defaults, or more seeds / waypoints / iterations on CUDA."""
         if wp.get_device(device).is_cuda:
             overrides = {"seeds": 32, "waypoints": 24, "iterations": 60, "check_every": 10, "graph_chunk": 10,
-                         "substeps": 4, "check_substeps": 8, **overrides}
+                         "substeps": 4, "check_substeps": 8, "dense_check": "all", **overrides}
         return cls(**overrides)
 
     def validate(self) -> None:
@@ -117,6 +121,8 @@ class TrajOptConfig:
                                  f"got {value!r}")
         if self.sampling not in ("off", "retry", "always"):
             raise InputError(f"TrajOptConfig.sampling must be 'off', 'retry' or 'always', got {self.sampling!r}")
+        if self.dense_check not in ("all", "candidates"):
+            raise InputError(f"TrajOptConfig.dense_check must be 'all' or 'candidates', got {self.dense_check!r}")
         if self.guide not in ("rrtc", "off"):
             raise InputError(f"TrajOptConfig.guide must be 'rrtc' or 'off', got {self.guide!r}")
         if self.gradient not in ("analytic", "tape"):

@@ -198,9 +198,13 @@ class TrajectoryOptimizer(TrajOptPipeline):
             self._run(f"iterate{chunk}", iterate_chunk)
 
     def _evaluate(self, margin: float):
-        """Costs and certified dense-check clearances of every seed (one device-to-host copy). When no seed is
+        """Costs and certified dense-check clearances of every seed, and which are certified (ok). With
+        `config.dense_check` "all" every seed is checked on the device (one device-to-host copy); with
+        "candidates" only the seeds whose cost samples are all free are (`_evaluate_candidates`). When no seed is
         certified but some are free at their samples (the samples too sparse for the Lipschitz bound, e.g. past
         thin boards), the cheapest of those are re-checked more finely (`certify.refine_clearance`)."""
+        if self.config.dense_check == "candidates":
+            return self._evaluate_candidates(margin)
         K, T, dof = self.config.seeds, self.config.waypoints, self.robot.dof
         n = K * T * dof
 
@@ -214,18 +218,62 @@ class TrajectoryOptimizer(TrajOptPipeline):
         answer = self._answer.numpy().astype(np.float64)
         x, costs = answer[:n].reshape(K, T, dof), answer[n:n + K]
         clearance, at_samples = answer[n + K:n + 2 * K], answer[n + 2 * K:]
-        ok = np.isfinite(costs) & np.isfinite(x).all(axis=(1, 2))
-        ok &= self.robot.within_limits(x.reshape(-1, dof)).reshape(K, T).all(axis=1)
+        ok = self._usable(x, costs)
         free = ok & (at_samples >= margin)
         if free.any() and not (ok & (clearance >= margin)).any():
             P = self.Pc
             qc = self.qc.numpy()[:K * P].astype(np.float64).reshape(K, P, dof)
             world = self.check_world_min.numpy()[:K * P].astype(np.float64).reshape(K, P)
             own = self.check_self_min.numpy()[:K * P].astype(np.float64).reshape(K, P)
-            for k in np.flatnonzero(free)[np.argsort(costs[free])][:REFINE_SEEDS]:
-                clearance[k] = refine_clearance(qc[k], world[k], own[k], margin, self._lipschitz_host,
-                                                self._clearances_of)
-                if clearance[k] >= margin:
-                    break
+            self._refine(free, costs, qc, world, own, margin, clearance)
+        ok &= clearance >= margin
+        return x, costs, clearance, ok
+
+    def _usable(self, x: np.ndarray, costs: np.ndarray) -> np.ndarray:
+        """Seeds [K] whose cost and waypoints x [K, T, dof] are finite and within the joint limits."""
+        K, T, dof = x.shape
+        ok = np.isfinite(costs) & np.isfinite(x).all(axis=(1, 2))
+        return ok & self.robot.within_limits(x.reshape(-1, dof)).reshape(K, T).all(axis=1)
+
+    def _refine(self, free, costs, qc, world, own, margin: float, clearance: np.ndarray) -> None:
+        """Refined certified clearance into clearance[k] of the REFINE_SEEDS cheapest seeds free at their dense
+        samples qc [K, Pc, dof] (world / self clearances [K, Pc]), until one is certified."""
+        for k in np.flatnonzero(free)[np.argsort(costs[free])][:REFINE_SEEDS]:
+            clearance[k] = refine_clearance(qc[k], world[k], own[k], margin, self._lipschitz_host, self._clearances_of)
+            if clearance[k] >= margin:
+                break
+
+    def _evaluate_candidates(self, margin: float):
+        """`_evaluate` for the seeds that can pass: the cost pass gives every seed's world clearance at its cost
+        samples (S per interval), points of the continuous path, so a seed in collision there cannot be
+        certified (the certified clearance is a lower bound of the path's). Only the usable seeds free there
+        are checked densely, in one batch, and certified on the host by the same Lipschitz bound as
+        rollout.certified_seed_min_kernel; the others keep their sample minimum as clearance (an upper bound
+        of what the check would certify). On the CPU, where the dense check of all seeds costs about as much
+        as ten iterations, this skips most of it."""
+        c, K, T, dof = self.config, self.config.seeds, self.config.waypoints, self.robot.dof
+        self._forward()
+        x = self.x.numpy().astype(np.float64).reshape(K, T, dof)
+        costs = self.seed_cost.numpy().astype(np.float64)
+        clearance = self.world_min.numpy().astype(np.float64).reshape(K, self.P).min(axis=1)
+        ok = self._usable(x, costs)
+        idx = np.flatnonzero(ok & (clearance >= margin))
+        if len(idx):
+            S, P = c.check_substeps, self.Pc
+            a = (np.arange(P - 1) % S / S)[None, :, None]
+            qc = np.concatenate([(1.0 - a) * np.repeat(x[idx, :-1], S, axis=1)
+                                 + a * np.repeat(x[idx, 1:], S, axis=1), x[idx, -1:]], axis=1)
+            world, own = (v.reshape(len(idx), P) for v in self._clearances_of(qc.reshape(-1, dof)))
+            d = np.abs(np.diff(qc, axis=1)) @ self._lipschitz_host
+            bound = np.minimum(0.5 * (world[:, :-1] + world[:, 1:] - d), 0.5 * (own[:, :-1] + own[:, 1:] - 2.0 * d))
+            at_samples = np.minimum(world, own).min(axis=1)
+            clearance[idx] = np.minimum(at_samples, bound.min(axis=1))
+            free = np.zeros(K, bool)
+            free[idx] = at_samples >= margin
+            if free.any() and not (clearance[idx] >= margin).any():
+                full = lambda v: np.zeros((K,) + v.shape[1:]) + np.nan  # noqa: E731
+                qk, wk, ok_ = full(qc), full(world), full(own)
+                qk[idx], wk[idx], ok_[idx] = qc, world, own
+                self._refine(free, costs, qk, wk, ok_, margin, clearance)
         ok &= clearance >= margin
         return x, costs, clearance, ok

@@ -2,11 +2,12 @@
 
 Where the optimizer's own seeds find no certified path within `TrajOptConfig.guide_after` retry rounds, and
 `TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt, on the same checker and deadline, rooted at
-retracts of the endpoints: `guide_path`) finds a geometric path, shortcutting shortens it, and one more
-optimization round starts from seeds around it (`TrajectoryOptimizer.optimize_guided`); the answer is certified by trajopt's own dense check like any other,
-and its stats say that it was guided (`guided`, `guide_time`, `guide_waypoints`). cuRobo's MotionGen does the
-same: it "fall[s] back to using a graph planner when linear interpolated trajectory optimization seeds are not
-successful" and optimizes from the graph planner's seeds (curobo.wrap.reacher.motion_gen documentation).
+chains of retracts of the endpoints: `guide_path`) finds a geometric path, shortcutting shortens it, and one
+more optimization round starts from seeds around it (`TrajectoryOptimizer.optimize_guided`); the answer is
+certified by trajopt's own dense check like any other, and its stats say that it was guided (`guided`,
+`guide_time`, `guide_waypoints`). cuRobo's MotionGen does the same: it "fall[s] back to using a graph planner
+when linear interpolated trajectory optimization seeds are not successful" and optimizes from the graph
+planner's seeds (curobo.wrap.reacher.motion_gen documentation).
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from tiptop_warp.kernels import collision as col
 from tiptop_warp.planning.motion.registry import PlannerSpec
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
-from tiptop_warp.planning.motion.trajopt.seeding import endpoint_retracts
+from tiptop_warp.planning.motion.trajopt.seeding import retract_configurations
 
 _CACHE_ATTRIBUTE = "_trajopt_optimizers"
 """Attribute of a robot that holds its optimizers {TrajOptConfig: TrajectoryOptimizer}: they live and die with
@@ -87,39 +88,43 @@ def plan_trajopt(problem):
                                 "trajopt_time": float(res.wall_time), "best_seed": int(res.best_seed), **stats})
 
 
+GUIDE_RETRACTS = (0.03, 0.08, 0.15, 0.3)
+"""[m] how far the TCP backs out of each endpoint, in steps, along each retract direction of `root_chain`."""
+
+
 def guide_path(problem) -> np.ndarray:
     """A collision-free joint path [M, dof] [rad] of the problem (the guide of `optimize_guided`): RRT-Connect
-    between two roots, each endpoint's retract (`seeding.endpoint_retracts`: the TCP backed out along its
-    approach axis, towards the base or up) of largest clearance among those joined to it by a valid edge, or the
-    endpoint itself where none is; then shortcut. An endpoint deep in a shelf compartment or under a table
-    leaves RRT-Connect's tree there almost no room to grow, its retract does. Raises what rrt_connect raises
-    (PlanningTimeoutError, NoPathError)."""
+    between the ends of the endpoints' `root_chain`s, the chains before and after it, then shortcut. An
+    endpoint deep in a shelf compartment or under a table leaves RRT-Connect's tree there almost no room to
+    grow; its retract chain does. Raises what rrt_connect raises (PlanningTimeoutError, NoPathError)."""
     from tiptop_warp.planning.motion.rrt import rrt_connect
     from tiptop_warp.planning.motion.shortcut import smooth
 
     qs, qg = problem.q_start, problem.q_goal
-    roots = [root_near(problem.checker, q, near[1:])
-             for q, near in zip((qs, qg), endpoint_retracts(problem.robot, qs, qg))]
-    sub = dataclasses.replace(problem, q_start=roots[0], q_goal=roots[1], options={})  # rrtc's own defaults
+    head, tail = root_chain(problem.checker, problem.robot, qs), root_chain(problem.checker, problem.robot, qg)
+    sub = dataclasses.replace(problem, q_start=head[-1], q_goal=tail[-1], options={})  # rrtc's own defaults
     middle = rrt_connect(sub).path
-    path = np.concatenate([qs[None], middle, qg[None]])
-    path = path[np.r_[True, np.abs(np.diff(path, axis=0)).max(axis=1) > 1e-9]]  # a root that is an endpoint
-    path[-1] = qg
+    path = np.concatenate([head, middle[1:-1], tail[::-1]])
     if len(path) > 2:
         path = smooth(problem.checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
     return np.asarray(path, dtype=np.float64)
 
 
-def root_near(checker, q: np.ndarray, candidates: np.ndarray) -> np.ndarray:
-    """The candidate configuration [dof] of largest clearance that is valid and joined to q by a valid edge
-    (checker.edges_valid), else q itself."""
-    clearance = checker.clearance(candidates)
-    ok = clearance >= checker.margin
-    if ok.any():
-        ok[ok] = checker.edges_valid(np.repeat(q[None], int(ok.sum()), axis=0), candidates[ok])
-    if not ok.any():
-        return q
-    return candidates[np.flatnonzero(ok)[np.argmax(clearance[ok])]]
+def root_chain(checker, robot, q: np.ndarray) -> np.ndarray:
+    """q [dof] and the retracts (`seeding.retract_configurations` at GUIDE_RETRACTS) of one direction that
+    follow it by valid edges, each valid: shape [1 + k, dof]. The direction reaching farthest wins, then the
+    one whose last retract has the larger clearance; [q] where no retract is reachable."""
+    D, dof = len(GUIDE_RETRACTS), robot.dof
+    r = retract_configurations(robot, q, GUIDE_RETRACTS).reshape(-1, D, dof)
+    prev = np.concatenate([np.repeat(q[None, None], len(r), axis=0), r[:, :-1]], axis=1)
+    clearance = checker.clearance(r.reshape(-1, dof)).reshape(-1, D)
+    edges = checker.edges_valid(prev.reshape(-1, dof), r.reshape(-1, dof)).reshape(-1, D)
+    reach = np.cumprod(edges & (clearance >= checker.margin), axis=1).sum(axis=1)
+    if not reach.any():
+        return q[None].copy()
+    last = np.where(reach > 0, clearance[np.arange(len(r)), np.maximum(reach - 1, 0)], -np.inf)
+    i = int(np.lexsort((-last, -reach))[0])
+    return np.concatenate([q[None], r[i, :reach[i]]])
 
 
 PLANNER = PlannerSpec("trajopt", plan_trajopt, "batched trajectory optimization in Warp kernels",

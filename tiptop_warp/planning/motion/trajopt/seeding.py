@@ -49,16 +49,17 @@ RETRACT_DISTANCES = (0.15, 0.3)
 """[m] how far the TCP backs away from each endpoint in the retract knots of the retry seeds."""
 
 
-def retract_configurations(robot, q: np.ndarray) -> np.ndarray:
-    """Configurations [R, dof] near q [dof] whose TCP has backed away from q's TCP by RETRACT_DISTANCES along
-    three directions: against its approach axis, towards the robot's base (horizontally) and up. Solved by IK
-    from q; unconverged answers are kept (they are seeds, not constraints)."""
+def retract_configurations(robot, q: np.ndarray, distances=RETRACT_DISTANCES) -> np.ndarray:
+    """Configurations [3 * len(distances), dof] near q [dof] whose TCP has backed away from q's TCP by each of
+    `distances` [m] along three directions (direction-major): against its approach axis, towards the robot's
+    base (horizontally) and up. Solved by IK from q; unconverged answers are kept (they are seeds, not
+    constraints)."""
     tcp = robot.tcp_pose(q)[0]
     towards_base = -np.array([tcp[0, 3], tcp[1, 3], 0.0])
     towards_base /= max(np.linalg.norm(towards_base), 1e-9)
     directions = (-tcp[:3, 2], towards_base, np.array([0.0, 0.0, 1.0]))
-    targets = np.repeat(tcp[None], len(directions) * len(RETRACT_DISTANCES), axis=0)
-    for i, (d, dist) in enumerate((d, dist) for d in directions for dist in RETRACT_DISTANCES):
+    targets = np.repeat(tcp[None], len(directions) * len(distances), axis=0)
+    for i, (d, dist) in enumerate((d, dist) for d in directions for dist in distances):
         targets[i, :3, 3] += dist * d
     ik = robot.ik(targets, q_init=np.repeat(q[None], len(targets), 0), num_seeds=4, max_iters=50, seed=0)
     lim = robot.joint_limits
