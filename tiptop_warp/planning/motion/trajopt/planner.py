@@ -90,23 +90,30 @@ def plan_trajopt(problem):
 
 GUIDE_RETRACTS = (0.03, 0.08, 0.15, 0.3)
 """[m] how far the TCP backs out of each endpoint, in steps, along each retract direction of `root_chain`."""
+GUIDE_SLACK = 0.003
+"""[m] extra clearance the guide keeps between its retract chains where their ends allow it: a path that grazes
+the margin is valid at the checker's resolution but seldom certifiable by the Lipschitz-bounded dense check."""
 
 
 def guide_path(problem) -> np.ndarray:
     """A collision-free joint path [M, dof] [rad] of the problem (the guide of `optimize_guided`): RRT-Connect
-    between the ends of the endpoints' `root_chain`s, the chains before and after it, then shortcut. An
+    between the ends of the endpoints' `root_chain`s (with GUIDE_SLACK more margin where they allow it), the
+    chains before and after it, then shortcut. An
     endpoint deep in a shelf compartment or under a table leaves RRT-Connect's tree there almost no room to
     grow; its retract chain does. Raises what rrt_connect raises (PlanningTimeoutError, NoPathError)."""
     from tiptop_warp.planning.motion.rrt import rrt_connect
     from tiptop_warp.planning.motion.shortcut import smooth
 
-    qs, qg = problem.q_start, problem.q_goal
-    head, tail = root_chain(problem.checker, problem.robot, qs), root_chain(problem.checker, problem.robot, qg)
-    sub = dataclasses.replace(problem, q_start=head[-1], q_goal=tail[-1], options={})  # rrtc's own defaults
-    middle = rrt_connect(sub).path
+    qs, qg, checker = problem.q_start, problem.q_goal, problem.checker
+    head, tail = root_chain(checker, problem.robot, qs), root_chain(checker, problem.robot, qg)
+    roomy = checker.with_margin(checker.margin + GUIDE_SLACK)
+    if (checker.clearance(np.stack([head[-1], tail[-1]])) >= roomy.margin).all():
+        checker = roomy  # the roots have room for it: RRT-Connect and shortcuts keep the slack
+    sub = dataclasses.replace(problem, checker=checker, q_start=head[-1], q_goal=tail[-1], options={})
+    middle = rrt_connect(sub).path  # rrtc's own defaults, not trajopt's options
     path = np.concatenate([head, middle[1:-1], tail[::-1]])
-    if len(path) > 2:
-        path = smooth(problem.checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
+    if len(path) > 2:  # shortcuts check only their new edges: the retract chains may stay at the margin
+        path = smooth(checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
     return np.asarray(path, dtype=np.float64)
 
 
