@@ -127,3 +127,24 @@ def test_guided_round_solves_a_published_narrow_passage(published_problem):
     assert ((p >= lim.lower - 1e-9) & (p <= lim.upper + 1e-9)).all()
     clearance = reference_clearance(robot, world, dense(p), rigid_with_tcp=_rigid(robot))  # NumPy, independent
     assert clearance.min() > 0.0, f"independent check: penetration {-1000 * clearance.min():.3f} mm"
+
+
+def test_root_chain_backs_out_of_the_goal_pocket(published_problem):
+    """The goal's retract chain starts at the goal, goes out by valid edges, and is collision-free by the
+    independent NumPy reference along its segments; its end has the TCP backed out by at least 8 cm."""
+    from tiptop_warp.planning.motion import CollisionChecker
+    from tiptop_warp.planning.motion.trajopt.planner import root_chain
+    from tiptop_warp.robot import load_robot
+
+    robot = load_robot("franka_panda", device="cpu")
+    world = load_planning_scene(published_problem[0])
+    request = load_motion_plan_request(published_problem[1], robot)
+    robot.set_gripper_opening(request.gripper_opening)
+    checker = CollisionChecker(robot, world, margin=0.0)
+    chain = root_chain(checker, robot, request.q_goal)
+    assert len(chain) >= 2 and (chain[0] == request.q_goal).all()
+    assert checker.edges_valid(chain[:-1], chain[1:]).all()
+    clearance = reference_clearance(robot, world, dense(chain, 50), rigid_with_tcp=_rigid(robot))
+    assert clearance.min() > 0.0
+    tcp = robot.tcp_pose(chain[[0, -1]])
+    assert np.linalg.norm(tcp[1, :3, 3] - tcp[0, :3, 3]) >= 0.08 - 0.01  # IK to 1 cm
