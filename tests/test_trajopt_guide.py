@@ -109,7 +109,10 @@ def published_problem(tmp_path):
     return [str(tmp_path / n) for n in names]
 
 
-def test_guided_round_solves_a_published_narrow_passage(published_problem):
+@pytest.mark.parametrize("waypoints", [12, 4])
+def test_guided_round_solves_a_published_narrow_passage(published_problem, waypoints):
+    """With 4 waypoints the guide has more vertices than the optimizer has waypoints: the guided round then
+    runs on an optimizer with room for every vertex."""
     from tiptop_warp.robot import load_robot
 
     robot = load_robot("franka_panda", device="cpu")  # its own: the request sets the gripper opening
@@ -119,9 +122,12 @@ def test_guided_round_solves_a_published_narrow_passage(published_problem):
     qs, qg = request.q_start, request.q_goal
     with pytest.raises(NoPathError):  # the same rounds without the guide find no way
         plan_motion(robot, world, qs, qg, planner="trajopt", time_budget=30.0,
-                    options={"guide": "off", "retries": 0})
-    res = plan_motion(robot, world, qs, qg, planner="trajopt", time_budget=30.0, options={"guide_after": 0})
+                    options={"guide": "off", "retries": 0, "waypoints": waypoints})
+    res = plan_motion(robot, world, qs, qg, planner="trajopt", time_budget=30.0,
+                      options={"guide_after": 0, "waypoints": waypoints})
     assert res.planner == "trajopt" and res.stats["guided"] and res.stats["guide_waypoints"] >= 3
+    if waypoints == 4:
+        assert res.stats["guide_waypoints"] > 4 and len(res.path) >= res.stats["guide_waypoints"]
     p, lim = res.trajectory.positions, robot.joint_limits
     np.testing.assert_allclose(p[[0, -1]], np.stack([qs, qg]), atol=1e-9)
     assert ((p >= lim.lower - 1e-9) & (p <= lim.upper + 1e-9)).all()

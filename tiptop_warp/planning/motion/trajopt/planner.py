@@ -60,11 +60,7 @@ def plan_trajopt(problem):
     config = TrajOptConfig.for_device(problem.robot.device, **overrides)
     if config.eta < margin + 0.02:
         config = dataclasses.replace(config, eta=margin + 0.02)
-    opt = optimizer_for(problem.robot, config)
-    attached = problem.world.attached
-    opt.set_attached(None if attached is None else attached.centres, None if attached is None else attached.radii)
-    world = getattr(problem.checker, "collision_world", None)  # already on the device
-    opt.set_world(world if isinstance(world, col.CollisionWorld) else problem.world.collision_world(str(opt.device)))
+    opt = _prepared(problem, config)
     margin = max(0.0, margin)
     guided = config.guide == "rrtc"
     res = opt.optimize(problem.q_start, problem.q_goal, seed=problem.seed, margin=margin, deadline=problem.deadline,
@@ -75,6 +71,8 @@ def plan_trajopt(problem):
         iterations, t_guide = res.iterations, time.perf_counter()
         guide = guide_path(problem)
         stats = {"guided": True, "guide_time": time.perf_counter() - t_guide, "guide_waypoints": len(guide)}
+        if len(guide) > config.waypoints:  # room for every vertex of the guide: waypoints in steps of 4
+            opt = _prepared(problem, dataclasses.replace(config, waypoints=-(-len(guide) // 4) * 4))
         res = opt.optimize_guided(problem.q_start, problem.q_goal, guide, seed=problem.seed, margin=margin,
                                   deadline=problem.deadline)
         res = dataclasses.replace(res, iterations=iterations + res.iterations)
@@ -88,6 +86,16 @@ def plan_trajopt(problem):
                                 "trajopt_time": float(res.wall_time), "best_seed": int(res.best_seed), **stats})
 
 
+def _prepared(problem, config: TrajOptConfig) -> TrajectoryOptimizer:
+    """The robot's optimizer of this config (`optimizer_for`) with the problem's world and held object set."""
+    opt = optimizer_for(problem.robot, config)
+    attached = problem.world.attached
+    opt.set_attached(None if attached is None else attached.centres, None if attached is None else attached.radii)
+    world = getattr(problem.checker, "collision_world", None)  # already on the device
+    opt.set_world(world if isinstance(world, col.CollisionWorld) else problem.world.collision_world(str(opt.device)))
+    return opt
+
+
 GUIDE_RETRACTS = (0.03, 0.08, 0.15, 0.3)
 """[m] how far the TCP backs out of each endpoint, in steps, along each retract direction of `root_chain`."""
 GUIDE_SLACK = 0.003
@@ -98,11 +106,11 @@ the margin is valid at the checker's resolution but seldom certifiable by the Li
 def guide_path(problem) -> np.ndarray:
     """A collision-free joint path [M, dof] [rad] of the problem (the guide of `optimize_guided`): RRT-Connect
     between the ends of the endpoints' `root_chain`s (with GUIDE_SLACK more margin where they allow it), the
-    chains before and after it, then shortcut. An
+    chains before and after it, then shortcut, and vertices whose neighbours see each other dropped. An
     endpoint deep in a shelf compartment or under a table leaves RRT-Connect's tree there almost no room to
     grow; its retract chain does. Raises what rrt_connect raises (PlanningTimeoutError, NoPathError)."""
     from tiptop_warp.planning.motion.rrt import rrt_connect
-    from tiptop_warp.planning.motion.shortcut import smooth
+    from tiptop_warp.planning.motion.shortcut import remove_redundant, smooth
 
     qs, qg, checker = problem.q_start, problem.q_goal, problem.checker
     head, tail = root_chain(checker, problem.robot, qs), root_chain(checker, problem.robot, qg)
@@ -114,6 +122,7 @@ def guide_path(problem) -> np.ndarray:
     path = np.concatenate([head, middle[1:-1], tail[::-1]])
     if len(path) > 2:  # shortcuts check only their new edges: the retract chains may stay at the margin
         path = smooth(checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
+        path = remove_redundant(checker, path)  # vertices (of the chains too) whose neighbours see each other
     return np.asarray(path, dtype=np.float64)
 
 
