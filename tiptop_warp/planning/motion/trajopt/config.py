@@ -39,8 +39,10 @@ class TrajOptConfig:
             chosen for their clearance among random-via and endpoint-retract paths (`seeding.retry_seed_paths`).
         retry_candidates: random via configurations among the candidates of a retry round.
         guide: "rrtc" or "off": with "rrtc", where no seed is certified after `guide_after` retry rounds, the
-            registry entry (`planner.plan_trajopt`) runs RRT-Connect and optimizes one more round from seeds
-            around its shortcut path (`TrajectoryOptimizer.optimize_guided`); results say so (stats "guided").
+            registry entry (`planner.plan_trajopt`) runs RRT-Connect between retract chains of the endpoints
+            and optimizes one more round from seeds around its shortcut path
+            (`TrajectoryOptimizer.optimize_guided`); results say so (stats "guided"). With "off", up to
+            `retries` retry rounds run instead.
         guide_after: retry rounds before the guided round (at most `retries`).
         straight_line_first: return the straight line without optimizing when its dense check is free.
         sampling: when the sampling update (kernels/sampling.py, STOMP-like noisy rollouts) runs before a
