@@ -567,3 +567,23 @@ def test_candidate_check_certifies_like_the_device_check(robot_cpu, endpoints):
     np.testing.assert_array_equal(oka, okb)
     np.testing.assert_allclose(clb[checked], cla[checked], atol=1e-5)
     assert (clb[~checked] >= cla[~checked] - 1e-6).all() and (clb[~checked] < 0.002).all()
+
+
+def test_refinement_gives_up_past_its_sample_budget():
+    """A path that grazes the margin along its whole length cannot be certified by subdivision: the refinement
+    stops before it would hold more than REFINE_MAX_SAMPLES samples instead of splitting 32-fold per pass."""
+    from tiptop_warp.planning.motion.trajopt.certify import REFINE_MAX_SAMPLES, refine_clearance
+
+    margin = 0.002
+    q = np.linspace(0.0, 1.0, 50)[:, None] * np.ones(7)
+    calls = []
+
+    def clearances_of(x):  # 1 um above the margin everywhere, the self clearance far away
+        calls.append(len(x))
+        return np.full(len(x), margin + 1e-6), np.full(len(x), 1.0)
+
+    world, own = clearances_of(q)
+    calls.clear()
+    c = refine_clearance(q, world, own, margin, np.ones(7), clearances_of)
+    assert c < margin  # the Lipschitz bound stays below the margin on every piece
+    assert 0 < len(calls) and len(q) + sum(calls) <= REFINE_MAX_SAMPLES

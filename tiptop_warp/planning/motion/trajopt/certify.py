@@ -7,8 +7,11 @@ import numpy as np
 
 from tiptop_warp.planning.motion.trajopt.seeding import ClearancesOf
 
-REFINE_ROUNDS = 3
-"""Subdivision passes of the dense check of a seed whose samples are free but too sparse to certify."""
+REFINE_ROUNDS = 5
+"""Subdivision passes of the dense check of a seed whose samples are free but too sparse to certify (3 left a
+guide to a goal 8 um from the cage uncertified, cage_panda/0085 of the published set; 5 certify it)."""
+REFINE_MAX_SAMPLES = 20000
+"""Most samples one refinement holds: a pass that would exceed it is not run (the seed stays uncertified)."""
 REFINE_MAX_PIECES = 32
 """Most pieces one segment is split into per pass."""
 REFINE_SEEDS = 3
@@ -32,6 +35,8 @@ def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: 
         slack = np.minimum(np.minimum(world[:-1], world[1:]), 0.5 * np.minimum(own[:-1], own[1:])) - margin
         pieces = np.clip(np.ceil(d / np.maximum(slack, 1e-4)), 2, REFINE_MAX_PIECES).astype(int)
         pieces[~bad] = 1
+        if len(q) + int((pieces - 1).sum()) > REFINE_MAX_SAMPLES:  # a long grazing stretch: give up
+            return float(min(raw, bound.min()))
         t = [np.arange(1, m) / m for m in pieces]
         new = np.concatenate([q[i] + ti[:, None] * (q[i + 1] - q[i]) for i, ti in enumerate(t)])
         new_world, new_own = clearances_of(new)
