@@ -19,6 +19,18 @@ REFINE_SEEDS = 3
 certified."""
 
 
+def certified_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray,
+                        lipschitz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """NumPy twin of rollout.certified_seed_min_kernel for paths of dense samples q [..., P, dof] with their world
+    / self clearances [..., P] [m]: the certified clearance [...] [m] (the smallest segment bound, world
+    (c_a + c_b - d) / 2 and self (c_a + c_b - 2 d) / 2 with d = |q_b - q_a| @ lipschitz, and the samples'
+    own clearances) and the smallest clearance at the samples [...]."""
+    d = np.abs(np.diff(q, axis=-2)) @ lipschitz
+    bound = np.minimum(0.5 * (world[..., :-1] + world[..., 1:] - d), 0.5 * (own[..., :-1] + own[..., 1:] - 2.0 * d))
+    at_samples = np.minimum(world, own).min(axis=-1)
+    return np.minimum(at_samples, bound.min(axis=-1)), at_samples
+
+
 def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: float, lipschitz: np.ndarray,
                      clearances_of: ClearancesOf) -> float:
     """Certified clearance [m] of one path's dense samples q [P, dof] (with their world / self clearances [P]),

@@ -10,7 +10,7 @@ import numpy as np
 import warp as wp
 
 from tiptop_warp.errors import InputError
-from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, refine_clearance
+from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, certified_clearance, refine_clearance
 from tiptop_warp.planning.motion.trajopt.config import TrajOptResult
 from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
 from tiptop_warp.planning.motion.trajopt.seeding import (endpoint_retracts, guide_seed_paths, random_via_points,
@@ -264,10 +264,7 @@ class TrajectoryOptimizer(TrajOptPipeline):
             qc = np.concatenate([(1.0 - a) * np.repeat(x[idx, :-1], S, axis=1)
                                  + a * np.repeat(x[idx, 1:], S, axis=1), x[idx, -1:]], axis=1)
             world, own = (v.reshape(len(idx), P) for v in self._clearances_of(qc.reshape(-1, dof)))
-            d = np.abs(np.diff(qc, axis=1)) @ self._lipschitz_host
-            bound = np.minimum(0.5 * (world[:, :-1] + world[:, 1:] - d), 0.5 * (own[:, :-1] + own[:, 1:] - 2.0 * d))
-            at_samples = np.minimum(world, own).min(axis=1)
-            clearance[idx] = np.minimum(at_samples, bound.min(axis=1))
+            clearance[idx], at_samples = certified_clearance(qc, world, own, self._lipschitz_host)
             free = np.zeros(K, bool)
             free[idx] = at_samples >= margin
             if free.any() and not (clearance[idx] >= margin).any():
