@@ -47,10 +47,11 @@ def plan_trajopt(problem):
 
     Raises:
         NoPathError: no seed is collision-free at its dense check after every round (or the guide planner
-            found no path).
-        PlanningTimeoutError: the deadline passed before a seed was certified (no further round was started).
+            gave up).
+        PlanningTimeoutError: the deadline passed before a seed was certified (no further round was started),
+            or while the guide planner searched.
     """
-    from tiptop_warp.errors import NoPathError
+    from tiptop_warp.errors import MotionPlanningError, NoPathError
     from tiptop_warp.planning.motion.problem import PlannerOutput
 
     problem.check_deadline("trajopt")
@@ -69,7 +70,10 @@ def plan_trajopt(problem):
     if not res.success and guided:
         problem.check_deadline("trajopt", f"best clearance {1000 * res.min_clearance:.1f} mm, before its guide")
         iterations, t_guide = res.iterations, time.perf_counter()
-        guide = guide_path(problem)
+        try:
+            guide = guide_path(problem)
+        except MotionPlanningError as e:  # rrtc's timeout or give-up, named as trajopt's
+            raise type(e)(f"trajopt: no certified seed, and its guide found no path ({e})") from e
         stats = {"guided": True, "guide_time": time.perf_counter() - t_guide, "guide_waypoints": len(guide)}
         if len(guide) > config.waypoints:  # room for every vertex of the guide: waypoints in steps of 4
             opt = _prepared(problem, dataclasses.replace(config, waypoints=-(-len(guide) // 4) * 4))
