@@ -7,13 +7,28 @@ import numpy as np
 
 from tiptop_warp.planning.motion.trajopt.seeding import ClearancesOf
 
-REFINE_ROUNDS = 3
-"""Subdivision passes of the dense check of a seed whose samples are free but too sparse to certify."""
+REFINE_ROUNDS = 5
+"""Subdivision passes of the dense check of a seed whose samples are free but too sparse to certify (3 left a
+guide to a goal 8 um from the cage uncertified, cage_panda/0085 of the published set; 5 certify it)."""
+REFINE_MAX_SAMPLES = 20000
+"""Most samples one refinement holds: a pass that would exceed it is not run (the seed stays uncertified)."""
 REFINE_MAX_PIECES = 32
 """Most pieces one segment is split into per pass."""
 REFINE_SEEDS = 3
 """Seeds free at their samples (cheapest first) that get the refinement after a block in which none is
 certified."""
+
+
+def certified_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray,
+                        lipschitz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """NumPy twin of rollout.certified_seed_min_kernel for paths of dense samples q [..., P, dof] with their world
+    / self clearances [..., P] [m]: the certified clearance [...] [m] (the smallest segment bound, world
+    (c_a + c_b - d) / 2 and self (c_a + c_b - 2 d) / 2 with d = |q_b - q_a| @ lipschitz, and the samples'
+    own clearances) and the smallest clearance at the samples [...]."""
+    d = np.abs(np.diff(q, axis=-2)) @ lipschitz
+    bound = np.minimum(0.5 * (world[..., :-1] + world[..., 1:] - d), 0.5 * (own[..., :-1] + own[..., 1:] - 2.0 * d))
+    at_samples = np.minimum(world, own).min(axis=-1)
+    return np.minimum(at_samples, bound.min(axis=-1)), at_samples
 
 
 def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: float, lipschitz: np.ndarray,
@@ -32,6 +47,8 @@ def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: 
         slack = np.minimum(np.minimum(world[:-1], world[1:]), 0.5 * np.minimum(own[:-1], own[1:])) - margin
         pieces = np.clip(np.ceil(d / np.maximum(slack, 1e-4)), 2, REFINE_MAX_PIECES).astype(int)
         pieces[~bad] = 1
+        if len(q) + int((pieces - 1).sum()) > REFINE_MAX_SAMPLES:  # a long grazing stretch: give up
+            return float(min(raw, bound.min()))
         t = [np.arange(1, m) / m for m in pieces]
         new = np.concatenate([q[i] + ti[:, None] * (q[i + 1] - q[i]) for i, ti in enumerate(t)])
         new_world, new_own = clearances_of(new)

@@ -22,6 +22,9 @@ class TrajOptConfig:
             as a seed is certified (one device-to-host copy per block).
         substeps: linear sub-steps per interval in the optimized collision cost (S).
         check_substeps: sub-steps per interval of the final dense collision check.
+        dense_check: which seeds a block's dense check covers: "all" (on the device, one copy back) or
+            "candidates" (only those free at their cost samples, certified on the host; the CPU default, where
+            the check of every seed costs about as much as ten iterations).
         learning_rate: Adam step size [rad]; final_lr_ratio: the rate decays geometrically to this fraction.
         beta1, beta2, adam_eps: Adam moments' decay rates and denominator epsilon.
         eta: activation distance of the world collision cost [m]: clearances below it cost something.
@@ -35,6 +38,12 @@ class TrajOptConfig:
         retries: optimization rounds that follow a round in which no seed is certified, each from new seeds
             chosen for their clearance among random-via and endpoint-retract paths (`seeding.retry_seed_paths`).
         retry_candidates: random via configurations among the candidates of a retry round.
+        guide: "rrtc" or "off": with "rrtc", where no seed is certified after `guide_after` retry rounds, the
+            registry entry (`planner.plan_trajopt`) runs RRT-Connect between retract chains of the endpoints
+            and optimizes one more round from seeds around its shortcut path
+            (`TrajectoryOptimizer.optimize_guided`); results say so (stats "guided"). With "off", up to
+            `retries` retry rounds run instead.
+        guide_after: retry rounds before the guided round (at most `retries`).
         straight_line_first: return the straight line without optimizing when its dense check is free.
         sampling: when the sampling update (kernels/sampling.py, STOMP-like noisy rollouts) runs before a
             round's Adam iterations: "off", "retry" (retry rounds only) or "always".
@@ -47,12 +56,13 @@ class TrajOptConfig:
         graph_chunk: at most this many iterations per captured graph (the largest divisor of a block).
     """
 
-    seeds: int = 8
+    seeds: int = 4  # CPU: 4 seeds, 2 sub-steps and blocks of 10 took 0.40x the time of 8, 4 and 20 (same success)
     waypoints: int = 12
     iterations: int = 40
-    check_every: int = 20
-    substeps: int = 4
+    check_every: int = 10
+    substeps: int = 2
     check_substeps: int = 16
+    dense_check: str = "candidates"
     learning_rate: float = 0.05
     final_lr_ratio: float = 0.1
     beta1: float = 0.9
@@ -72,6 +82,8 @@ class TrajOptConfig:
     via_home: bool = True
     retries: int = 6  # 3 left one of the 185 shipped problems unsolved on the CPU (table_under_pick/0021)
     retry_candidates: int = 128
+    guide: str = "rrtc"
+    guide_after: int = 0  # on 105 published problems (CPU) 0 solved 99 (p95 3.2 s), 2 solved 97 (p95 3.3 s)
     straight_line_first: bool = True
     sampling: str = "off"  # on the 12 slowest shipped problems (CPU) "retry" solved no more and took 1.8x longer
     sampling_iterations: int = 8
@@ -88,14 +100,14 @@ class TrajOptConfig:
         """Defaults for a device: the CPU defaults, or more seeds / waypoints / iterations on CUDA."""
         if wp.get_device(device).is_cuda:
             overrides = {"seeds": 32, "waypoints": 24, "iterations": 60, "check_every": 10, "graph_chunk": 10,
-                         "check_substeps": 8, **overrides}
+                         "substeps": 4, "check_substeps": 8, "dense_check": "all", **overrides}
         return cls(**overrides)
 
     def validate(self) -> None:
         """Raises InputError naming the first setting out of range."""
         ints = {"seeds": 1, "waypoints": 3, "iterations": 0, "substeps": 1, "check_substeps": 1, "graph_chunk": 1,
                 "check_every": 1, "sampling_iterations": 0, "sampling_rollouts": 2, "sampling_modes": 1,
-                "retries": 0, "retry_candidates": 1}
+                "retries": 0, "retry_candidates": 1, "guide_after": 0}
         for name, least in ints.items():
             value = getattr(self, name)
             if not isinstance(value, (int, np.integer)) or value < least:
@@ -111,6 +123,10 @@ class TrajOptConfig:
                                  f"got {value!r}")
         if self.sampling not in ("off", "retry", "always"):
             raise InputError(f"TrajOptConfig.sampling must be 'off', 'retry' or 'always', got {self.sampling!r}")
+        if self.dense_check not in ("all", "candidates"):
+            raise InputError(f"TrajOptConfig.dense_check must be 'all' or 'candidates', got {self.dense_check!r}")
+        if self.guide not in ("rrtc", "off"):
+            raise InputError(f"TrajOptConfig.guide must be 'rrtc' or 'off', got {self.guide!r}")
         if self.gradient not in ("analytic", "tape"):
             raise InputError(f"TrajOptConfig.gradient must be 'analytic' or 'tape', got {self.gradient!r}")
         for name in ("beta1", "beta2"):
