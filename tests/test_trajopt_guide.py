@@ -13,15 +13,15 @@ import warp as wp
 
 wp.config.quiet = True
 
+from test_motion_planners import _rigid, dense  # noqa: E402
+
 from tiptop_warp.errors import InputError, NoPathError  # noqa: E402
 from tiptop_warp.planning.motion import plan_motion  # noqa: E402
-from tiptop_warp.planning.motion.trajopt import TrajOptConfig, TrajectoryOptimizer  # noqa: E402
+from tiptop_warp.planning.motion.reference import reference_clearance  # noqa: E402
+from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig  # noqa: E402
 from tiptop_warp.planning.motion.trajopt.planner import optimizer_for  # noqa: E402
 from tiptop_warp.planning.motion.trajopt.seeding import guide_seed_paths, guide_waypoints  # noqa: E402
-from tiptop_warp.planning.motion.reference import reference_clearance  # noqa: E402
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene  # noqa: E402
-
-from test_motion_planners import _rigid, dense  # noqa: E402
 
 MBM = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "mbm", "problems.tar.bz2")
 

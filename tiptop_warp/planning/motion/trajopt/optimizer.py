@@ -13,8 +13,12 @@ from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion.trajopt.certify import REFINE_SEEDS, certified_clearance, refine_clearance
 from tiptop_warp.planning.motion.trajopt.config import TrajOptResult
 from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
-from tiptop_warp.planning.motion.trajopt.seeding import (endpoint_retracts, guide_seed_paths, random_via_points,
-                                                          retry_seed_paths)
+from tiptop_warp.planning.motion.trajopt.seeding import (
+    endpoint_retracts,
+    guide_seed_paths,
+    random_via_points,
+    retry_seed_paths,
+)
 
 
 @dataclasses.dataclass(frozen=True)
