@@ -1,7 +1,7 @@
 """Planner-registry adapter of the trajectory optimizer: `plan_trajopt(problem)` (registry name "trajopt").
 
 Where the optimizer's own seeds find no certified path within `TrajOptConfig.guide_after` retry rounds, and
-`TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt, on the same checker and deadline, rooted at
+`TrajOptConfig.guide` is "rrtc", RRT-Connect (planning.motion.rrt_kernel, on the same checker and deadline, rooted at
 chains of retracts of the endpoints: `guide_path`) finds a geometric path, shortcutting shortens it, and one
 more optimization round starts from seeds around it (`TrajectoryOptimizer.optimize_guided`); the answer is
 certified by trajopt's own dense check like any other, and its stats say that it was guided (`guided`,
@@ -112,8 +112,8 @@ def guide_path(problem) -> np.ndarray:
     between the ends of the endpoints' `root_chain`s (with GUIDE_SLACK more margin where they allow it), the
     chains before and after it, then shortcut, and vertices whose neighbours see each other dropped. An
     endpoint deep in a shelf compartment or under a table leaves RRT-Connect's tree there almost no room to
-    grow; its retract chain does. Raises what rrt_connect raises (PlanningTimeoutError, NoPathError)."""
-    from tiptop_warp.planning.motion.rrt import rrt_connect
+    grow; its retract chain does. Raises what rrtc raises (PlanningTimeoutError, NoPathError)."""
+    from tiptop_warp.planning.motion.rrt_kernel import rrt_connect_kernel
     from tiptop_warp.planning.motion.shortcut import remove_redundant, smooth
 
     qs, qg, checker = problem.q_start, problem.q_goal, problem.checker
@@ -122,7 +122,7 @@ def guide_path(problem) -> np.ndarray:
     if (checker.clearance(np.stack([head[-1], tail[-1]])) >= roomy.margin).all():
         checker = roomy  # the roots have room for it: RRT-Connect and shortcuts keep the slack
     sub = dataclasses.replace(problem, checker=checker, q_start=head[-1], q_goal=tail[-1], options={})
-    middle = rrt_connect(sub).path  # rrtc's own defaults, not trajopt's options
+    middle = rrt_connect_kernel(sub).path  # rrtc (the kernel planner) with its own defaults, not trajopt's options
     path = np.concatenate([head, middle[1:-1], tail[::-1]])
     if len(path) > 2:  # shortcuts check only their new edges: the retract chains may stay at the margin
         path = smooth(checker, path, np.random.default_rng([problem.seed, 13]), deadline=problem.deadline)
