@@ -102,6 +102,57 @@ class Primitives:
     cylinder_half_heights: wp.array(dtype=float)
 
 
+@wp.struct
+class RobotSpheres:
+    """A robot's collision spheres, contiguous per link, with each link's bounding sphere: one kernel argument
+    (built by `robot_spheres`; tiptop_warp.robot.collision_model holds the robot's)."""
+
+    local: wp.array(dtype=wp.vec3)          # [S] centre in its link frame [m]
+    radius: wp.array(dtype=float)           # [S] [m]
+    link_start: wp.array(dtype=int)         # [L] first sphere of each link
+    link_count: wp.array(dtype=int)         # [L] sphere count of each link (0: none)
+    bound_local: wp.array(dtype=wp.vec3)    # [L] bounding-sphere centre, link frame [m]
+    bound_radius: wp.array(dtype=float)     # [L] bounding-sphere radius [m]
+
+
+@wp.struct
+class HeldObject:
+    """Spheres rigidly attached to one link (a held object), their bounding sphere, and the links they must not
+    touch: one kernel argument (built by `held_object`; empty arrays when nothing is held)."""
+
+    link: int                               # the link they are attached to (the TCP)
+    local: wp.array(dtype=wp.vec3)          # [A] centres in that link's frame [m]
+    radius: wp.array(dtype=float)           # [A] [m]
+    bound_local: wp.vec3                    # bounding-sphere centre, link frame [m]
+    bound_radius: float                     # [m]
+    vs_links: wp.array(dtype=int)           # [V] links checked against the held spheres
+
+
+def robot_spheres(local, radius, link_start, link_count, bound_local, bound_radius, *, device) -> RobotSpheres:
+    """A RobotSpheres on `device` from NumPy tables (shapes and units as its fields), as float32 / int32."""
+    out = RobotSpheres()
+    out.local = wp.array(np.asarray(local, np.float32).reshape(-1, 3), dtype=wp.vec3, device=device)
+    out.radius = wp.array(np.asarray(radius, np.float32).reshape(-1), dtype=float, device=device)
+    out.link_start = wp.array(np.asarray(link_start, np.int32), dtype=int, device=device)
+    out.link_count = wp.array(np.asarray(link_count, np.int32), dtype=int, device=device)
+    out.bound_local = wp.array(np.asarray(bound_local, np.float32).reshape(-1, 3), dtype=wp.vec3, device=device)
+    out.bound_radius = wp.array(np.asarray(bound_radius, np.float32).reshape(-1), dtype=float, device=device)
+    return out
+
+
+def held_object(link: int, local, radius, bound_local, bound_radius: float, vs_links, *, device) -> HeldObject:
+    """A HeldObject on `device` from NumPy tables (local [A, 3] [m], radius [A] [m], bound_local [3] [m],
+    bound_radius [m], vs_links [V]); A = 0 holds nothing."""
+    out = HeldObject()
+    out.link = int(link)
+    out.local = wp.array(np.asarray(local, np.float32).reshape(-1, 3), dtype=wp.vec3, device=device)
+    out.radius = wp.array(np.asarray(radius, np.float32).reshape(-1), dtype=float, device=device)
+    out.bound_local = wp.vec3(*np.asarray(bound_local, np.float64).reshape(3).tolist())
+    out.bound_radius = float(bound_radius)
+    out.vs_links = wp.array(np.asarray(vs_links, np.int32).reshape(-1), dtype=int, device=device)
+    return out
+
+
 PRIMITIVE_KINDS = wp.constant(5)  # box, plane, sphere, capsule, cylinder
 
 

@@ -63,6 +63,27 @@ def fk_tree(
             link_pose[i, l] = link_pose[i, p] * local
 
 
+@wp.struct
+class LinkTree:
+    """A robot's kinematic tree as one kernel argument (fields as fk_links_kernel's link_* arguments; built by
+    `link_tree` over the same device arrays as a KinematicArrays, so a gripper-opening update reaches it)."""
+
+    base_pose: wp.transform                        # world_from_root
+    parent: wp.array(dtype=int)                    # [L], -1 for the root
+    parent_from_joint: wp.array(dtype=wp.transform)  # [L]
+    joint_type: wp.array(dtype=int)                # [L]
+    joint_axis: wp.array(dtype=wp.vec3)            # [L] unit axis in the joint frame
+    q_index: wp.array(dtype=int)                   # [L] column of q, -1 if not actuated
+    q_fixed: wp.array(dtype=float)                 # [L] value of non-actuated joints
+
+
+@wp.func
+def fk_link_tree(q: wp.array2d(dtype=float), i: int, tree: LinkTree, link_pose: wp.array2d(dtype=wp.transform)):
+    """`fk_tree` over a LinkTree: world pose of every link of configuration row i into link_pose[i, :]."""
+    fk_tree(q, i, tree.base_pose, tree.parent, tree.parent_from_joint, tree.joint_type, tree.joint_axis,
+            tree.q_index, tree.q_fixed, link_pose)
+
+
 @wp.kernel
 def fk_links_kernel(
     # In:
@@ -117,6 +138,16 @@ class KinematicArrays:
     @property
     def sphere_count(self) -> int:
         return self.sphere_link.shape[0]
+
+
+def link_tree(arrays: KinematicArrays) -> LinkTree:
+    """The LinkTree struct over a KinematicArrays' link tables (the same device arrays, not copies)."""
+    out = LinkTree()
+    out.base_pose = arrays.base_pose
+    out.parent, out.parent_from_joint = arrays.link_parent, arrays.link_parent_from_joint
+    out.joint_type, out.joint_axis = arrays.link_joint_type, arrays.link_joint_axis
+    out.q_index, out.q_fixed = arrays.link_q_index, arrays.link_q_fixed
+    return out
 
 
 def matrix_to_transform(T: np.ndarray) -> wp.transform:

@@ -25,12 +25,106 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
-from .kinematics import fk_tree
+from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .kinematics import LinkTree, fk_link_tree
 
 NO_FAILURE = wp.constant(2147483647)
 """group_fail value of a group without a failing edge."""
 BIG = wp.constant(1.0e30)
+
+
+@wp.func
+def robot_world_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
+                          world: Primitives, best: float, threshold: float, cutoff: float):
+    """Smallest of `best` and the robot spheres' clearances [m] to the world at configuration row m (poses in
+    link_pose[m]); each link's bound first; stops once <= threshold; links whose bound cannot beat
+    min(best, cutoff) are skipped."""
+    for l in range(spheres.link_count.shape[0]):
+        n_s = spheres.link_count[l]
+        if n_s > 0 and best > threshold:
+            T = link_pose[m, l]
+            cb = wp.transform_point(T, spheres.bound_local[l])
+            rb = spheres.bound_radius[l]
+            s0 = spheres.link_start[l]
+            for kind in range(PRIMITIVE_KINDS):
+                for k in range(primitive_count(world, kind)):
+                    if best > threshold:
+                        if primitive_clearance(cb, rb, world, kind, k) < wp.min(best, cutoff):
+                            for s in range(s0, s0 + n_s):
+                                d = primitive_clearance(wp.transform_point(T, spheres.local[s]), spheres.radius[s],
+                                                        world, kind, k)
+                                best = wp.min(best, d)
+    return best
+
+
+@wp.func
+def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
+                         self_link_pairs: wp.array(dtype=wp.vec2i), best: float, threshold: float, cutoff: float):
+    """Smallest of `best` and the self-collision clearances [m] of configuration row m, link pair by link pair
+    (pair bound, then each sphere against the other link's bound); stops once <= threshold."""
+    for kp in range(self_link_pairs.shape[0]):
+        if best > threshold:
+            la = self_link_pairs[kp][0]
+            lb = self_link_pairs[kp][1]
+            Ta = link_pose[m, la]
+            Tb = link_pose[m, lb]
+            cb = wp.transform_point(Tb, spheres.bound_local[lb])
+            rb = spheres.bound_radius[lb]
+            db = wp.length(wp.transform_point(Ta, spheres.bound_local[la]) - cb) - spheres.bound_radius[la] - rb
+            if db < wp.min(best, cutoff):
+                sb0 = spheres.link_start[lb]
+                for sa in range(spheres.link_start[la], spheres.link_start[la] + spheres.link_count[la]):
+                    ca = wp.transform_point(Ta, spheres.local[sa])
+                    ra = spheres.radius[sa]
+                    if wp.length(ca - cb) - ra - rb < wp.min(best, cutoff):
+                        for sb in range(sb0, sb0 + spheres.link_count[lb]):
+                            d = wp.length(ca - wp.transform_point(Tb, spheres.local[sb])) - ra - spheres.radius[sb]
+                            best = wp.min(best, d)
+    return best
+
+
+@wp.func
+def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres, held: HeldObject,
+                   world: Primitives, best: float, threshold: float, cutoff: float):
+    """Smallest of `best` and the held object's clearances [m] to the world and to the links held.vs_links at
+    configuration row m (bounds first); stops once <= threshold."""
+    n_a = held.local.shape[0]
+    if n_a == 0 or best <= threshold:
+        return best
+    Th = link_pose[m, held.link]
+    cb = wp.transform_point(Th, held.bound_local)
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            if best > threshold:
+                if primitive_clearance(cb, held.bound_radius, world, kind, k) < wp.min(best, cutoff):
+                    for a in range(n_a):
+                        d = primitive_clearance(wp.transform_point(Th, held.local[a]), held.radius[a], world, kind, k)
+                        best = wp.min(best, d)
+    for v in range(held.vs_links.shape[0]):
+        if best > threshold:
+            l = held.vs_links[v]
+            T = link_pose[m, l]
+            db = wp.length(cb - wp.transform_point(T, spheres.bound_local[l])) - held.bound_radius - spheres.bound_radius[l]
+            if db < wp.min(best, cutoff):
+                s0 = spheres.link_start[l]
+                for s in range(s0, s0 + spheres.link_count[l]):
+                    cs = wp.transform_point(T, spheres.local[s])
+                    for a in range(n_a):
+                        d = wp.length(cs - wp.transform_point(Th, held.local[a])) - spheres.radius[s] - held.radius[a]
+                        best = wp.min(best, d)
+    return best
+
+
+@wp.func
+def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, spheres: RobotSpheres,
+                            self_link_pairs: wp.array(dtype=wp.vec2i), held: HeldObject, world: Primitives,
+                            threshold: float, cutoff: float, link_pose: wp.array2d(dtype=wp.transform)):
+    """Clearance [m] of configuration row m of q (module docstring: exact with cutoff = BIG, else only its
+    comparison with threshold counts): FK into link_pose[m], then world, self and held-object pairs."""
+    fk_link_tree(q, m, tree, link_pose)
+    best = robot_world_clearance(m, link_pose, spheres, world, float(BIG), threshold, cutoff)
+    best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, threshold, cutoff)
+    return held_clearance(m, link_pose, spheres, held, world, best, threshold, cutoff)
 
 
 @wp.kernel(enable_backward=False)
@@ -45,31 +139,12 @@ def check_configurations_kernel(
     edge_group: wp.array(dtype=int),                     # [E] group of each edge
     edge_first: int,                                     # this launch covers edges [edge_first, edge_last)
     edge_last: int,
-    # In: kinematics (kernels/kinematics.py)
-    base_pose: wp.transform,
-    link_parent: wp.array(dtype=int),                    # [L]
-    link_parent_from_joint: wp.array(dtype=wp.transform),  # [L]
-    link_joint_type: wp.array(dtype=int),                # [L]
-    link_joint_axis: wp.array(dtype=wp.vec3),            # [L]
-    link_q_index: wp.array(dtype=int),                   # [L]
-    link_q_fixed: wp.array(dtype=float),                 # [L]
-    # In: robot spheres, contiguous per link
-    sphere_local: wp.array(dtype=wp.vec3),               # [S] centre in its link frame [m]
-    sphere_radius: wp.array(dtype=float),                # [S] [m]
-    link_sphere_start: wp.array(dtype=int),              # [L] first sphere of each link
-    link_sphere_count: wp.array(dtype=int),              # [L] sphere count of each link (0: none)
-    link_bound_local: wp.array(dtype=wp.vec3),           # [L] bounding-sphere centre, link frame [m]
-    link_bound_radius: wp.array(dtype=float),            # [L] bounding-sphere radius [m]
+    # In: robot, held object, world
+    tree: LinkTree,                                      # kernels/kinematics.py
+    spheres: RobotSpheres,                               # contiguous per link, with link bounds
     self_link_pairs: wp.array(dtype=wp.vec2i),           # [K] link pairs checked for self-collision
-    # In: held object (spheres in the frame of link `attach_link`)
-    attach_link: int,
-    attached_local: wp.array(dtype=wp.vec3),             # [A] [m]
-    attached_radius: wp.array(dtype=float),              # [A] [m]
-    attached_bound_local: wp.vec3,
-    attached_bound_radius: float,
-    attached_vs_links: wp.array(dtype=int),              # [V] links the held object must not touch
-    # In: world (kernels/collision.py CollisionWorld.primitives())
-    world: Primitives,
+    held: HeldObject,                                    # spheres on link held.link (none: empty arrays)
+    world: Primitives,                                   # kernels/collision.py CollisionWorld.primitives()
     # In: mode
     threshold: float,                                    # a clearance <= threshold fails the configuration
     cutoff: float,                                       # pruning level: threshold (validity) or BIG (exact)
@@ -101,84 +176,40 @@ def check_configurations_kernel(
         t = float(k) / float(wp.max(n - 1, 1))
         for j in range(q.shape[1]):
             q[m, j] = edge_qa[e, j] + t * (edge_qb[e, j] - edge_qa[e, j])
-    fk_tree(q, m, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
-            link_q_fixed, link_pose)
-    best = float(BIG)
-    failed = bool(False)
-    # robot spheres against the world
-    for l in range(link_parent.shape[0]):
-        n_s = link_sphere_count[l]
-        if n_s > 0 and not failed:
-            T = link_pose[m, l]
-            cb = wp.transform_point(T, link_bound_local[l])
-            rb = link_bound_radius[l]
-            s0 = link_sphere_start[l]
-            for kind in range(PRIMITIVE_KINDS):
-                for k in range(primitive_count(world, kind)):
-                    if not failed:
-                        db = primitive_clearance(cb, rb, world, kind, k)
-                        if db < wp.min(best, cutoff):
-                            for s in range(s0, s0 + n_s):
-                                d = primitive_clearance(wp.transform_point(T, sphere_local[s]), sphere_radius[s],
-                                                        world, kind, k)
-                                best = wp.min(best, d)
-                            if best <= threshold:
-                                failed = True
-    # self-collision, link pair by link pair
-    for kp in range(self_link_pairs.shape[0]):
-        if not failed:
-            la = self_link_pairs[kp][0]
-            lb = self_link_pairs[kp][1]
-            Ta = link_pose[m, la]
-            Tb = link_pose[m, lb]
-            db = (wp.length(wp.transform_point(Ta, link_bound_local[la]) - wp.transform_point(Tb, link_bound_local[lb]))
-                  - link_bound_radius[la] - link_bound_radius[lb])
-            if db < wp.min(best, cutoff):
-                sa0 = link_sphere_start[la]
-                sb0 = link_sphere_start[lb]
-                cb = wp.transform_point(Tb, link_bound_local[lb])
-                for sa in range(sa0, sa0 + link_sphere_count[la]):
-                    ca = wp.transform_point(Ta, sphere_local[sa])
-                    ra = sphere_radius[sa]
-                    # this sphere against link b's bound first
-                    if wp.length(ca - cb) - ra - link_bound_radius[lb] < wp.min(best, cutoff):
-                        for sb in range(sb0, sb0 + link_sphere_count[lb]):
-                            d = wp.length(ca - wp.transform_point(Tb, sphere_local[sb])) - ra - sphere_radius[sb]
-                            best = wp.min(best, d)
-                if best <= threshold:
-                    failed = True
-    # held object against the world and against the arm
-    n_a = attached_local.shape[0]
-    if n_a > 0 and not failed:
-        Th = link_pose[m, attach_link]
-        cb = wp.transform_point(Th, attached_bound_local)
-        for kind in range(PRIMITIVE_KINDS):
-            for k in range(primitive_count(world, kind)):
-                if not failed:
-                    db = primitive_clearance(cb, attached_bound_radius, world, kind, k)
-                    if db < wp.min(best, cutoff):
-                        for a in range(n_a):
-                            d = primitive_clearance(wp.transform_point(Th, attached_local[a]), attached_radius[a],
-                                                    world, kind, k)
-                            best = wp.min(best, d)
-                        if best <= threshold:
-                            failed = True
-        for v in range(attached_vs_links.shape[0]):
-            if not failed:
-                l = attached_vs_links[v]
-                T = link_pose[m, l]
-                db = (wp.length(cb - wp.transform_point(T, link_bound_local[l])) - attached_bound_radius
-                      - link_bound_radius[l])
-                if db < wp.min(best, cutoff):
-                    s0 = link_sphere_start[l]
-                    for s in range(s0, s0 + link_sphere_count[l]):
-                        cs = wp.transform_point(T, sphere_local[s])
-                        for a in range(n_a):
-                            d = (wp.length(cs - wp.transform_point(Th, attached_local[a])) - sphere_radius[s]
-                                 - attached_radius[a])
-                            best = wp.min(best, d)
-                    if best <= threshold:
-                        failed = True
+    best = configuration_clearance(q, m, tree, spheres, self_link_pairs, held, world, threshold, cutoff, link_pose)
     clearance[m] = best
-    if failed and mode == 1:
+    if best <= threshold and mode == 1:
         wp.atomic_min(group_fail, g, e)
+
+
+class RecordedCheck:
+    """check_configurations_kernel recorded once over fixed buffers (wp.launch record_cmd); a launch repacks
+    only the scalars that changed and the thread count.
+
+    Args:
+        device: Warp device; args: every kernel argument by name (the SCALARS are their first values).
+    """
+
+    SCALARS = ("mode", "edge_first", "edge_last", "threshold", "cutoff")
+
+    def __init__(self, device, args: dict):
+        labels = [a.label for a in check_configurations_kernel.adj.args]
+        missing = set(labels) - set(args)
+        if missing:
+            raise ValueError(f"check_configurations_kernel arguments missing: {sorted(missing)}")
+        self.cmd = wp.launch(check_configurations_kernel, dim=1, device=device, record_cmd=True,
+                             inputs=[args[k] for k in labels])
+        self.index = {k: labels.index(k) for k in self.SCALARS}
+        self.values = {k: args[k] for k in self.SCALARS}
+        self.dim = 1
+
+    def __call__(self, m: int, **scalars) -> None:
+        """Launch over m configurations with the given scalar arguments (mode, edge_first, ...)."""
+        for k, v in scalars.items():
+            if self.values[k] != v:
+                self.cmd.set_param_at_index(self.index[k], v)
+                self.values[k] = v
+        if m != self.dim:
+            self.cmd.set_dim(m)
+            self.dim = m
+        self.cmd.launch()

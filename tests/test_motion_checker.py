@@ -193,10 +193,10 @@ def test_checkers_of_a_robot_share_tables_and_buffers(robot):
     assert a.tables is b.tables is robot_tables(robot)
     q = random_configurations(robot, 64, seed=10)
     want_a, want_b = a.clearance(q), b.clearance(q)
-    before = checker_module._shared_buffers(robot, 1, 1)
+    before = checker_module.shared_buffers(robot, 1, 1)
     big = random_configurations(robot, before.samples + 1, seed=11)  # grows the shared buffers
     np.testing.assert_array_equal(a.clearance(big)[:64], a.clearance(big[:64]))
-    assert checker_module._shared_buffers(robot, 1, 1).samples > before.samples
+    assert checker_module.shared_buffers(robot, 1, 1).samples > before.samples
     np.testing.assert_array_equal(b.clearance(q), want_b)  # b records its launch again over the new buffers
     np.testing.assert_array_equal(a.clearance(q), want_a)
     assert not np.array_equal(want_a, want_b)  # each checker keeps its own world

@@ -92,7 +92,7 @@ def test_self_collision_broadphase_matches_all_pairs(robot):
     q = random_configurations(robot, 64, seed=3)
     eta = 0.04
     groups = [wp.array(a, dtype=t, device=robot.device)
-              for a, t in zip(self_collision_groups(SphereModel.of_robot(robot), len(robot.link_names)),
+              for a, t in zip(self_collision_groups(SphereModel.of_robot(robot), len(robot.link_names), robot.collision),
                               (wp.vec2i, int, wp.vec2i, wp.vec3, float))]
     q_wp = wp.array(q.astype(np.float32), dtype=float, device=robot.device)
     link_pose = wp.zeros((len(q), len(robot.link_names)), dtype=wp.transform, device=robot.device)

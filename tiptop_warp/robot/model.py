@@ -6,7 +6,6 @@ NumPy in, NumPy out. Every public method validates its inputs and raises `InputE
 
 from __future__ import annotations
 
-import json
 import typing
 
 import numpy as np
@@ -16,6 +15,7 @@ from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import ik as ik_kernels
 from tiptop_warp.kernels import kinematics as kin
 from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
+from tiptop_warp.robot.collision_model import CollisionModel
 from tiptop_warp.robot.config import RobotConfig, load_config
 from tiptop_warp.robot.urdf import KinematicTree, parse_urdf
 
@@ -46,8 +46,10 @@ class Robot:
         link_names: links in FK output order; tcp_index: index of the TCP link among them.
         tcp_chain: the base-to-TCP chain folded onto its actuated joints (kernels.kinematics.FoldedChain),
             at the current gripper opening; host forward kinematics and the IK kernel use it.
-        sphere_link_index [S], sphere_local [S, 3] (link frame) [m], sphere_radius [S] [m]: sphere model.
-        self_collision_pairs: sphere index pairs checked for self-collision, shape [K, 2].
+        q_index: column of q of each link's joint, -1 where it is not actuated, int [L].
+        collision: the one collision model (collision_model.CollisionModel) the checker, trajopt and IK read.
+        sphere_link_index [S], sphere_local [S, 3] (link frame) [m], sphere_radius [S] [m]: its spheres (sorted
+            by link); self_collision_pairs: its self-collision sphere pairs, shape [K, 2].
         device: the Warp device the kernels run on.
     """
 
@@ -61,12 +63,11 @@ class Robot:
         self.joint_limits = config.limits
         self.link_names = list(self.tree.link_names)
         self.tcp_index = self.tree.link_index(config.tcp_link)
-        self._q_index = self._actuated_columns()
-        self._load_spheres(config.spheres_path)
+        self.q_index = self._actuated_columns()
+        self._build_collision_model()
         self._gripper_opening = config.gripper_default_opening
         self.arrays = self._device_arrays()
         self._fold_tcp_chain()
-        self.self_collision_pairs_wp = wp.array(self.self_collision_pairs, dtype=wp.vec2i, device=self.device)
 
     # ---------------------------------------------------------------- construction
     def _actuated_columns(self) -> np.ndarray:
@@ -77,31 +78,18 @@ class Robot:
             q_index[self.tree.joint_names.index(name)] = column
         return q_index
 
-    def _load_spheres(self, path: str) -> None:
-        try:
-            with open(path) as f:
-                data = json.load(f)
-        except FileNotFoundError:
-            raise RobotModelError(
-                f"sphere model {path} is missing: run robots/{self.name}/generate_spheres.py") from None
-        links, local, radius = [], [], []
-        for link, spheres in data["links"].items():
-            li = self.tree.link_index(link)
-            for x, y, z, r in spheres:
-                links.append(li)
-                local.append((x, y, z))
-                radius.append(r)
-        self.sphere_link_index = np.asarray(links, np.int32)
-        self.sphere_local = np.asarray(local, np.float64)
-        self.sphere_radius = np.asarray(radius, np.float64)
-        pairs = []
-        for a, b in data.get("self_collision_link_pairs", []):
-            ia, ib = self.tree.link_index(a), self.tree.link_index(b)
-            sa, sb = np.flatnonzero(self.sphere_link_index == ia), np.flatnonzero(self.sphere_link_index == ib)
-            pairs.extend((i, j) for i in sa for j in sb)
-        self.self_collision_pairs = np.asarray(pairs, np.int32).reshape(-1, 2)
+    def _build_collision_model(self) -> None:
+        """The one collision model (collision_model.CollisionModel) and the sphere views kept on the robot."""
+        self.collision = CollisionModel.build(self.tree, self.config.spheres_path, q_index=self.q_index,
+                                              tcp_index=self.tcp_index, device=self.device)
+        m = self.collision
+        self.sphere_link_index, self.sphere_local, self.sphere_radius = m.sphere_link, m.sphere_local, m.sphere_radius
+        self.self_collision_pairs = m.self_sphere_pairs
+        self.self_collision_pairs_wp = m.self_sphere_pairs_wp
 
-    def _joint_fixed_values(self) -> np.ndarray:
+    def joint_fixed_values(self) -> np.ndarray:
+        """Value [m or rad] of every link's joint where it is not actuated (the fingers at half the opening),
+        zero elsewhere, shape [L]."""
         values = np.zeros(len(self.link_names))
         for name in self.config.finger_joints:  # each finger travels half the opening
             values[self.tree.joint_names.index(name)] = 0.5 * self._gripper_opening
@@ -115,11 +103,11 @@ class Robot:
                                             dtype=wp.transform, device=d),
             link_joint_type=wp.array(t.joint_type, dtype=int, device=d),
             link_joint_axis=wp.array(t.joint_axis.astype(np.float32), dtype=wp.vec3, device=d),
-            link_q_index=wp.array(self._q_index, dtype=int, device=d),
-            link_q_fixed=wp.array(self._joint_fixed_values().astype(np.float32), dtype=float, device=d),
-            sphere_link=wp.array(self.sphere_link_index, dtype=int, device=d),
-            sphere_local=wp.array(self.sphere_local.astype(np.float32), dtype=wp.vec3, device=d),
-            sphere_radius=wp.array(self.sphere_radius.astype(np.float32), dtype=float, device=d),
+            link_q_index=wp.array(self.q_index, dtype=int, device=d),
+            link_q_fixed=wp.array(self.joint_fixed_values().astype(np.float32), dtype=float, device=d),
+            sphere_link=self.collision.sphere_link_wp,  # the collision model's own device arrays
+            sphere_local=self.collision.spheres.local,
+            sphere_radius=self.collision.spheres.radius,
             base_pose=wp.transform_identity(),
             device=d,
         )
@@ -129,7 +117,7 @@ class Robot:
         IK kernel's device copy of it; again whenever the gripper opening changes."""
         t = self.tree
         self.tcp_chain = kin.fold_chain(self._chain_to(self.tcp_index), np.asarray(t.parent_from_joint),
-                                        t.joint_type, t.joint_axis, self._q_index, self._joint_fixed_values())
+                                        t.joint_type, t.joint_axis, self.q_index, self.joint_fixed_values())
         try:
             self._ik_chain = ik_kernels.joint_chain(self.tcp_chain, self.dof, self.device)
         except ValueError as e:
@@ -153,7 +141,7 @@ class Robot:
         if not np.isfinite(width) or not 0.0 <= width <= self.config.gripper_max_opening:
             raise InputError(f"gripper opening {width} m is outside [0, {self.config.gripper_max_opening}] m")
         self._gripper_opening = float(width)
-        self.arrays.link_q_fixed.assign(self._joint_fixed_values().astype(np.float32))
+        self.arrays.link_q_fixed.assign(self.joint_fixed_values().astype(np.float32))
         self._fold_tcp_chain()
 
     # ---------------------------------------------------------------- input checks

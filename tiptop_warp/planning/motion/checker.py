@@ -39,12 +39,13 @@ import copy
 import dataclasses
 
 import numpy as np
-import warp as wp
 
 from tiptop_warp.kernels import validity as kv
 from tiptop_warp.errors import InputError
-from tiptop_warp.planning.motion.checker_buffers import _Buffers, _RecordedLaunch, _shared_buffers
-from tiptop_warp.planning.motion.checker_tables import RobotTables, _bounding_sphere, robot_tables  # noqa: F401  (RobotTables re-exported)
+from tiptop_warp.kernels import collision as col
+from tiptop_warp.planning.motion.checker_buffers import Buffers, kernel_buffers, shared_buffers
+from tiptop_warp.planning.motion.checker_tables import RobotTables, robot_tables  # noqa: F401  (RobotTables re-exported)
+from tiptop_warp.robot.collision_model import bounding_sphere
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions  # noqa: F401  (re-exported)
 from tiptop_warp.planning.world import PlanningWorld
 
@@ -116,46 +117,34 @@ class CollisionChecker:
         self._args = self._kernel_args(self_collision, attached_vs_robot)
         self.lipschitz = self._lipschitz_bounds()
         self.counts = CheckCounts()
-        self._launch = None
+        self._launch = self._launch_buffers = None
         self._buffers(1, 1)  # record the launch now (world setup), not in the first query
 
     # ------------------------------------------------------------------ construction
     def _kernel_args(self, self_collision: bool, attached_vs_robot: bool) -> dict:
-        """The kernel's robot, held-object and world arguments, by name."""
+        """The kernel's robot, held-object and world arguments, by name (structs of kernels/)."""
         t, r, d = self.tables, self.robot, self.device
-        args = {name: getattr(r.arrays, name) for name in ("base_pose", "link_parent", "link_parent_from_joint",
-                                                           "link_joint_type", "link_joint_axis", "link_q_index",
-                                                           "link_q_fixed")}
-        args.update(t.spheres, world=self.collision_world.primitives(), attach_link=int(r.tcp_index),
-                    self_link_pairs=t.self_pairs if self_collision else t.no_pairs,
-                    attached_vs_links=t.vs_links if attached_vs_robot else t.no_links)
         att = self.world.attached
+        vs_links = t.vs_links if attached_vs_robot else t.no_links
         if att is None:
-            args.update(t.no_attached, attached_bound_local=wp.vec3(0.0, 0.0, 0.0), attached_bound_radius=0.0)
+            held = col.held_object(r.tcp_index, np.zeros((0, 3)), np.zeros(0), np.zeros(3), 0.0, vs_links, device=d)
         else:
-            centre, radius = _bounding_sphere(att.centres, att.radii)
-            args.update(attached_local=wp.array(att.centres.astype(np.float32), dtype=wp.vec3, device=d),
-                        attached_radius=wp.array(att.radii.astype(np.float32), dtype=float, device=d),
-                        attached_bound_local=wp.vec3(*centre.tolist()), attached_bound_radius=radius)
-        return args
+            centre, radius = bounding_sphere(att.centres, att.radii)
+            held = col.held_object(r.tcp_index, att.centres, att.radii, centre, radius, vs_links, device=d)
+        return dict(tree=t.tree, spheres=t.spheres, self_link_pairs=t.self_pairs if self_collision else t.no_pairs,
+                    held=held, world=self.collision_world.primitives(), mode=0, edge_first=0, edge_last=0,
+                    threshold=0.0, cutoff=0.0)
 
     def _lipschitz_bounds(self) -> np.ndarray:
-        """Per-joint bound [m/rad] on the speed of the TCP, robot sphere surfaces and held-object spheres.
-
-        For link l and each of its ancestors a (l included), the distance from a's origin to the farthest
-        point of l is at most reach[l] plus the fixed offsets (and held prismatic values) of the links from l
-        up to a, a excluded; the bound of a's joint is the largest such distance over the links it moves."""
-        r, t = self.robot, self.tables
-        reach = t.reach.copy()
+        """Per-joint bound [m/rad] on the speed of the TCP, robot sphere surfaces and held-object spheres: the
+        collision model's walk (CollisionModel.lipschitz) at the current finger travel, the TCP link's reach
+        grown to the held object's farthest sphere surface."""
+        r, model = self.robot, self.tables.model
+        reach = model.reach.copy()
         if self.world.attached is not None:
             att = self.world.attached
             reach[r.tcp_index] = max(reach[r.tcp_index], float((np.linalg.norm(att.centres, axis=1) + att.radii).max()))
-        depth = t.ancestors @ (t.joint_offset + np.abs(r._joint_fixed_values()))  # root ... l, inclusive
-        dist = np.where(t.ancestors, reach[:, None] + depth[:, None] - depth[None, :], -np.inf).max(axis=0)
-        L = np.zeros(r.dof)
-        moved = r._q_index >= 0
-        np.maximum.at(L, r._q_index[moved], dist[moved])
-        return L
+        return model.lipschitz(r.joint_fixed_values(), reach=reach)
 
     @property
     def launches(self) -> int:
@@ -181,12 +170,13 @@ class CollisionChecker:
         return other
 
     # ------------------------------------------------------------------ buffers and the recorded launch
-    def _buffers(self, samples: int, edges: int) -> _Buffers:
+    def _buffers(self, samples: int, edges: int) -> Buffers:
         """The shared buffers, large enough for `samples` configurations and `edges` edges, with this
         checker's launch recorded over them."""
-        buf = _shared_buffers(self.robot, samples, edges)
-        if self._launch is None or self._launch.buffers is not buf:
-            self._launch = _RecordedLaunch(buf, self._args)
+        buf = shared_buffers(self.robot, samples, edges)
+        if self._launch is None or self._launch_buffers is not buf:
+            self._launch = kv.RecordedCheck(buf.device, dict(self._args, **kernel_buffers(buf)))
+            self._launch_buffers = buf
         return buf
 
     def _run(self, m: int, mode: int, threshold: float, cutoff: float, first: int = 0, last: int = 0) -> None:

@@ -3,9 +3,10 @@
 An edge query writes one fixed-size record per edge (`_record_dtype`: both ends, first sample, visiting
 stride, group and the group's preset failure) into one staging buffer that the kernel reads through strided
 views (`_FIELDS`); a configuration query uses the configuration and clearance buffers. On a GPU the host side
-is pinned staging memory, on the CPU it is the device memory itself (`_Buffers`). The buffers are shared by
-every checker of a robot and grown by doubling (`_shared_buffers`); each checker records the fused kernel
-over them once and relaunches it repacking only the scalars that changed (`_RecordedLaunch`).
+is pinned staging memory, on the CPU it is the device memory itself (`Buffers`). The buffers are shared by
+every checker of a robot and grown by doubling (`shared_buffers`); each checker records the fused kernel over
+them once (kernels.validity.RecordedCheck, with `kernel_buffers` as the buffer arguments) and relaunches it
+repacking only the scalars that changed.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ _FIELDS = {"edge_qa": "qa", "edge_qb": "qb", "edge_offsets": "offset", "edge_str
            "edge_group": "group", "group_fail": "fail"}
 
 
-class _Buffers:
+class Buffers:
     """Device buffers for `samples` configurations and `edges` edge records, and their host side (pinned
     staging on a GPU, the device memory itself on the CPU)."""
 
@@ -85,39 +86,17 @@ class _Buffers:
 _BUFFERS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _shared_buffers(robot, samples: int, edges: int) -> _Buffers:
+def shared_buffers(robot, samples: int, edges: int) -> Buffers:
     """The robot's device buffers, replaced by larger ones (capacities doubled) when too small."""
     buf = _BUFFERS.get(robot)
     if buf is None or buf.samples < samples or buf.edges < edges:
         grow = lambda need, have, least: max(have, least, 1 << int(np.ceil(np.log2(max(need, 1)))))
         have_s, have_e = (buf.samples, buf.edges) if buf is not None else (0, 0)
-        buf = _BUFFERS[robot] = _Buffers(robot.device, robot.dof, len(robot.link_names),
+        buf = _BUFFERS[robot] = Buffers(robot.device, robot.dof, len(robot.link_names),
                                          grow(samples, have_s, MIN_SAMPLES), grow(edges, have_e, MIN_EDGES))
     return buf
 
 
-class _RecordedLaunch:
-    """The fused kernel recorded over one set of buffers; a launch only repacks the scalars that changed."""
-
-    SCALARS = ("mode", "edge_first", "edge_last", "threshold", "cutoff")
-
-    def __init__(self, buffers: _Buffers, args: dict):
-        self.buffers = buffers
-        labels = [a.label for a in kv.check_configurations_kernel.adj.args]
-        args = dict(args, q=buffers.q, link_pose=buffers.link_pose, clearance=buffers.clearance,
-                    mode=0, edge_first=0, edge_last=0, threshold=0.0, cutoff=0.0, **buffers.fields)
-        self.cmd = wp.launch(kv.check_configurations_kernel, dim=1, device=buffers.device, record_cmd=True,
-                             inputs=[args[k] for k in labels])
-        self.index = {k: labels.index(k) for k in self.SCALARS}
-        self.values = {k: args[k] for k in self.SCALARS}
-        self.dim = 1
-
-    def __call__(self, m: int, **scalars) -> None:
-        for k, v in scalars.items():
-            if self.values[k] != v:
-                self.cmd.set_param_at_index(self.index[k], v)
-                self.values[k] = v
-        if m != self.dim:
-            self.cmd.set_dim(m)
-            self.dim = m
-        self.cmd.launch()
+def kernel_buffers(buffers: Buffers) -> dict:
+    """The fused kernel's buffer arguments by name: configurations, scratch poses, clearances, edge records."""
+    return dict(q=buffers.q, link_pose=buffers.link_pose, clearance=buffers.clearance, **buffers.fields)

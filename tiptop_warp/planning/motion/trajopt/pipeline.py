@@ -58,12 +58,13 @@ class TrajOptPipeline:
     def _set_spheres(self, spheres: SphereModel) -> None:
         """Use these robot spheres: in place when the shapes match (captured graphs stay valid), else
         re-allocate every buffer."""
-        groups = self_collision_groups(spheres, len(self.robot.link_names))
+        groups = self_collision_groups(spheres, len(self.robot.link_names), self.robot.collision)
         tables = (spheres.link, spheres.local.astype(np.float32), spheres.radius.astype(np.float32), *groups)
         current = getattr(self, "spheres", None)
-        if current is not None and current.count == spheres.count and all(
+        if current is not None and current.count == spheres.count and current.held == spheres.held and all(
                 a.shape == t.shape[:1] for a, t in zip(self._sphere_tables(), tables)):
-            for a, t in zip(self._sphere_tables(), tables):
+            first = 3 if spheres.held == 0 else 0  # never write into the collision model's own arrays
+            for a, t in list(zip(self._sphere_tables(), tables))[first:]:
                 a.assign(t)
             self.spheres = spheres
             if self._sampler_pipeline is not None:
@@ -72,11 +73,13 @@ class TrajOptPipeline:
         self.spheres = spheres
         self._sampler_pipeline = None  # re-created with the new sphere model on first use
         d = self.device
-        self.arrays = dataclasses.replace(
-            self.robot.arrays,  # link tables shared with the robot (gripper opening included)
-            sphere_link=wp.array(tables[0], dtype=int, device=d),
-            sphere_local=wp.array(tables[1], dtype=wp.vec3, device=d),
-            sphere_radius=wp.array(tables[2], dtype=float, device=d))
+        if spheres.held == 0:  # the robot's collision model as it is: its own device arrays
+            self.arrays = self.robot.arrays
+        else:  # link tables shared with the robot (gripper opening included), spheres with the held ones
+            self.arrays = dataclasses.replace(
+                self.robot.arrays, sphere_link=wp.array(tables[0], dtype=int, device=d),
+                sphere_local=wp.array(tables[1], dtype=wp.vec3, device=d),
+                sphere_radius=wp.array(tables[2], dtype=float, device=d))
         self.group_links, self.group_start, self.group_pairs, self.bound_centre, self.bound_radius = (
             wp.array(a, dtype=t, device=d) for a, t in zip(groups, (wp.vec2i, int, wp.vec2i, wp.vec3, float)))
         self._allocate()
