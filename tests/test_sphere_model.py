@@ -23,12 +23,15 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ROBOT_DIR = os.path.join(REPO, "robots", "franka_panda")
 SPHERES = os.path.join(ROBOT_DIR, "spheres.json")
 
-MAX_GAP = 0.010
-MAX_EXCESS = 0.020
 EPS = 1e-9
 LINKS = ["panda_link0", "panda_link1", "panda_link2", "panda_link3", "panda_link4", "panda_link5", "panda_link6",
          "panda_link7", "panda_hand", "panda_leftfinger", "panda_rightfinger"]
 MOVING = LINKS[1:]
+FINE = ("panda_hand", "panda_leftfinger", "panda_rightfinger")
+# [m] coverage (mesh point to the spheres) and excess (sphere point beyond the mesh) bounds: a few millimetres on
+# the hand and fingers, about a centimetre on the arm links
+MAX_GAP = {name: 0.006 if name in FINE else 0.010 for name in LINKS}
+MAX_EXCESS = {name: 0.0065 if name in FINE else 0.0105 for name in LINKS}
 
 
 def _load_generator():
@@ -169,21 +172,21 @@ def test_coverage(tree, spheres, link):
             m = _mesh(g)
             pts = np.asarray(m.vertices)
             worst = _gap(pts, s).max()
-            assert worst <= MAX_GAP + EPS, f"{link}: a mesh vertex is {1000 * worst:.2f} mm from the spheres"
+            assert worst <= MAX_GAP[link] + EPS, f"{link}: a mesh vertex is {1000 * worst:.2f} mm from the spheres"
             # not part of the stated bound, but the face interiors should be covered as well
             surf = trimesh.sample.sample_surface(m, 2000, seed=0)[0]
             worst = _gap(surf, s).max()
-            assert worst <= MAX_GAP + EPS, f"{link}: a surface point is {1000 * worst:.2f} mm from the spheres"
+            assert worst <= MAX_GAP[link] + EPS, f"{link}: a surface point is {1000 * worst:.2f} mm from the spheres"
         elif g.kind == "box":
             worst = _gap(_box_points(g), s).max()
-            assert worst <= MAX_GAP + EPS, f"{link}: a box point is {1000 * worst:.2f} mm from the spheres"
+            assert worst <= MAX_GAP[link] + EPS, f"{link}: a box point is {1000 * worst:.2f} mm from the spheres"
         else:
             pytest.fail(f"{link}: unexpected geometry {g.kind}")
 
 
 @pytest.mark.parametrize("link", LINKS)
 def test_excess(tree, spheres, link):
-    """Centre inside at depth d => the sphere reaches at most r - d beyond the geometry; require <= 2 cm.
+    """Centre inside at depth d => the sphere reaches at most r - d beyond the geometry; require <= MAX_EXCESS.
 
     With several geometries the depth in their union is at least the largest per-geometry depth, so using that
     maximum keeps the bound valid."""
@@ -199,7 +202,7 @@ def test_excess(tree, spheres, link):
         depth = np.maximum(depth, d)
     assert np.all(depth > 0.0), f"{link}: centres outside the geometry: {s[depth <= 0]}"
     excess = s[:, 3] - depth
-    assert excess.max() <= MAX_EXCESS + EPS, f"{link}: excess {1000 * excess.max():.2f} mm"
+    assert excess.max() <= MAX_EXCESS[link] + EPS, f"{link}: excess {1000 * excess.max():.2f} mm"
 
 
 def _bodies(urdf_file):
@@ -298,5 +301,39 @@ def test_pairs_complete_at_home(doc, share, tree, spheres):
 def test_generator_reproduces_file(tree, spheres, link):
     """The generator's fitting, rerun in-process on the cheap links, gives exactly the committed spheres."""
     geoms = gen.link_meshes(tree, link)
-    s, _ = gen.fit_link(geoms, gen.LINK_DELTAS.get(link, gen.DELTAS))
+    tol, deltas = gen.link_fit(link)
+    s, _ = gen.fit_link(geoms, deltas, tol)
     assert np.array_equal(np.round(s, 4), np.round(spheres[link], 4)), f"{link}: rerun the generator"
+
+
+def _box_distance(g, pts: np.ndarray) -> np.ndarray:
+    """Distance [m] from points outside a box to it (closed form in the box frame)."""
+    T = g.link_from_geom
+    local = (pts - T[:3, 3]) @ T[:3, :3]
+    return np.linalg.norm(np.maximum(np.abs(local) - np.asarray(g.size, float) / 2.0, 0.0), axis=1)
+
+
+def _inside_vote(m: trimesh.Trimesh, pts: np.ndarray) -> np.ndarray:
+    """Ray parity, majority of three directions (points on sphere surfaces may graze an edge)."""
+    dirs = np.array([[0.3713, 0.5219, 0.7681], [-0.6324, 0.2178, -0.7435], [0.1173, -0.9651, 0.2341]])
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    return np.array([sum(_crossings(m, p, d) % 2 for d in dirs) >= 2 for p in pts])
+
+
+@pytest.mark.parametrize("link", LINKS)
+def test_sampled_excess_against_the_meshes(tree, spheres, link):
+    """No point of the union of spheres lies farther than MAX_EXCESS outside the link's collision geometry: 48
+    points on every sphere surface (where the distance to a solid is largest over a ball), those outside every
+    geometry measured to the nearest one (brute-force triangle distance, closed-form box distance)."""
+    s = spheres[link]
+    u = np.random.default_rng(0).normal(size=(48, 3))
+    pts = (s[:, None, :3] + s[:, None, 3:] * (u / np.linalg.norm(u, axis=1, keepdims=True))[None]).reshape(-1, 3)
+    outside = np.ones(len(pts), bool)
+    for g in tree.collisions[link]:
+        outside &= ~(_inside_vote(_mesh(g), pts) if g.kind == "mesh" else _box_depth(g, pts) > 0.0)
+    far = pts[outside]
+    dist = np.full(len(far), np.inf)
+    for g in tree.collisions[link]:
+        dist = np.minimum(dist, _mesh_distance(_mesh(g), far) if g.kind == "mesh" else _box_distance(g, far))
+    worst = float(dist.max()) if len(far) else 0.0
+    assert worst <= MAX_EXCESS[link], f"{link}: a sphere point lies {1000 * worst:.2f} mm outside the geometry"

@@ -9,10 +9,11 @@ Source geometry: the collision elements of `panda_description` from the `example
 Per link the model is a union of spheres that satisfies, and is verified here to satisfy:
 
 * coverage: every vertex of the link's collision geometry (for a box: its 8 corners and points sampled on its
-  faces and edges) is at most `MAX_GAP` (1 cm) from the union of spheres, i.e.
+  faces and edges) is at most `MAX_GAP` (1 cm; `FINE_MAX_GAP`, 6 mm, on the hand and fingers) from the union
+  of spheres, i.e.
   `min_i max(0, |p - c_i| - r_i) <= MAX_GAP`;
 * tightness: every centre lies inside the solid at depth `d_i` (distance to the surface) and `r_i - d_i <=
-  MAX_EXCESS` (2 cm). Since the ball of radius `d_i` about `c_i` lies inside the solid, every point of sphere i
+  MAX_EXCESS` (10.5 mm; `FINE_MAX_EXCESS`, 6.5 mm, on the hand and fingers). Since the ball of radius `d_i` about `c_i` lies inside the solid, every point of sphere i
   is then within `r_i - d_i` of the geometry, so the union adds at most `MAX_EXCESS` beyond it. A link made of
   several geometries (the fingers' boxes) uses `max_g depth_g(c)` as the depth, a lower bound of the depth in
   their union, so the bound stays valid.
@@ -20,8 +21,9 @@ Per link the model is a union of spheres that satisfies, and is verified here to
 Algorithm: candidate centres on a regular grid inside each solid, candidate radius `depth(c) + delta`; a greedy
 set cover of surface samples (all vertices plus about one point per 4 mm voxel of the surface) where a sample
 counts as covered if `|p - c| <= r + COVER_TOL` (COVER_TOL = 7.5 mm < MAX_GAP, the margin); a few values of
-delta are tried and the one giving the fewest spheres is kept. The fingers use much smaller deltas
-(LINK_DELTAS: excess <= 5 mm) so that their spheres do not eat into the grasp opening. Then redundant spheres are dropped and radii shrunk to what their
+delta are tried and the one giving the fewest spheres is kept. The hand and fingers use a tighter fit (LINK_FIT:
+cover tolerance 5 mm, deltas 5-6 mm): they are what touches the scene at a grasp. Then redundant spheres are
+dropped, each sample is assigned to the covering sphere it is deepest in, and each radius shrinks to what its
 samples need. Centres and radii are rounded to 0.1 mm (radii upwards) and the bounds re-checked.
 
 The file also lists the link pairs self-collision checking uses: pairs of sphere-carrying links that are not
@@ -37,7 +39,6 @@ import json
 import math
 import os
 import sys
-import sysconfig
 import time
 import xml.etree.ElementTree as ET
 
@@ -49,6 +50,7 @@ REPO_ROOT = os.path.dirname(os.path.dirname(HERE))
 if REPO_ROOT not in sys.path:
     sys.path.insert(0, REPO_ROOT)
 
+from tiptop_warp.robot import config  # noqa: E402
 from tiptop_warp.robot.urdf import parse_urdf  # noqa: E402
 
 OUTPUT = os.path.join(HERE, "spheres.json")
@@ -61,13 +63,18 @@ LINKS = ["panda_link0", "panda_link1", "panda_link2", "panda_link3", "panda_link
          "panda_link7", "panda_hand", "panda_leftfinger", "panda_rightfinger"]
 MIN_TOTAL_MOVING = 50                # spheres over links 1-7, hand and fingers
 
-MAX_GAP = 0.010                      # [m] coverage bound (vertex to union of spheres)
-MAX_EXCESS = 0.020                   # [m] tightness bound r - depth(c)
+MAX_GAP = 0.010                      # [m] coverage bound (vertex to union of spheres), every link
+MAX_EXCESS = 0.0105                  # [m] tightness bound r - depth(c), links 0-7 (deltas <= 10 mm, then rounding)
+FINE_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger")
+FINE_MAX_GAP = 0.006                 # [m] coverage bound of FINE_LINKS
+FINE_MAX_EXCESS = 0.0065             # [m] tightness bound of FINE_LINKS (deltas <= 6 mm, then rounding)
 COVER_TOL = 0.0075                   # [m] a sample counts as covered within this distance (margin to MAX_GAP)
-DELTAS = (0.010, 0.012, 0.014, 0.016, 0.018)  # [m] candidate radius = depth + delta (margin to MAX_EXCESS)
-# The fingers get a much tighter fit: with the loose one their spheres would swell ~1.5 cm into the 8 cm grasp
-# opening. Small spheres (about 1 cm radius) cost little.
-LINK_DELTAS = {"panda_leftfinger": (0.003, 0.004, 0.005), "panda_rightfinger": (0.003, 0.004, 0.005)}
+DELTAS = (0.008, 0.010)              # [m] candidate radius = depth + delta (<= MAX_EXCESS)
+# The hand and fingers are what touches the scene at a grasp: a goal between shelves or under a table must not be
+# rejected by sphere excess the meshes do not have, and the finger spheres must not eat into the grasp opening.
+# There a sample counts as covered within 5 mm and radii exceed the depth by at most 6 mm. Each fit is
+# (cover tolerance [m], candidate deltas [m]).
+LINK_FIT = {name: (0.005, (0.005, 0.006)) for name in FINE_LINKS}
 MIN_DEPTH = 0.0005                   # [m] centres at least this deep inside the solid
 GRID_SPACING = 0.008                 # [m] candidate centre grid (finer for small geometry, see _candidate_grid)
 SURFACE_SPACING = 0.004              # [m] lattice spacing of surface samples
@@ -82,19 +89,7 @@ SRDF_DROP_REASONS = ("Adjacent", "Default")
 
 def package_share_dir() -> str:
     """The `share/example-robot-data` folder of the installed example-robot-data package."""
-    candidates = []
-    try:
-        import cmeel  # noqa: PLC0415
-
-        candidates += [os.path.join(p, "share", PACKAGE) for p in cmeel.__path__]
-    except ImportError:
-        pass
-    for key in ("purelib", "platlib"):
-        candidates.append(os.path.join(sysconfig.get_paths()[key], "cmeel.prefix", "share", PACKAGE))
-    for c in candidates:
-        if os.path.isfile(os.path.join(c, URDF_REL)):
-            return c
-    raise FileNotFoundError(f"example-robot-data not found (looked in {candidates}); pip install example-robot-data")
+    return config.package_share_dir(PACKAGE)
 
 
 def urdf_path() -> str:
@@ -340,7 +335,7 @@ def _greedy_cover(codes: np.ndarray, k: int, chunk=1024) -> list[int] | None:
 
 
 def _refine(centres, radii, depth, samples, tol):
-    """Drop redundant spheres, then shrink each radius to what the samples only it covers need."""
+    """Drop redundant spheres, then shrink each radius to what the samples assigned to it need."""
     dist = np.linalg.norm(samples[None, :, :] - centres[:, None, :], axis=-1)   # (k, p)
     keep = list(range(len(centres)))
     # drop spheres whose samples are all covered by the others, smallest first
@@ -349,12 +344,13 @@ def _refine(centres, radii, depth, samples, tol):
         if others and (dist[others] <= radii[others, None] + tol).any(axis=0).all():
             keep = others
     centres, radii, depth, dist = centres[keep], radii[keep].copy(), depth[keep], dist[keep]
-    for _ in range(2):
-        for i in range(len(centres)):
-            others = np.arange(len(centres)) != i
-            by_others = (dist[others] <= radii[others, None] + tol).any(axis=0)
-            need = dist[i, ~by_others] - tol
-            radii[i] = max(float(need.max()) if need.size else 0.0, 1e-3)
+    # each sample goes to the covering sphere it is deepest inside (smallest |p - c| - r); each radius shrinks to
+    # its own samples, so no radius grows and every sample stays covered
+    slack = np.where(dist <= radii[:, None] + tol, dist - radii[:, None], np.inf)
+    owner = np.argmin(slack, axis=0)
+    for i in range(len(centres)):
+        need = dist[i, owner == i] - tol
+        radii[i] = min(radii[i], max(float(need.max()) if need.size else 0.0, 1e-3))
     return centres, radii, depth
 
 
@@ -365,7 +361,18 @@ def _round_spheres(spheres: np.ndarray) -> np.ndarray:
     return np.round(out, 4)
 
 
-def fit_link(geoms: list[tuple[str, trimesh.Trimesh]], deltas=DELTAS) -> tuple[np.ndarray, dict]:
+def link_fit(name: str) -> tuple[float, tuple[float, ...]]:
+    """(cover tolerance [m], candidate deltas [m]) of a link's fit."""
+    return LINK_FIT.get(name, (COVER_TOL, DELTAS))
+
+
+def link_bounds(name: str) -> tuple[float, float]:
+    """(coverage bound [m], excess bound [m]) the fit of a link must meet."""
+    return (FINE_MAX_GAP, FINE_MAX_EXCESS) if name in FINE_LINKS else (MAX_GAP, MAX_EXCESS)
+
+
+def fit_link(geoms: list[tuple[str, trimesh.Trimesh]], deltas=DELTAS, cover_tol: float = COVER_TOL
+             ) -> tuple[np.ndarray, dict]:
     """Fit spheres [k, 4] (x, y, z, r in the link frame) to a link's geometry; returns them with a report."""
     meshes = [m for _, m in geoms]
     samples = np.concatenate([surface_samples(m, min(SURFACE_SPACING, float(np.max(m.extents)) / 10.0))
@@ -380,10 +387,10 @@ def fit_link(geoms: list[tuple[str, trimesh.Trimesh]], deltas=DELTAS) -> tuple[n
     codes = _slack_codes(cand, depth, samples)
     best = None
     for delta in deltas:
-        chosen = _greedy_cover(codes, int(math.floor((delta + COVER_TOL) / SLACK_STEP + 1e-9)))
+        chosen = _greedy_cover(codes, int(math.floor((delta + cover_tol) / SLACK_STEP + 1e-9)))
         if chosen is None:
             continue
-        c, r, d = _refine(cand[chosen], depth[chosen] + delta, depth[chosen], samples, COVER_TOL)
+        c, r, d = _refine(cand[chosen], depth[chosen] + delta, depth[chosen], samples, cover_tol)
         score = (len(c), float(np.sum(r - d)))
         if best is None or score < best[0]:
             best = (score, delta, c, r)
@@ -406,6 +413,21 @@ def link_check_points(geoms: list[tuple[str, trimesh.Trimesh]]) -> np.ndarray:
     return np.concatenate(pts)
 
 
+def fibonacci_sphere(n: int) -> np.ndarray:
+    """n nearly evenly spread unit vectors (golden-angle spiral), shape (n, 3)."""
+    i = np.arange(n) + 0.5
+    polar, azimuth = np.arccos(1.0 - 2.0 * i / n), math.pi * (1.0 + math.sqrt(5.0)) * i
+    return np.column_stack([np.cos(azimuth) * np.sin(polar), np.sin(azimuth) * np.sin(polar), np.cos(polar)])
+
+
+def surface_excess(spheres: np.ndarray, meshes: list[trimesh.Trimesh], n: int = 256) -> float:
+    """How far the union of spheres reaches beyond the geometry [m]: the largest distance from a point of a
+    sphere's surface (n points each) that lies outside every geometry to the nearest geometry. Over a ball the
+    distance to a solid is largest on its surface, so this samples the true excess of the union."""
+    pts = (spheres[:, None, :3] + spheres[:, None, 3:] * fibonacci_sphere(n)[None]).reshape(-1, 3)
+    return float(np.max(-np.minimum(union_depth(pts, meshes), 0.0)))
+
+
 def verify_link(spheres: np.ndarray, geoms: list[tuple[str, trimesh.Trimesh]]) -> dict:
     meshes = [m for _, m in geoms]
     vgap = gaps(link_check_points(geoms), spheres)
@@ -414,6 +436,7 @@ def verify_link(spheres: np.ndarray, geoms: list[tuple[str, trimesh.Trimesh]]) -
     excess = spheres[:, 3] - depth
     return {"n_spheres": int(len(spheres)), "max_vertex_gap_m": round(float(vgap.max()), 5),
             "max_surface_gap_m": round(float(sgap.max()), 5), "max_excess_m": round(float(excess.max()), 5),
+            "sampled_excess_m": round(surface_excess(spheres, meshes), 5),
             "min_centre_depth_m": round(float(depth.min()), 5)}
 
 
@@ -499,8 +522,9 @@ def self_collision_pairs(tree, link_spheres: dict[str, np.ndarray], log=print) -
 # ----------------------------------------------------------------------------------------------------------------
 
 def parameters() -> dict:
-    return {"max_gap_m": MAX_GAP, "max_excess_m": MAX_EXCESS, "cover_tol_m": COVER_TOL, "deltas_m": list(DELTAS),
-            "link_deltas_m": {k: list(v) for k, v in LINK_DELTAS.items()},
+    return {"max_gap_m": MAX_GAP, "max_excess_m": MAX_EXCESS, "fine_links": list(FINE_LINKS),
+            "fine_max_gap_m": FINE_MAX_GAP, "fine_max_excess_m": FINE_MAX_EXCESS, "cover_tol_m": COVER_TOL,
+            "deltas_m": list(DELTAS), "link_fit": {k: [v[0], list(v[1])] for k, v in LINK_FIT.items()},
             "min_depth_m": MIN_DEPTH, "grid_spacing_m": GRID_SPACING, "surface_spacing_m": SURFACE_SPACING,
             "round_m": ROUND, "home_finger_m": HOME_FINGER, "srdf_drop_reasons": list(SRDF_DROP_REASONS),
             "source": f"package://{PACKAGE}/{URDF_REL}"}
@@ -513,17 +537,20 @@ def generate(log=print) -> tuple[dict, list[str]]:
     for name in LINKS:
         t0 = time.perf_counter()
         geoms = link_meshes(tree, name)
-        spheres, info = fit_link(geoms, LINK_DELTAS.get(name, DELTAS))
+        tol, deltas = link_fit(name)
+        spheres, info = fit_link(geoms, deltas, tol)
+        max_gap, max_excess = link_bounds(name)
         st = verify_link(spheres, geoms)
         links[name], stats[name] = spheres, st
         log(f"{name:18s} {st['n_spheres']:3d} spheres  vertex gap {1000 * st['max_vertex_gap_m']:5.2f} mm  "
-            f"surface gap {1000 * st['max_surface_gap_m']:5.2f} mm  excess {1000 * st['max_excess_m']:5.2f} mm  "
+            f"surface gap {1000 * st['max_surface_gap_m']:5.2f} mm  excess {1000 * st['max_excess_m']:5.2f} mm "
+            f"(sampled {1000 * st['sampled_excess_m']:5.2f} mm)  "
             f"min depth {1000 * st['min_centre_depth_m']:4.2f} mm  (delta {1000 * info['delta']:.0f} mm, "
             f"{info['n_candidates']} candidates, {info['n_samples']} samples, {time.perf_counter() - t0:.2f} s)")
-        if st["max_vertex_gap_m"] > MAX_GAP:
-            errors.append(f"{name}: vertex gap {st['max_vertex_gap_m']} m > {MAX_GAP} m")
-        if st["max_excess_m"] > MAX_EXCESS:
-            errors.append(f"{name}: excess {st['max_excess_m']} m > {MAX_EXCESS} m")
+        if st["max_vertex_gap_m"] > max_gap:
+            errors.append(f"{name}: vertex gap {st['max_vertex_gap_m']} m > {max_gap} m")
+        if st["max_excess_m"] > max_excess:
+            errors.append(f"{name}: excess {st['max_excess_m']} m > {max_excess} m")
         if st["min_centre_depth_m"] <= 0.0:
             errors.append(f"{name}: a sphere centre is not inside the geometry")
     total = sum(len(s) for n, s in links.items() if n != "panda_link0")
