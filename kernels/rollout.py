@@ -193,6 +193,27 @@ def strided_row(w: int, P: int, stride: int):
     return k, k * P + (w - k * per_seed) * stride
 
 
+@wp.struct
+class SelfGroups:
+    """Self-collision sphere pairs grouped by link pair, with the link bounds of the broadphase: one kernel
+    argument (trajopt/spheres.py self_collision_groups builds the tables, `self_groups` the struct)."""
+
+    radius: wp.array(dtype=float)            # [Sph] sphere radii [m]
+    bound_centre: wp.array(dtype=wp.vec3)    # [L] centre of a sphere enclosing each link's spheres, link frame [m]
+    bound_radius: wp.array(dtype=float)      # [L] its radius [m]
+    group_links: wp.array(dtype=wp.vec2i)    # [G] link pair of each group
+    group_start: wp.array(dtype=int)         # [G + 1] first pair of each group in `pairs`
+    pairs: wp.array(dtype=wp.vec2i)          # [Q] sphere index pairs, sorted by group
+
+
+def self_groups(radius, bound_centre, bound_radius, group_links, group_start, pairs) -> SelfGroups:
+    """A SelfGroups over existing device arrays (not copied)."""
+    out = SelfGroups()
+    out.radius, out.bound_centre, out.bound_radius = radius, bound_centre, bound_radius
+    out.group_links, out.group_start, out.pairs = group_links, group_start, pairs
+    return out
+
+
 @wp.func
 def link_bounds_gap(link_pose: wp.array2d(dtype=wp.transform), i: int, la: int, lb: int,
                     bound_centre: wp.array(dtype=wp.vec3), bound_radius: wp.array(dtype=float)):
@@ -208,12 +229,7 @@ def self_collision_groups_cost_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),      # [K * P, Sph] sphere centres [m]
     link_pose: wp.array2d(dtype=wp.transform),  # [K * P, L] world_from_link (read only for the broadphase)
-    radii: wp.array(dtype=float),            # [Sph] [m]
-    bound_centre: wp.array(dtype=wp.vec3),   # [L] centre of a sphere enclosing each link's spheres, link frame [m]
-    bound_radius: wp.array(dtype=float),     # [L] its radius [m]
-    group_links: wp.array(dtype=wp.vec2i),   # [G] link pair of each group
-    group_start: wp.array(dtype=int),        # [G + 1] first pair of each group in `pairs`
-    pairs: wp.array(dtype=wp.vec2i),         # [Q] sphere index pairs, sorted by group
+    groups: SelfGroups,                      # pairs by link pair, link bounds, radii
     P: int,                                  # configurations per seed
     stride: int,                             # every stride-th configuration of a seed is checked
     eta: float,                              # activation distance [m]
@@ -228,11 +244,13 @@ def self_collision_groups_cost_kernel(
     `link_pose` without requires_grad: the broadphase is not differentiated."""
     w, g = wp.tid()
     k, i = strided_row(w, P, stride)
-    if link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius) < eta:
-        for p in range(group_start[g], group_start[g + 1]):
-            a = pairs[p][0]
-            b = pairs[p][1]
-            d = wp.length(centres[i, a] - centres[i, b]) - radii[a] - radii[b]
+    la = groups.group_links[g][0]
+    lb = groups.group_links[g][1]
+    if link_bounds_gap(link_pose, i, la, lb, groups.bound_centre, groups.bound_radius) < eta:
+        for p in range(groups.group_start[g], groups.group_start[g + 1]):
+            a = groups.pairs[p][0]
+            b = groups.pairs[p][1]
+            d = wp.length(centres[i, a] - centres[i, b]) - groups.radius[a] - groups.radius[b]
             pen = penetration_cost(d, eta)
             if pen > 0.0:
                 wp.atomic_add(seed_cost, k, weight * pen)
@@ -244,12 +262,7 @@ def self_clearance_groups_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),      # [N, Sph] [m]
     link_pose: wp.array2d(dtype=wp.transform),  # [N, L]
-    radii: wp.array(dtype=float),            # [Sph] [m]
-    bound_centre: wp.array(dtype=wp.vec3),   # [L] link frame [m]
-    bound_radius: wp.array(dtype=float),     # [L] [m]
-    group_links: wp.array(dtype=wp.vec2i),   # [G]
-    group_start: wp.array(dtype=int),        # [G + 1]
-    pairs: wp.array(dtype=wp.vec2i),         # [Q] sorted by group
+    groups: SelfGroups,
     exact_below: float,                      # [m] groups whose bounds are closer than this are checked pair by pair
     # Out:
     min_clearance: wp.array(dtype=float),    # [N] [m] preset to a large value by the caller
@@ -258,13 +271,14 @@ def self_clearance_groups_kernel(
     bounding spheres are `exact_below` or more apart contributes their distance, a lower bound of its
     pairs' clearances, so the result is exact wherever it is below `exact_below` and never above the truth."""
     i, g = wp.tid()
-    m = link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius)
+    m = link_bounds_gap(link_pose, i, groups.group_links[g][0], groups.group_links[g][1], groups.bound_centre,
+                        groups.bound_radius)
     if m < exact_below:
         m = float(1.0e6)
-        for p in range(group_start[g], group_start[g + 1]):
-            a = pairs[p][0]
-            b = pairs[p][1]
-            m = wp.min(m, wp.length(centres[i, a] - centres[i, b]) - radii[a] - radii[b])
+        for p in range(groups.group_start[g], groups.group_start[g + 1]):
+            a = groups.pairs[p][0]
+            b = groups.pairs[p][1]
+            m = wp.min(m, wp.length(centres[i, a] - centres[i, b]) - groups.radius[a] - groups.radius[b])
     wp.atomic_min(min_clearance, i, m)
 
 
@@ -314,3 +328,46 @@ def interpolate(x: wp.array, T: int, substeps: int, q: wp.array, *, seeds: int |
     P = (T - 1) * substeps + 1
     n = q.shape[0] if seeds is None else seeds * P
     wp.launch(interpolate_kernel, dim=(n, q.shape[1]), inputs=[x, T, substeps], outputs=[q], device=x.device)
+
+
+# ---------------------------------------------------------------------------- launches
+def seed_trajectories(q_start, q_goal, via_offset, via_u, lower, upper, *, waypoints: int, x, x_lower, x_upper,
+                      adam_m, adam_v, adam_step) -> None:
+    """Launch seed_trajectories_kernel over K = via_u.shape[0] seeds of `waypoints` waypoints (its arguments)."""
+    wp.launch(seed_trajectories_kernel, dim=(via_u.shape[0], waypoints, q_start.shape[0]), device=x.device,
+              inputs=[q_start, q_goal, via_offset, via_u, lower, upper, waypoints],
+              outputs=[x, x_lower, x_upper, adam_m, adam_v, adam_step])
+
+
+def config_cost(cost, *, per_seed: int, weight: float, seed_cost, total) -> None:
+    """Launch config_cost_kernel: weight x the per-configuration cost [K * P] summed per seed and in total."""
+    wp.launch(config_cost_kernel, dim=cost.shape[0], device=cost.device, inputs=[cost, per_seed, weight],
+              outputs=[seed_cost, total])
+
+
+def self_collision_groups_cost(centres, link_pose, groups: SelfGroups, *, seeds: int, per_seed: int, stride: int,
+                               eta: float, weight: float, seed_cost, total) -> None:
+    """Launch self_collision_groups_cost_kernel over every stride-th of the per_seed configurations of each seed."""
+    rows = seeds * ((per_seed - 1) // stride + 1)
+    wp.launch(self_collision_groups_cost_kernel, dim=(rows, groups.group_links.shape[0]), device=centres.device,
+              inputs=[centres, link_pose, groups, per_seed, stride, eta, weight], outputs=[seed_cost, total])
+
+
+def smoothness_limits(x, lower, upper, *, seeds: int, waypoints: int, w_vel: float, w_acc: float, w_jerk: float,
+                      w_limit: float, limit_margin: float, seed_cost, total) -> None:
+    """Launch smoothness_limits_kernel over (K, T, dof)."""
+    wp.launch(smoothness_limits_kernel, dim=(seeds, waypoints, lower.shape[0]), device=x.device,
+              inputs=[x, lower, upper, waypoints, w_vel, w_acc, w_jerk, w_limit, limit_margin],
+              outputs=[seed_cost, total])
+
+
+def self_clearance_groups(centres, link_pose, groups: SelfGroups, *, exact_below: float, min_clearance) -> None:
+    """Launch self_clearance_groups_kernel over (N = centres.shape[0], G); min_clearance preset by the caller."""
+    wp.launch(self_clearance_groups_kernel, dim=(centres.shape[0], groups.group_links.shape[0]),
+              device=centres.device, inputs=[centres, link_pose, groups, exact_below], outputs=[min_clearance])
+
+
+def certified_seed_min(world_min, self_min, q, lipschitz, *, per_seed: int, seed_min, sample_min) -> None:
+    """Launch certified_seed_min_kernel over the q.shape[0] configurations (per_seed a seed)."""
+    wp.launch(certified_seed_min_kernel, dim=q.shape[0], device=q.device,
+              inputs=[world_min, self_min, q, lipschitz, per_seed], outputs=[seed_min, sample_min])

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import warp as wp
 
+from .optim import adam_advance_kernel
+
 PI = wp.constant(3.141592653589793)
 
 
@@ -80,3 +82,23 @@ def weighted_update_kernel(
         num += w * xs[((k * R + r) * T + t) * dof + j]
         den += w
     x[(k * T + t) * dof + j] = num / den
+
+
+# ---------------------------------------------------------------------------- launches
+def noisy_rollouts(x, x_lower, x_upper, sigma, seed, step, *, waypoints: int, rollouts: int, modes: int, xs) -> None:
+    """Launch noisy_rollouts_kernel: K * R rollouts of the K seeds of x into xs."""
+    K = x.shape[0] // (waypoints * sigma.shape[0])
+    wp.launch(noisy_rollouts_kernel, dim=(K * rollouts, waypoints, sigma.shape[0]), device=x.device,
+              inputs=[x, x_lower, x_upper, sigma, seed, step, waypoints, rollouts, modes], outputs=[xs])
+
+
+def weighted_update(xs, rollout_cost, *, waypoints: int, rollouts: int, sharpness: float, x, dof: int) -> None:
+    """Launch weighted_update_kernel: each of the K seeds of x becomes its rollouts' weighted mean."""
+    K = rollout_cost.shape[0] // rollouts
+    wp.launch(weighted_update_kernel, dim=(K, waypoints, dof), device=x.device,
+              inputs=[xs, rollout_cost, waypoints, rollouts, sharpness], outputs=[x])
+
+
+def advance_step(step) -> None:
+    """Add one to the step counter [1] on the device (optim.adam_advance_kernel; graph-capturable)."""
+    wp.launch(adam_advance_kernel, dim=1, inputs=[step], device=step.device)

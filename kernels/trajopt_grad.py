@@ -27,8 +27,9 @@ from __future__ import annotations
 import warp as wp
 
 from .collision import PRIMITIVE_KINDS, Primitives, primitive_count
-from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
-from .rollout import interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
+from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, LinkTree, fk_link_tree
+from .rollout import (SelfGroups, interpolated, link_bounds_gap, second_difference, strided_row, third_difference,
+                      xat)
 from .sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
 
 
@@ -38,13 +39,7 @@ def interpolate_fk_kernel(
     x: wp.array(dtype=float),                            # [K * T * dof] waypoints [rad]
     T: int,
     S: int,                                              # sub-steps per interval
-    base_pose: wp.transform,
-    link_parent: wp.array(dtype=int),                    # [L] kinematics tables (kinematics.KinematicArrays)
-    link_parent_from_joint: wp.array(dtype=wp.transform),
-    link_joint_type: wp.array(dtype=int),
-    link_joint_axis: wp.array(dtype=wp.vec3),
-    link_q_index: wp.array(dtype=int),
-    link_q_fixed: wp.array(dtype=float),
+    tree: LinkTree,                                      # kinematics.LinkTree
     # Out:
     q: wp.array2d(dtype=float),                          # [K * P, dof] interpolated configurations [rad]
     link_pose: wp.array2d(dtype=wp.transform),           # [K * P, L] world_from_link
@@ -53,8 +48,7 @@ def interpolate_fk_kernel(
     i = wp.tid()
     for j in range(q.shape[1]):
         q[i, j] = interpolated(x, T, S, q.shape[1], i, j)
-    fk_tree(q, i, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
-            link_q_fixed, link_pose)
+    fk_link_tree(q, i, tree, link_pose)
 
 
 @wp.kernel(enable_backward=False)
@@ -89,12 +83,7 @@ def self_sphere_grad_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
     link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
-    radii: wp.array(dtype=float),                # [Sph] [m]
-    bound_centre: wp.array(dtype=wp.vec3),       # [L] link bounding-sphere centres, link frame [m]
-    bound_radius: wp.array(dtype=float),         # [L] [m]
-    group_links: wp.array(dtype=wp.vec2i),       # [G] link pair of each group
-    group_start: wp.array(dtype=int),            # [G + 1]
-    pairs: wp.array(dtype=wp.vec2i),             # [Q] sphere pairs sorted by group
+    groups: SelfGroups,                          # rollout.SelfGroups: pairs by link pair, bounds, radii
     P: int,                                      # configurations per seed
     stride: int,                                 # every stride-th configuration of a seed is costed
     eta: float,                                  # activation distance [m]
@@ -106,12 +95,13 @@ def self_sphere_grad_kernel(
     dim (K * ((P - 1) / stride + 1), G)."""
     w, g = wp.tid()
     k, i = strided_row(w, P, stride)
-    if link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius) < eta:
-        for p in range(group_start[g], group_start[g + 1]):
-            a = pairs[p][0]
-            b = pairs[p][1]
+    if link_bounds_gap(link_pose, i, groups.group_links[g][0], groups.group_links[g][1], groups.bound_centre,
+                       groups.bound_radius) < eta:
+        for p in range(groups.group_start[g], groups.group_start[g + 1]):
+            a = groups.pairs[p][0]
+            b = groups.pairs[p][1]
             v = centres[i, a] - centres[i, b]
-            slope = penetration_slope(wp.length(v) - radii[a] - radii[b], eta)
+            slope = penetration_slope(wp.length(v) - groups.radius[a] - groups.radius[b], eta)
             if slope != 0.0:
                 f = (weight * slope) * unit_or_zero(v)
                 wp.atomic_add(sphere_grad, i, a, f)
@@ -242,3 +232,40 @@ def waypoint_grad_kernel(
     g += smoothness_limits_grad(x, lower[j], upper[j], T, dof, k, t, j, w_vel, w_acc, w_jerk, w_limit, limit_margin)
     x_grad[(k * T + t) * dof + j] = g
 
+
+
+# ---------------------------------------------------------------------------- launches
+def interpolate_fk(x, tree: LinkTree, *, waypoints: int, substeps: int, q, link_pose) -> None:
+    """Launch interpolate_fk_kernel over the q.shape[0] interpolated configurations."""
+    wp.launch(interpolate_fk_kernel, dim=q.shape[0], device=x.device, inputs=[x, waypoints, substeps, tree],
+              outputs=[q, link_pose])
+
+
+def world_sphere_grad(link_pose, sphere_link, sphere_local, radii, world: Primitives, *, eta: float, weight: float,
+                      centres, sphere_grad) -> None:
+    """Launch world_sphere_grad_kernel over (N, Sph) = centres.shape."""
+    wp.launch(world_sphere_grad_kernel, dim=centres.shape, device=link_pose.device,
+              inputs=[link_pose, sphere_link, sphere_local, radii, world, eta, weight], outputs=[centres, sphere_grad])
+
+
+def self_sphere_grad(centres, link_pose, groups: SelfGroups, *, seeds: int, per_seed: int, stride: int, eta: float,
+                     weight: float, sphere_grad) -> None:
+    """Launch self_sphere_grad_kernel over every stride-th of the per_seed configurations of each seed."""
+    rows = seeds * ((per_seed - 1) // stride + 1)
+    wp.launch(self_sphere_grad_kernel, dim=(rows, groups.group_links.shape[0]), device=centres.device,
+              inputs=[centres, link_pose, groups, per_seed, stride, eta, weight], outputs=[sphere_grad])
+
+
+def joint_grad(link_pose, centres, sphere_grad, sphere_link, tree: LinkTree, *, force, moment, q_grad) -> None:
+    """Launch joint_grad_kernel over the q_grad.shape[0] configurations (force, moment: scratch [N, L])."""
+    wp.launch(joint_grad_kernel, dim=q_grad.shape[0], device=link_pose.device,
+              inputs=[link_pose, centres, sphere_grad, sphere_link, tree.parent, tree.joint_type, tree.joint_axis,
+                      tree.q_index, force, moment], outputs=[q_grad])
+
+
+def waypoint_grad(x, q_grad, lower, upper, *, seeds: int, waypoints: int, substeps: int, w_vel: float, w_acc: float,
+                  w_jerk: float, w_limit: float, limit_margin: float, x_grad) -> None:
+    """Launch waypoint_grad_kernel over (K, T, dof)."""
+    wp.launch(waypoint_grad_kernel, dim=(seeds, waypoints, lower.shape[0]), device=x.device,
+              inputs=[x, q_grad, lower, upper, waypoints, substeps, w_vel, w_acc, w_jerk, w_limit, limit_margin],
+              outputs=[x_grad])

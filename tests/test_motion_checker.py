@@ -206,6 +206,6 @@ def test_bare_robot_lipschitz_bound_and_host_tcp_positions(robot):
     from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 
     bare = CollisionChecker(robot, PlanningWorld())
-    np.testing.assert_allclose(bare.lipschitz, [1.14, 1.14, 0.82, 0.74, 0.35, 0.35, 0.26], atol=0.005)
+    np.testing.assert_allclose(bare.lipschitz, [1.143, 1.143, 0.827, 0.744, 0.351, 0.351, 0.263], atol=0.005)
     q = random_configurations(robot, 200, seed=12)
     np.testing.assert_allclose(tcp_positions(robot, q), robot.tcp_pose(q)[:, :3, 3], atol=3e-6)

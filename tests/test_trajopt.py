@@ -102,15 +102,15 @@ def test_self_collision_broadphase_matches_all_pairs(robot):
     ref_cost, ref_min = robot.self_collision(q, eta=eta)
 
     seed_cost, total = wp.zeros(len(q), dtype=float, device=robot.device), wp.zeros(1, dtype=float, device=robot.device)
-    wp.launch(rollout.self_collision_groups_cost_kernel, dim=(len(q), groups[0].shape[0]), device=robot.device,
-              inputs=[centres, link_pose, robot.arrays.sphere_radius, groups[3], groups[4], groups[0], groups[1],
-                      groups[2], 1, 1, eta, 1.0], outputs=[seed_cost, total])
+    self_groups = rollout.self_groups(robot.arrays.sphere_radius, groups[3], groups[4], groups[0], groups[1],
+                                      groups[2])
+    rollout.self_collision_groups_cost(centres, link_pose, self_groups, seeds=len(q), per_seed=1, stride=1, eta=eta,
+                                       weight=1.0, seed_cost=seed_cost, total=total)
     np.testing.assert_allclose(seed_cost.numpy(), ref_cost, rtol=1e-4, atol=1e-7)
 
     self_min = wp.full(len(q), col.CLEARANCE_INIT, dtype=float, device=robot.device)
-    wp.launch(rollout.self_clearance_groups_kernel, dim=(len(q), groups[0].shape[0]), device=robot.device,
-              inputs=[centres, link_pose, robot.arrays.sphere_radius, groups[3], groups[4], groups[0], groups[1],
-                      groups[2], SELF_CHECK_EXACT_BELOW], outputs=[self_min])
+    rollout.self_clearance_groups(centres, link_pose, self_groups, exact_below=SELF_CHECK_EXACT_BELOW,
+                                  min_clearance=self_min)
     got, exact = self_min.numpy(), ref_min
     assert (got <= exact + 1e-6).all()  # never above the truth
     near = exact < SELF_CHECK_EXACT_BELOW

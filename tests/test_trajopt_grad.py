@@ -139,7 +139,7 @@ def test_analytic_gradient_matches_central_differences(robot_cpu, endpoints):
         return float(opt.total.numpy()[0])
 
     rng = np.random.default_rng(0)
-    eps = 2e-3  # [rad]
+    eps = 1e-3  # [rad]: the box SDF is only C0 inside a box, and the 178-sphere model meets more of its kinks
     for _ in range(6):
         v = rng.normal(size=x.shape)
         v[:, [0, -1]] = 0.0

@@ -8,7 +8,7 @@ over all configurations, of the distance from joint j's axis to the TCP, to any 
 links it moves, and to any point of the held object's spheres. It is the triangle-inequality sum of the
 fixed link offsets from joint j down to that point (the sphere centre's offset plus its radius), so it holds
 for every configuration; a point's speed is at most sum_j L_j |dq_j/dt|. For the Panda without a held object
-L = [1.14, 1.14, 0.82, 0.74, 0.35, 0.35, 0.26] m/rad: a joint-1 move of 0.01 rad may move the TCP 1.1 cm, so
+L = [1.14, 1.14, 0.83, 0.74, 0.35, 0.35, 0.26] m/rad: a joint-1 move of 0.01 rad may move the TCP 1.1 cm, so
 joint 1 and 2 motions are sampled about 1.14 times finer than 0.01 rad, and an edge moving all joints by the
 same amount about 4.8 times finer. The bound is conservative: on random edges the TCP moved about a quarter
 of `resolution` between samples.

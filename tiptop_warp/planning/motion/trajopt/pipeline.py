@@ -82,6 +82,9 @@ class TrajOptPipeline:
                 sphere_radius=wp.array(tables[2], dtype=float, device=d))
         self.group_links, self.group_start, self.group_pairs, self.bound_centre, self.bound_radius = (
             wp.array(a, dtype=t, device=d) for a, t in zip(groups, (wp.vec2i, int, wp.vec2i, wp.vec3, float)))
+        self.tree = kin.link_tree(self.arrays)  # kernel structs over these arrays
+        self.self_groups = rollout.self_groups(self.arrays.sphere_radius, self.bound_centre, self.bound_radius,
+                                               self.group_links, self.group_start, self.group_pairs)
         self._allocate()
         self._graphs.clear()
 
@@ -195,14 +198,14 @@ class TrajOptPipeline:
 
     # ---------------------------------------------------------------- launches (graph-capturable)
     def _seed(self) -> None:
-        c = self.config
-        wp.launch(rollout.seed_trajectories_kernel, dim=(c.seeds, c.waypoints, self.robot.dof), device=self.device,
-                  inputs=[self.q_start, self.q_goal, self.via_offset, self.via_u, self.lower, self.upper, c.waypoints],
-                  outputs=[self.x, self.x_lower, self.x_upper, self.adam_m, self.adam_v, self.adam_step])
+        rollout.seed_trajectories(self.q_start, self.q_goal, self.via_offset, self.via_u, self.lower, self.upper,
+                                  waypoints=self.config.waypoints, x=self.x, x_lower=self.x_lower,
+                                  x_upper=self.x_upper, adam_m=self.adam_m, adam_v=self.adam_v,
+                                  adam_step=self.adam_step)
 
     def _forward(self) -> None:
         """Cost of every seed into seed_cost [K] and their sum into total [1] (recorded when a tape is on)."""
-        c, r, d = self.config, self.robot, self.device
+        c = self.config
         K, T = c.seeds, c.waypoints
         self._costs.zero_()
         rollout.interpolate(self.x, T, c.substeps, self.q)
@@ -211,19 +214,16 @@ class TrajOptPipeline:
         col.world_collision(self.centres, self.arrays.sphere_radius, self.world, eta=c.eta, cost=self.world_cost,
                             min_clearance=self.world_min, sphere_clearance=self.world_sphere_min)
         ds = 1.0 / ((T - 1) * c.substeps)  # normalized time of one sub-step
-        wp.launch(rollout.config_cost_kernel, dim=K * self.P, device=d,
-                  inputs=[self.world_cost, self.P, c.collision_weight * ds], outputs=[self.seed_cost, self.total])
+        rollout.config_cost(self.world_cost, per_seed=self.P, weight=c.collision_weight * ds,
+                            seed_cost=self.seed_cost, total=self.total)
         if self.group_links.shape[0] > 0 and c.self_collision_weight > 0:
-            per_seed = (self.P - 1) // self.self_stride + 1
-            wp.launch(rollout.self_collision_groups_cost_kernel, dim=(K * per_seed, self.group_links.shape[0]),
-                      inputs=[self.centres, self.link_pose_nograd, self.arrays.sphere_radius, self.bound_centre,
-                              self.bound_radius, self.group_links, self.group_start, self.group_pairs, self.P,
-                              self.self_stride, c.self_eta, c.self_collision_weight * ds * self.self_stride],
-                      outputs=[self.seed_cost, self.total], device=d)
-        wp.launch(rollout.smoothness_limits_kernel, dim=(K, T, r.dof), device=d,
-                  inputs=[self.x, self.lower, self.upper, T, c.velocity_weight, c.acceleration_weight,
-                          c.jerk_weight, c.limit_weight, c.limit_margin],
-                  outputs=[self.seed_cost, self.total])
+            rollout.self_collision_groups_cost(
+                self.centres, self.link_pose_nograd, self.self_groups, seeds=K, per_seed=self.P,
+                stride=self.self_stride, eta=c.self_eta, weight=c.self_collision_weight * ds * self.self_stride,
+                seed_cost=self.seed_cost, total=self.total)
+        rollout.smoothness_limits(self.x, self.lower, self.upper, seeds=K, waypoints=T, w_vel=c.velocity_weight,
+                                  w_acc=c.acceleration_weight, w_jerk=c.jerk_weight, w_limit=c.limit_weight,
+                                  limit_margin=c.limit_margin, seed_cost=self.seed_cost, total=self.total)
 
     def _iterate(self) -> None:
         """Gradient of the cost (analytic kernels, or wp.Tape through `_forward` when config.gradient is
@@ -248,31 +248,23 @@ class TrajOptPipeline:
 
     def _analytic_gradient(self) -> None:
         """x.grad = d total / d x by the five kernels of kernels/trajopt_grad.py (no tape, no memsets)."""
-        c, r, d, a = self.config, self.robot, self.device, self.arrays
-        K, T, S, N = c.seeds, c.waypoints, c.substeps, c.seeds * self.P
+        c, a = self.config, self.arrays
+        K, T, S = c.seeds, c.waypoints, c.substeps
         ds = 1.0 / ((T - 1) * S)
-        tree = [a.link_parent, a.link_parent_from_joint, a.link_joint_type, a.link_joint_axis, a.link_q_index,
-                a.link_q_fixed]
-        wp.launch(trajopt_grad.interpolate_fk_kernel, dim=N, device=d, inputs=[self.x, T, S, a.base_pose, *tree],
-                  outputs=[self.q, self.link_pose])
-        wp.launch(trajopt_grad.world_sphere_grad_kernel, dim=(N, self.spheres.count), device=d,
-                  inputs=[self.link_pose, a.sphere_link, a.sphere_local, a.sphere_radius, self.world.primitives(),
-                          c.eta, c.collision_weight * ds], outputs=[self.centres, self.sphere_grad])
+        trajopt_grad.interpolate_fk(self.x, self.tree, waypoints=T, substeps=S, q=self.q, link_pose=self.link_pose)
+        trajopt_grad.world_sphere_grad(self.link_pose, a.sphere_link, a.sphere_local, a.sphere_radius,
+                                       self.world.primitives(), eta=c.eta, weight=c.collision_weight * ds,
+                                       centres=self.centres, sphere_grad=self.sphere_grad)
         if self.group_links.shape[0] > 0 and c.self_collision_weight > 0:
-            per_seed = (self.P - 1) // self.self_stride + 1
-            wp.launch(trajopt_grad.self_sphere_grad_kernel, dim=(K * per_seed, self.group_links.shape[0]), device=d,
-                      inputs=[self.centres, self.link_pose, a.sphere_radius, self.bound_centre, self.bound_radius,
-                              self.group_links, self.group_start, self.group_pairs, self.P, self.self_stride,
-                              c.self_eta, c.self_collision_weight * ds * self.self_stride],
-                      outputs=[self.sphere_grad])
-        wp.launch(trajopt_grad.joint_grad_kernel, dim=N, device=d,
-                  inputs=[self.link_pose, self.centres, self.sphere_grad, a.sphere_link, a.link_parent,
-                          a.link_joint_type, a.link_joint_axis, a.link_q_index, self.link_force, self.link_moment],
-                  outputs=[self.q_grad])
-        wp.launch(trajopt_grad.waypoint_grad_kernel, dim=(K, T, r.dof), device=d,
-                  inputs=[self.x, self.q_grad, self.lower, self.upper, T, S, c.velocity_weight,
-                          c.acceleration_weight, c.jerk_weight, c.limit_weight, c.limit_margin],
-                  outputs=[self.x.grad])
+            trajopt_grad.self_sphere_grad(self.centres, self.link_pose, self.self_groups, seeds=K, per_seed=self.P,
+                                          stride=self.self_stride, eta=c.self_eta,
+                                          weight=c.self_collision_weight * ds * self.self_stride,
+                                          sphere_grad=self.sphere_grad)
+        trajopt_grad.joint_grad(self.link_pose, self.centres, self.sphere_grad, a.sphere_link, self.tree,
+                                force=self.link_force, moment=self.link_moment, q_grad=self.q_grad)
+        trajopt_grad.waypoint_grad(self.x, self.q_grad, self.lower, self.upper, seeds=K, waypoints=T, substeps=S,
+                                   w_vel=c.velocity_weight, w_acc=c.acceleration_weight, w_jerk=c.jerk_weight,
+                                   w_limit=c.limit_weight, limit_margin=c.limit_margin, x_grad=self.x.grad)
 
     def _sampler(self) -> "TrajOptPipeline":
         """The pipeline that costs the rollouts: same robot spheres and world, K * R seeds (made on first use)."""
@@ -288,13 +280,12 @@ class TrajOptPipeline:
         """One sampling update of every seed: R noisy rollouts, their costs, the weighted mean (graph-capturable)."""
         c, sub = self.config, self._sampler()
         R = c.sampling_rollouts
-        wp.launch(sampling.noisy_rollouts_kernel, dim=(c.seeds * R, c.waypoints, self.robot.dof), device=self.device,
-                  inputs=[self.x, self.x_lower, self.x_upper, self.sample_sigma, self.sample_seed, self.sample_step,
-                          c.waypoints, R, c.sampling_modes], outputs=[sub.x])
+        sampling.noisy_rollouts(self.x, self.x_lower, self.x_upper, self.sample_sigma, self.sample_seed,
+                                self.sample_step, waypoints=c.waypoints, rollouts=R, modes=c.sampling_modes, xs=sub.x)
         sub._forward()
-        wp.launch(sampling.weighted_update_kernel, dim=(c.seeds, c.waypoints, self.robot.dof), device=self.device,
-                  inputs=[sub.x, sub.seed_cost, c.waypoints, R, c.sampling_sharpness], outputs=[self.x])
-        wp.launch(optim.adam_advance_kernel, dim=1, inputs=[self.sample_step], device=self.device)
+        sampling.weighted_update(sub.x, sub.seed_cost, waypoints=c.waypoints, rollouts=R,
+                                 sharpness=c.sampling_sharpness, x=self.x, dof=self.robot.dof)
+        sampling.advance_step(self.sample_step)
 
     def _check(self, seeds: int) -> None:
         """Dense world + self clearance of the first `seeds` seeds, certified between the samples, into
@@ -303,9 +294,9 @@ class TrajOptPipeline:
         rollout.interpolate(self.x, self.config.waypoints, self.config.check_substeps, self.qc[:n])
         self._clearances(n)
         self._seed_minima.fill_(col.CLEARANCE_INIT)
-        wp.launch(rollout.certified_seed_min_kernel, dim=n, device=self.device,
-                  inputs=[self.check_world_min[:n], self.check_self_min[:n], self.qc[:n], self.lipschitz, self.Pc],
-                  outputs=[self.seed_clearance, self.seed_sample_clearance])
+        rollout.certified_seed_min(self.check_world_min[:n], self.check_self_min[:n], self.qc[:n], self.lipschitz,
+                                   per_seed=self.Pc, seed_min=self.seed_clearance,
+                                   sample_min=self.seed_sample_clearance)
 
     def _clearances(self, n: int) -> None:
         """World and self clearance [m] of the configurations qc[:n] into check_world_min / check_self_min."""
@@ -318,9 +309,8 @@ class TrajOptPipeline:
         self_min = self.check_self_min[:n]
         self_min.fill_(col.CLEARANCE_INIT)
         if self.group_links.shape[0] > 0:
-            wp.launch(rollout.self_clearance_groups_kernel, dim=(n, self.group_links.shape[0]), device=self.device,
-                      inputs=[cc, lp, self.arrays.sphere_radius, self.bound_centre, self.bound_radius, self.group_links,
-                              self.group_start, self.group_pairs, SELF_CHECK_EXACT_BELOW], outputs=[self_min])
+            rollout.self_clearance_groups(cc, lp, self.self_groups, exact_below=SELF_CHECK_EXACT_BELOW,
+                                          min_clearance=self_min)
 
     def _clearances_of(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World and self clearance [m] of arbitrary configurations q [M, dof] (batches of the check buffers)."""
