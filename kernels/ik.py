@@ -16,7 +16,8 @@ import functools
 import numpy as np
 import warp as wp
 
-from .kinematics import JOINT_REVOLUTE, FoldedChain, KinematicArrays, joint_motion, matrix_to_transform
+from .kinematics import JOINT_REVOLUTE, FoldedChain, KinematicArrays, joint_motion
+from .poses import matrix_to_transform
 
 mat66 = wp.types.matrix(shape=(6, 6), dtype=float)
 vec6 = wp.types.vector(length=6, dtype=float)

@@ -17,6 +17,8 @@ import dataclasses
 import numpy as np
 import warp as wp
 
+from .poses import matrix_to_transform, transforms_to_matrices  # noqa: F401  (re-exported)
+
 JOINT_FIXED = wp.constant(0)
 JOINT_REVOLUTE = wp.constant(1)
 JOINT_PRISMATIC = wp.constant(2)
@@ -148,30 +150,6 @@ def link_tree(arrays: KinematicArrays) -> LinkTree:
     out.joint_type, out.joint_axis = arrays.link_joint_type, arrays.link_joint_axis
     out.q_index, out.q_fixed = arrays.link_q_index, arrays.link_q_fixed
     return out
-
-
-def matrix_to_transform(T: np.ndarray) -> wp.transform:
-    """A 4x4 homogeneous matrix as a `wp.transform` (position, quaternion xyzw)."""
-    q = wp.quat_from_matrix(wp.mat33(*np.asarray(T[:3, :3], dtype=np.float64).ravel().tolist()))
-    return wp.transform(wp.vec3(*np.asarray(T[:3, 3], dtype=np.float64).tolist()), wp.normalize(q))
-
-
-def transforms_to_matrices(tf: np.ndarray) -> np.ndarray:
-    """Array of transforms (..., 7) = (px, py, pz, qx, qy, qz, qw) -> homogeneous matrices (..., 4, 4)."""
-    p, x, y, z, w = tf[..., :3], tf[..., 3], tf[..., 4], tf[..., 5], tf[..., 6]
-    T = np.zeros(tf.shape[:-1] + (4, 4), dtype=tf.dtype)
-    T[..., 0, 0] = 1 - 2 * (y * y + z * z)
-    T[..., 0, 1] = 2 * (x * y - z * w)
-    T[..., 0, 2] = 2 * (x * z + y * w)
-    T[..., 1, 0] = 2 * (x * y + z * w)
-    T[..., 1, 1] = 1 - 2 * (x * x + z * z)
-    T[..., 1, 2] = 2 * (y * z - x * w)
-    T[..., 2, 0] = 2 * (x * z - y * w)
-    T[..., 2, 1] = 2 * (y * z + x * w)
-    T[..., 2, 2] = 1 - 2 * (x * x + y * y)
-    T[..., :3, 3] = p
-    T[..., 3, 3] = 1.0
-    return T
 
 
 def joint_motion_matrix(joint_type: int, axis: np.ndarray, value: float) -> np.ndarray:

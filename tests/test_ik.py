@@ -57,7 +57,8 @@ def test_ik_limit_margin_keeps_answers_inside(robot_cpu):
 def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
     """The IK kernel's actuated-joint chain (fixed links folded into one transform per joint) composes to the
     same TCP pose as the full link-table FK kernel, at random configurations and another gripper opening."""
-    from tiptop_warp.kernels.kinematics import joint_motion_matrix, transforms_to_matrices
+    from tiptop_warp.kernels.kinematics import joint_motion_matrix
+    from tiptop_warp.kernels.poses import transforms_to_matrices
     from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 
     def chain_tcp(chain, q):

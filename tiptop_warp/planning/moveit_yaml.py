@@ -33,6 +33,7 @@ import numpy as np
 import yaml
 
 from tiptop_warp.errors import InputError, MoveItFormatError
+from tiptop_warp.kernels.poses import matrix_to_pose7, pose7_to_matrix
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, SphereSet
 
 PRIMITIVE_CODES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}
@@ -103,16 +104,10 @@ def _vector(v, keys: str, where: str) -> np.ndarray:
 
 
 def _matrix(position: np.ndarray, quat_xyzw: np.ndarray, where: str) -> np.ndarray:
-    n = np.linalg.norm(quat_xyzw)
-    if n < 1e-9:
+    """4x4 pose of a position and an (unnormalized) quaternion xyzw; a zero quaternion is an error."""
+    if np.linalg.norm(quat_xyzw) < 1e-9:
         raise MoveItFormatError(f"{where}: zero quaternion")
-    x, y, z, w = quat_xyzw / n
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = position
-    return T
+    return pose7_to_matrix(np.concatenate([position, quat_xyzw]))
 
 
 IDENTITY_XYZW = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
@@ -275,9 +270,7 @@ def _r(x) -> float:
 
 
 def _pose_dict(T: np.ndarray) -> dict:
-    from tiptop_warp.planning.world import _pose7
-
-    x, y, z, qx, qy, qz, qw = _pose7(T)
+    x, y, z, qx, qy, qz, qw = matrix_to_pose7(T)
     return {"position": {"x": _r(x), "y": _r(y), "z": _r(z)},
             "orientation": {"x": _r(qx), "y": _r(qy), "z": _r(qz), "w": _r(qw)}}
 

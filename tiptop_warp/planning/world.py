@@ -11,6 +11,7 @@ import dataclasses
 import numpy as np
 
 from tiptop_warp.kernels.collision import CollisionWorld
+from tiptop_warp.kernels.poses import matrix_to_pose7
 from tiptop_warp.errors import InputError
 
 
@@ -150,27 +151,9 @@ class PlanningWorld:
             spheres.extend(zip(s.centres, s.radii))
         cylinders = [o for o in self.obstacles if isinstance(o, Cylinder)]
         return CollisionWorld.from_numpy(
-            boxes=(np.array([_pose7(b.pose) for b in boxes]).reshape(-1, 7),
+            boxes=(np.array([matrix_to_pose7(b.pose) for b in boxes]).reshape(-1, 7),
                    np.array([0.5 * b.size for b in boxes]).reshape(-1, 3)),
             spheres=(np.array([c for c, _ in spheres]).reshape(-1, 3), np.array([r for _, r in spheres])),
-            cylinders=(np.array([_pose7(c.pose) for c in cylinders]).reshape(-1, 7),
+            cylinders=(np.array([matrix_to_pose7(c.pose) for c in cylinders]).reshape(-1, 7),
                        np.array([c.radius for c in cylinders]), np.array([0.5 * c.height for c in cylinders])),
             device=device)
-
-
-def _pose7(T: np.ndarray) -> np.ndarray:
-    """4x4 pose -> (x, y, z, qx, qy, qz, qw)."""
-    R = T[:3, :3]
-    w = np.sqrt(max(1e-12, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
-    if w > 1e-3:
-        q = np.array([(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w), w])
-    else:  # rotation by ~pi: take the largest diagonal element
-        i = int(np.argmax(np.diag(R)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = np.sqrt(max(1e-12, 1.0 + R[i, i] - R[j, j] - R[k, k])) * 2.0
-        q = np.zeros(4)
-        q[i] = 0.25 * s
-        q[j] = (R[j, i] + R[i, j]) / s
-        q[k] = (R[k, i] + R[i, k]) / s
-        q[3] = (R[k, j] - R[j, k]) / s
-    return np.concatenate([T[:3, 3], q / np.linalg.norm(q)])

@@ -14,6 +14,7 @@ import warp as wp
 from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import ik as ik_kernels
 from tiptop_warp.kernels import kinematics as kin
+from tiptop_warp.kernels import poses
 from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
 from tiptop_warp.robot.collision_model import CollisionModel
 from tiptop_warp.robot.config import RobotConfig, load_config
@@ -99,7 +100,7 @@ class Robot:
         t, d = self.tree, self.device
         return kin.KinematicArrays(
             link_parent=wp.array(t.parent, dtype=int, device=d),
-            link_parent_from_joint=wp.array([kin.matrix_to_transform(T) for T in t.parent_from_joint],
+            link_parent_from_joint=wp.array([poses.matrix_to_transform(T) for T in t.parent_from_joint],
                                             dtype=wp.transform, device=d),
             link_joint_type=wp.array(t.joint_type, dtype=int, device=d),
             link_joint_axis=wp.array(t.joint_axis.astype(np.float32), dtype=wp.vec3, device=d),
@@ -181,7 +182,7 @@ class Robot:
     def fk(self, q, *, check_limits: bool = True) -> np.ndarray:
         """World poses of every link, shape [N, L, 4, 4] (links in `link_names` order), positions [m]."""
         link_pose = self._link_poses_wp(self.check_configurations(q, check_limits=check_limits))
-        return kin.transforms_to_matrices(link_pose.numpy().astype(np.float64))
+        return poses.transforms_to_matrices(link_pose.numpy().astype(np.float64))
 
     def tcp_pose(self, q, *, check_limits: bool = True) -> np.ndarray:
         """World pose of the TCP frame, shape [N, 4, 4]."""
@@ -242,7 +243,7 @@ class Robot:
             if q_init.shape[0] not in (1, n):
                 raise InputError(f"q_init must have 1 or {n} rows, got {q_init.shape[0]}")
             q_init = np.broadcast_to(q_init, (n, self.dof))
-        targets = wp.array([kin.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
+        targets = wp.array([poses.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
         q, success, pos_err, rot_err = ik_kernels.solve(
             self.arrays, self._ik_chain, targets,
             lower=lower, upper=upper, q_init=None if q_init is None else np.clip(q_init, lower, upper),

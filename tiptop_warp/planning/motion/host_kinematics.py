@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tiptop_warp.kernels.kinematics import transforms_to_matrices
+from tiptop_warp.kernels.poses import transforms_to_matrices
 from tiptop_warp.robot.urdf import JOINT_REVOLUTE
 
 
