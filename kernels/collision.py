@@ -223,6 +223,41 @@ def world_collision_kernel(
     wp.atomic_min(min_clearance, i, nearest)
 
 
+@wp.kernel(enable_backward=False)
+def world_clearance_links_kernel(
+    # In:
+    link_pose: wp.array2d(dtype=wp.transform),         # [N, L] world_from_link
+    spheres: RobotSpheres,                             # contiguous per link, with link bounds
+    world: Primitives,
+    exact_below: float,                                # [m] link-primitive pairs with bounds closer are exact
+    # Out:
+    min_clearance: wp.array(dtype=float),              # [N] [m] preset to CLEARANCE_INIT by the caller
+):
+    """Minimum clearance of the robot spheres to the world per configuration with a link-level broadphase;
+    dim (N, L). A primitive whose distance to the link's bounding sphere is exact_below or more contributes that
+    distance (a lower bound of its spheres' clearances), so the result is exact wherever it is below
+    exact_below and never above the truth."""
+    i, l = wp.tid()
+    n_s = spheres.link_count[l]
+    if n_s == 0:
+        return
+    T = link_pose[i, l]
+    cb = wp.transform_point(T, spheres.bound_local[l])
+    rb = spheres.bound_radius[l]
+    s0 = spheres.link_start[l]
+    best = float(_CLEARANCE_INIT)
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            db = primitive_clearance(cb, rb, world, kind, k)
+            if db < exact_below:
+                for s in range(s0, s0 + n_s):
+                    best = wp.min(best, primitive_clearance(wp.transform_point(T, spheres.local[s]), spheres.radius[s],
+                                                            world, kind, k))
+            else:
+                best = wp.min(best, db)
+    wp.atomic_min(min_clearance, i, best)
+
+
 @wp.kernel
 def sphere_set_collision_kernel(
     # In:
@@ -522,3 +557,11 @@ def self_collision(
         inputs=[centres, radii, pairs, eta, weight], outputs=[cost, min_clearance],
     )  # fmt: skip
     return CollisionResult(cost, min_clearance)
+
+
+def world_clearance_links(link_pose: wp.array, spheres: RobotSpheres, world: CollisionWorld, *, exact_below: float,
+                          min_clearance: wp.array) -> None:
+    """Launch world_clearance_links_kernel over (N, L) = link_pose.shape; min_clearance [N] is preset here."""
+    min_clearance.fill_(CLEARANCE_INIT)
+    wp.launch(world_clearance_links_kernel, dim=link_pose.shape, device=link_pose.device,
+              inputs=[link_pose, spheres, world.primitives(), exact_below], outputs=[min_clearance])

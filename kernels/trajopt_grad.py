@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, primitive_count
+from .collision import PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count
 from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, LinkTree, fk_link_tree
 from .rollout import (SelfGroups, interpolated, link_bounds_gap, second_difference, strided_row, third_difference,
                       xat)
@@ -76,6 +76,43 @@ def world_sphere_grad_kernel(
             g += penetration_slope(d, eta) * n
     centres[i, s] = c
     sphere_grad[i, s] = weight * g
+
+
+@wp.kernel(enable_backward=False)
+def world_link_grad_kernel(
+    # In:
+    link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
+    spheres: RobotSpheres,                       # contiguous per link, with link bounds (collision.RobotSpheres)
+    world: Primitives,
+    eta: float,                                  # activation distance [m]
+    weight: float,                               # cost weight (collision weight x normalized time of a sub-step)
+    # Out:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] world centres [m]
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre [1] (overwritten)
+):
+    """`world_sphere_grad_kernel` with a link-level broadphase; dim (N, L): one thread per configuration and
+    link writes its spheres' centres and gradients, and visits them for a primitive only when the link's
+    bounding sphere is closer than eta to it (a sphere inside the bound is then at least as far, so its
+    penetration slope is zero: the result is the same)."""
+    i, l = wp.tid()
+    n_s = spheres.link_count[l]
+    if n_s == 0:
+        return
+    T = link_pose[i, l]
+    s0 = spheres.link_start[l]
+    for s in range(s0, s0 + n_s):
+        centres[i, s] = wp.transform_point(T, spheres.local[s])
+        sphere_grad[i, s] = wp.vec3(0.0)
+    cb = wp.transform_point(T, spheres.bound_local[l])
+    rb = spheres.bound_radius[l]
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            if primitive_clearance(cb, rb, world, kind, k) < eta:
+                for s in range(s0, s0 + n_s):
+                    d, n = primitive_clearance_grad(centres[i, s], spheres.radius[s], world, kind, k)
+                    slope = penetration_slope(d, eta)
+                    if slope != 0.0:
+                        sphere_grad[i, s] = sphere_grad[i, s] + (weight * slope) * n
 
 
 @wp.kernel(enable_backward=False)
@@ -246,6 +283,13 @@ def world_sphere_grad(link_pose, sphere_link, sphere_local, radii, world: Primit
     """Launch world_sphere_grad_kernel over (N, Sph) = centres.shape."""
     wp.launch(world_sphere_grad_kernel, dim=centres.shape, device=link_pose.device,
               inputs=[link_pose, sphere_link, sphere_local, radii, world, eta, weight], outputs=[centres, sphere_grad])
+
+
+def world_link_grad(link_pose, spheres: RobotSpheres, world: Primitives, *, eta: float, weight: float, centres,
+                    sphere_grad) -> None:
+    """Launch world_link_grad_kernel over (N, L) = link_pose.shape (the same outputs as world_sphere_grad)."""
+    wp.launch(world_link_grad_kernel, dim=link_pose.shape, device=link_pose.device,
+              inputs=[link_pose, spheres, world, eta, weight], outputs=[centres, sphere_grad])
 
 
 def self_sphere_grad(centres, link_pose, groups: SelfGroups, *, seeds: int, per_seed: int, stride: int, eta: float,

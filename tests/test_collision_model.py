@@ -100,3 +100,33 @@ def test_held_object_pairs_and_trajopt_bound(robot):
     assert set(m.sphere_link[extra[:, 0]]) == set(m.held_vs_links)
     L0, L1 = lipschitz_bounds(robot, SphereModel.of_robot(robot)), lipschitz_bounds(robot, held)
     assert (L1 >= L0).all() and L1[0] > L0[0]  # the object sticks out 12 cm below the TCP
+
+
+def test_link_broadphase_world_clearance(robot):
+    """collision.world_clearance_links (a link's bound first) equals the per-sphere world_collision minimum
+    wherever that is below exact_below, and is a lower bound above it."""
+    import warp as wp
+
+    from tiptop_warp.kernels import collision as col
+    from tiptop_warp.kernels import kinematics as kin
+
+    d, n = robot.device, 512
+    world = col.CollisionWorld.from_numpy(  # a box post, a ball, a capsule and a cylinder around the arm
+        boxes=(np.array([[0.5, 0.0, 0.3, 0, 0, 0, 1.0]]), np.array([[0.06, 0.06, 0.3]])),
+        spheres=(np.array([[0.3, 0.4, 0.6]]), np.array([0.1])),
+        capsules=(np.array([[-0.4, -0.3, 0.2]]), np.array([[-0.2, -0.5, 0.8]]), np.array([0.05])),
+        cylinders=(np.array([[0.0, 0.6, 0.4, 0.0, 0.0, 0.0, 1.0]]), np.array([0.08]), np.array([0.2])), device=d)
+    q = wp.array(random_configurations(robot, n, seed=21).astype(np.float32), dtype=float, device=d)
+    link_pose = wp.zeros((n, len(robot.link_names)), dtype=wp.transform, device=d)
+    centres = wp.zeros((n, robot.collision.sphere_count), dtype=wp.vec3, device=d)
+    kin.fk_links(robot.arrays, q, link_pose)
+    kin.sphere_centres(robot.arrays, link_pose, centres)
+    exact = col.world_collision(centres, robot.arrays.sphere_radius, world, eta=0.0).min_clearance.numpy()
+    below = float(np.median(exact))  # half the configurations on either side
+    got = wp.zeros(n, dtype=float, device=d)
+    col.world_clearance_links(link_pose, robot.collision.spheres, world, exact_below=below, min_clearance=got)
+    got = got.numpy()
+    near = exact < below
+    np.testing.assert_allclose(got[near], exact[near], atol=1e-6)
+    assert (got <= exact + 1e-6).all() and (got[~near] >= below - 1e-6).all()
+    assert (got[~near] < exact[~near] - 1e-3).any()  # the bound really is used above the threshold

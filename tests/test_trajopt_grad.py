@@ -159,3 +159,27 @@ def test_analytic_and_tape_queries_agree(robot_cpu, endpoints):
     a, t = results
     assert a.success and t.success
     np.testing.assert_allclose(a.path, t.path, atol=2e-3)
+
+
+def test_link_broadphase_world_gradient_equals_the_per_sphere_kernel(robot):
+    """world_link_grad (a link's bound first) gives world_sphere_grad's centres and gradients exactly where the
+    gradient is nonzero, on random configurations near every kind of primitive."""
+    from conftest import random_configurations
+    from tiptop_warp.kernels import kinematics as kin
+    from tiptop_warp.kernels import trajopt_grad
+
+    d, world = robot.device, every_kind_world(robot.device)
+    q = wp.array(random_configurations(robot, 256, seed=9).astype(np.float32), dtype=float, device=d)
+    link_pose = wp.zeros((256, len(robot.link_names)), dtype=wp.transform, device=d)
+    kin.fk_links(robot.arrays, q, link_pose)
+    S = robot.collision.sphere_count
+    out = [(wp.zeros((256, S), dtype=wp.vec3, device=d), wp.zeros((256, S), dtype=wp.vec3, device=d)) for _ in range(2)]
+    a = robot.arrays
+    trajopt_grad.world_sphere_grad(link_pose, a.sphere_link, a.sphere_local, a.sphere_radius, world.primitives(),
+                                   eta=0.05, weight=2.0, centres=out[0][0], sphere_grad=out[0][1])
+    trajopt_grad.world_link_grad(link_pose, robot.collision.spheres, world.primitives(), eta=0.05, weight=2.0,
+                                 centres=out[1][0], sphere_grad=out[1][1])
+    ref, got = out[0][1].numpy(), out[1][1].numpy()
+    assert (np.abs(ref).max(-1) > 0).mean() > 0.01  # some spheres are near something
+    np.testing.assert_allclose(out[1][0].numpy(), out[0][0].numpy(), atol=1e-6)
+    np.testing.assert_allclose(got, ref, rtol=1e-5, atol=1e-6)

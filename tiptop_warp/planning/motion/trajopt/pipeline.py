@@ -26,7 +26,8 @@ from tiptop_warp.planning.motion.trajopt.spheres import SphereModel, lipschitz_b
 from tiptop_warp.planning.world import PlanningWorld
 
 SELF_CHECK_EXACT_BELOW = 0.05
-"""[m] the dense self-collision check is exact wherever a clearance is below this (a lower bound above)."""
+"""[m] the dense self- and world-collision checks are exact wherever a clearance is below this (a lower bound
+above): link pairs, and links and primitives, whose bounds are farther apart contribute the bounds' distance."""
 
 
 class TrajOptPipeline:
@@ -83,10 +84,31 @@ class TrajOptPipeline:
         self.group_links, self.group_start, self.group_pairs, self.bound_centre, self.bound_radius = (
             wp.array(a, dtype=t, device=d) for a, t in zip(groups, (wp.vec2i, int, wp.vec2i, wp.vec3, float)))
         self.tree = kin.link_tree(self.arrays)  # kernel structs over these arrays
+        self.link_spheres = self._link_spheres(spheres)
         self.self_groups = rollout.self_groups(self.arrays.sphere_radius, self.bound_centre, self.bound_radius,
                                                self.group_links, self.group_start, self.group_pairs)
         self._allocate()
         self._graphs.clear()
+
+    def _link_spheres(self, spheres: SphereModel) -> col.RobotSpheres | None:
+        """The spheres as runs per link with the link bounds (the world gradient's broadphase): the collision
+        model's own struct without a held object; None when the held spheres do not make one run per link."""
+        if spheres.held == 0:
+            return self.robot.collision.spheres
+        n_links = len(self.robot.link_names)
+        count = np.bincount(spheres.link, minlength=n_links)
+        start = np.zeros(n_links, np.int64)
+        for l in np.flatnonzero(count):
+            idx = np.flatnonzero(spheres.link == l)
+            if idx[-1] - idx[0] + 1 != len(idx):
+                return None
+            start[l] = idx[0]
+        out = col.RobotSpheres()
+        out.local, out.radius = self.arrays.sphere_local, self.arrays.sphere_radius
+        out.link_start = wp.array(start.astype(np.int32), dtype=int, device=self.device)
+        out.link_count = wp.array(count.astype(np.int32), dtype=int, device=self.device)
+        out.bound_local, out.bound_radius = self.bound_centre, self.bound_radius
+        return out
 
     def _sphere_tables(self) -> tuple[wp.array, ...]:
         a = self.arrays
@@ -252,9 +274,14 @@ class TrajOptPipeline:
         K, T, S = c.seeds, c.waypoints, c.substeps
         ds = 1.0 / ((T - 1) * S)
         trajopt_grad.interpolate_fk(self.x, self.tree, waypoints=T, substeps=S, q=self.q, link_pose=self.link_pose)
-        trajopt_grad.world_sphere_grad(self.link_pose, a.sphere_link, a.sphere_local, a.sphere_radius,
-                                       self.world.primitives(), eta=c.eta, weight=c.collision_weight * ds,
-                                       centres=self.centres, sphere_grad=self.sphere_grad)
+        if self.link_spheres is not None:  # link-level broadphase
+            trajopt_grad.world_link_grad(self.link_pose, self.link_spheres, self.world.primitives(), eta=c.eta,
+                                         weight=c.collision_weight * ds, centres=self.centres,
+                                         sphere_grad=self.sphere_grad)
+        else:
+            trajopt_grad.world_sphere_grad(self.link_pose, a.sphere_link, a.sphere_local, a.sphere_radius,
+                                           self.world.primitives(), eta=c.eta, weight=c.collision_weight * ds,
+                                           centres=self.centres, sphere_grad=self.sphere_grad)
         if self.group_links.shape[0] > 0 and c.self_collision_weight > 0:
             trajopt_grad.self_sphere_grad(self.centres, self.link_pose, self.self_groups, seeds=K, per_seed=self.P,
                                           stride=self.self_stride, eta=c.self_eta,
@@ -303,9 +330,13 @@ class TrajOptPipeline:
         qc, lp, cc = self.qc[:n], self.link_pose_c[:n], self.centres_c[:n]
         kin.fk_links(self.arrays, qc, lp)
         kin.sphere_centres(self.arrays, lp, cc)
-        col.world_collision(cc, self.arrays.sphere_radius, self.world, eta=0.0, cost=self.check_world_cost[:n],
-                            min_clearance=self.check_world_min[:n],
-                            sphere_clearance=self.check_world_sphere_min[:n])
+        if self.link_spheres is not None:  # link-level broadphase, exact below SELF_CHECK_EXACT_BELOW
+            col.world_clearance_links(lp, self.link_spheres, self.world, exact_below=SELF_CHECK_EXACT_BELOW,
+                                      min_clearance=self.check_world_min[:n])
+        else:
+            col.world_collision(cc, self.arrays.sphere_radius, self.world, eta=0.0, cost=self.check_world_cost[:n],
+                                min_clearance=self.check_world_min[:n],
+                                sphere_clearance=self.check_world_sphere_min[:n])
         self_min = self.check_self_min[:n]
         self_min.fill_(col.CLEARANCE_INIT)
         if self.group_links.shape[0] > 0:
