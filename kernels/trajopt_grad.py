@@ -6,7 +6,8 @@ the waypoints directly, in the order the work falls apart:
 
 1. `interpolate_fk_kernel` (one thread per configuration): interpolate, then the link poses (kinematics.fk_tree).
 2. `world_sphere_grad_kernel` (configuration x sphere): the sphere's centre and the gradient of its world
-   penetration cost with respect to that centre (sdf_grad's analytic SDF gradients).
+   penetration cost with respect to that centre (sdf_grad's analytic SDF gradients); `world_link_grad_kernel`
+   (configuration x link) gives the same with a link-level broadphase (the pipeline's default).
 3. `self_sphere_grad_kernel` (configuration x link pair, with the link-level broadphase of rollout.py): adds
    the self-collision cost's gradient to both spheres of every penetrating pair.
 4. `joint_grad_kernel` (configuration): Jacobian-transpose by spatial-force accumulation. With f_s the

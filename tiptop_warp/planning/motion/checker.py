@@ -22,14 +22,15 @@ recorded launch of the fused kernel (several only past MAX_BATCH samples) and on
   (`check_paths`) interpolates its validation samples on the host and is a configuration query.
 On a GPU the staging buffers are pinned host memory (asynchronous copies, one stream synchronisation per
 query); on the CPU device memory is host memory and is written and read in place. What depends on the robot
-alone (per-link sphere tables and bounding spheres, self-collision link pairs, the Lipschitz walk) is built
-once per robot (`robot_tables`), and the device buffers are shared by every checker of a robot and grown by
-doubling: a checker costs the world upload, the held object's spheres and one recorded launch, and checkers
-of one robot must not be used from several threads at once.
+alone (per-link sphere tables and bounding spheres, self-collision link pairs, the Lipschitz walk) is the
+robot's one collision model (`robot.collision`, tiptop_warp.robot.collision_model), read as kernel structs
+(`robot_tables`); the device buffers are shared by every checker of a robot and grown by doubling: a checker
+costs the world upload, the held object's struct and one recorded launch (kernels.validity.RecordedCheck), and
+checkers of one robot must not be used from several threads at once.
 
 Layout. This module holds CollisionChecker, its results (CheckCounts, PathCheck) and the edge helpers
-(sampling, groups, strides, batches); the per-robot tables are in checker_tables.py, the staging buffers and
-the recorded launch in checker_buffers.py, and host-side TCP forward kinematics (`tcp_positions`) in
+(sampling, groups, strides, batches); the per-robot kernel structs are in checker_tables.py, the staging
+buffers in checker_buffers.py, the recorded launch beside its kernel in kernels/validity.py, and host-side TCP forward kinematics (`tcp_positions`) in
 host_kinematics.py. RobotTables, robot_tables and tcp_positions are re-exported here.
 """
 

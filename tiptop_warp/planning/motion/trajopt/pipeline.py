@@ -3,7 +3,9 @@
 `TrajOptPipeline` allocates every device buffer once for a robot, a sphere model and a config, holds the world
 (in padded fixed-capacity buffers on CUDA, so that captured graphs survive `set_world`) and offers the
 graph-capturable launch groups that `TrajectoryOptimizer` strings together: seed, forward cost, one Adam
-iteration, dense certified check, and clearances of arbitrary configurations.
+iteration, dense certified check, and clearances of arbitrary configurations. Every launch is a function beside
+its kernel (kernels/rollout.py, trajopt_grad.py, sampling.py, ...); the robot's spheres, link bounds and pairs
+are the collision model's (`robot.collision`), with a held object's spheres appended to the TCP link.
 """
 
 from __future__ import annotations
