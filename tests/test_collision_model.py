@@ -130,3 +130,16 @@ def test_link_broadphase_world_clearance(robot):
     np.testing.assert_allclose(got[near], exact[near], atol=1e-6)
     assert (got <= exact + 1e-6).all() and (got[~near] >= below - 1e-6).all()
     assert (got[~near] < exact[~near] - 1e-3).any()  # the bound really is used above the threshold
+
+
+def test_held_object_struct(robot):
+    """The model's HeldObject: the TCP link, the spheres, a bounding sphere enclosing them, the held links."""
+    m = robot.collision
+    centres, radii = np.array([[0.0, 0.02, 0.04], [0.01, -0.03, 0.1]]), np.array([0.02, 0.035])
+    h = m.held_object(centres, radii)
+    assert h.link == m.tcp_index and h.local.shape[0] == 2
+    c = np.array(h.bound_local)
+    assert (np.linalg.norm(centres - c, axis=1) + radii).max() <= h.bound_radius
+    np.testing.assert_array_equal(h.vs_links.numpy(), m.held_vs_links)
+    assert m.held_object(centres, radii, vs_robot=False).vs_links.shape[0] == 0
+    assert m.held_object().local.shape[0] == 0

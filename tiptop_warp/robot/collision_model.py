@@ -209,6 +209,20 @@ class CollisionModel:
         np.maximum.at(L, self.q_index[moved], dist[moved])
         return L
 
+    def held_object(self, centres=None, radii=None, *, vs_robot: bool = True) -> col.HeldObject:
+        """The kernels' HeldObject struct of spheres rigidly attached to the TCP (none when centres is None).
+
+        Args:
+            centres: sphere centres in the TCP frame [m], shape [A, 3]; radii: their radii [m], shape [A].
+            vs_robot: check them against `held_vs_links` (else against no link).
+        """
+        vs = self.held_vs_links if vs_robot else np.zeros(0, np.int32)
+        if centres is None or len(centres) == 0:
+            return col.held_object(self.tcp_index, np.zeros((0, 3)), np.zeros(0), np.zeros(3), 0.0, vs,
+                                   device=self.device)
+        centre, radius = bounding_sphere(centres, radii)
+        return col.held_object(self.tcp_index, centres, radii, centre, radius, vs, device=self.device)
+
     def held_pairs(self, first_held: int, held_count: int) -> np.ndarray:
         """Sphere pairs of a held object's spheres (indices first_held ...) with every robot sphere of a link
         in `held_vs_links`, int [V * A, 2] (robot sphere first)."""

@@ -43,10 +43,8 @@ import numpy as np
 
 from tiptop_warp.kernels import validity as kv
 from tiptop_warp.errors import InputError
-from tiptop_warp.kernels import collision as col
 from tiptop_warp.planning.motion.checker_buffers import Buffers, kernel_buffers, shared_buffers
 from tiptop_warp.planning.motion.checker_tables import RobotTables, robot_tables  # noqa: F401  (RobotTables re-exported)
-from tiptop_warp.robot.collision_model import bounding_sphere
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions  # noqa: F401  (re-exported)
 from tiptop_warp.planning.world import PlanningWorld
 
@@ -124,14 +122,9 @@ class CollisionChecker:
     # ------------------------------------------------------------------ construction
     def _kernel_args(self, self_collision: bool, attached_vs_robot: bool) -> dict:
         """The kernel's robot, held-object and world arguments, by name (structs of kernels/)."""
-        t, r, d = self.tables, self.robot, self.device
-        att = self.world.attached
-        vs_links = t.vs_links if attached_vs_robot else t.no_links
-        if att is None:
-            held = col.held_object(r.tcp_index, np.zeros((0, 3)), np.zeros(0), np.zeros(3), 0.0, vs_links, device=d)
-        else:
-            centre, radius = bounding_sphere(att.centres, att.radii)
-            held = col.held_object(r.tcp_index, att.centres, att.radii, centre, radius, vs_links, device=d)
+        t, att = self.tables, self.world.attached
+        held = t.model.held_object(None if att is None else att.centres, None if att is None else att.radii,
+                                   vs_robot=attached_vs_robot)
         return dict(tree=t.tree, spheres=t.spheres, self_link_pairs=t.self_pairs if self_collision else t.no_pairs,
                     held=held, world=self.collision_world.primitives(), mode=0, edge_first=0, edge_last=0,
                     threshold=0.0, cutoff=0.0)

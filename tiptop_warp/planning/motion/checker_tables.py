@@ -2,8 +2,8 @@
 
 `robot_tables(robot)` holds what the fused validity kernel needs of the robot alone, as kernel arguments: the
 link tree (kernels.kinematics.LinkTree), the robot spheres (kernels.collision.RobotSpheres) and the
-self-collision link pairs of `robot.collision` (tiptop_warp.robot.collision_model), and the empty stand-ins
-used when self-collision or the held object is off. Nothing here is computed again: the arrays are the
+self-collision link pairs of `robot.collision` (tiptop_warp.robot.collision_model), and the empty pair list
+used when self-collision is off (the held object's struct is the model's `held_object`). Nothing here is computed again: the arrays are the
 collision model's own. Cached for the robot's lifetime.
 """
 
@@ -27,7 +27,6 @@ class RobotTables:
         tree: the link tree struct (kernels.kinematics.LinkTree) over `robot.arrays` (gripper opening included).
         spheres: the model's RobotSpheres struct.
         self_pairs: link pairs checked for self-collision, vec2i [K]; no_pairs: the same type, empty.
-        vs_links: links a held object is checked against, int [V]; no_links: empty.
         rigid_with_tcp: links whose pose relative to the TCP does not depend on q.
     """
 
@@ -36,8 +35,6 @@ class RobotTables:
     spheres: col.RobotSpheres
     self_pairs: wp.array
     no_pairs: wp.array
-    vs_links: wp.array
-    no_links: wp.array
     rigid_with_tcp: frozenset
 
 
@@ -51,6 +48,5 @@ def robot_tables(robot) -> RobotTables:
         m, d = robot.collision, robot.device
         tables = _TABLES[robot] = RobotTables(
             model=m, tree=kin.link_tree(robot.arrays), spheres=m.spheres, self_pairs=m.self_link_pairs_wp,
-            no_pairs=wp.zeros(0, dtype=wp.vec2i, device=d), vs_links=m.held_vs_links_wp,
-            no_links=wp.zeros(0, dtype=int, device=d), rigid_with_tcp=m.rigid_with_tcp)
+            no_pairs=wp.zeros(0, dtype=wp.vec2i, device=d), rigid_with_tcp=m.rigid_with_tcp)
     return tables
