@@ -104,7 +104,8 @@ def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: R
         if best > threshold:
             l = held.vs_links[v]
             T = link_pose[m, l]
-            db = wp.length(cb - wp.transform_point(T, spheres.bound_local[l])) - held.bound_radius - spheres.bound_radius[l]
+            db = (wp.length(cb - wp.transform_point(T, spheres.bound_local[l])) - held.bound_radius
+                  - spheres.bound_radius[l])
             if db < wp.min(best, cutoff):
                 s0 = spheres.link_start[l]
                 for s in range(s0, s0 + spheres.link_count[l]):

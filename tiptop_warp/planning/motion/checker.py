@@ -30,8 +30,9 @@ checkers of one robot must not be used from several threads at once.
 
 Layout. This module holds CollisionChecker, its results (CheckCounts, PathCheck) and the edge helpers
 (sampling, groups, strides, batches); the per-robot kernel structs are in checker_tables.py, the staging
-buffers in checker_buffers.py, the recorded launch beside its kernel in kernels/validity.py, and host-side TCP forward kinematics (`tcp_positions`) in
-host_kinematics.py. RobotTables, robot_tables and tcp_positions are re-exported here.
+buffers in checker_buffers.py, the recorded launch beside its kernel in kernels/validity.py, and host-side TCP
+forward kinematics (`tcp_positions`) in host_kinematics.py. RobotTables, robot_tables and tcp_positions are
+re-exported here.
 """
 
 from __future__ import annotations

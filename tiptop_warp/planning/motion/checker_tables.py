@@ -3,8 +3,8 @@
 `robot_tables(robot)` holds what the fused validity kernel needs of the robot alone, as kernel arguments: the
 link tree (kernels.kinematics.LinkTree), the robot spheres (kernels.collision.RobotSpheres) and the
 self-collision link pairs of `robot.collision` (tiptop_warp.robot.collision_model), and the empty pair list
-used when self-collision is off (the held object's struct is the model's `held_object`). Nothing here is computed again: the arrays are the
-collision model's own. Cached for the robot's lifetime.
+used when self-collision is off (the held object's struct is the model's `held_object`). Nothing here is
+computed again: the arrays are the collision model's own. Cached for the robot's lifetime.
 """
 
 from __future__ import annotations
