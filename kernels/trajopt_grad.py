@@ -153,10 +153,7 @@ def joint_grad_kernel(
     centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
     sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
     sphere_link: wp.array(dtype=int),            # [Sph]
-    link_parent: wp.array(dtype=int),            # [L] parents before children
-    link_joint_type: wp.array(dtype=int),        # [L]
-    link_joint_axis: wp.array(dtype=wp.vec3),    # [L] joint axis in the joint (= child link) frame
-    link_q_index: wp.array(dtype=int),           # [L] column of q, -1 if not actuated
+    tree: LinkTree,                              # parents before children; joint axes in the child link frame
     # Scratch:
     force: wp.array2d(dtype=wp.vec3),            # [N, L] subtree sums of sphere gradients
     moment: wp.array2d(dtype=wp.vec3),           # [N, L] subtree sums of c x gradient [m]
@@ -165,7 +162,7 @@ def joint_grad_kernel(
 ):
     """d cost / d q of configuration i from its sphere gradients (module docstring, step 4); dim N."""
     i = wp.tid()
-    L = link_parent.shape[0]
+    L = tree.parent.shape[0]
     for l in range(L):
         force[i, l] = wp.vec3(0.0)
         moment[i, l] = wp.vec3(0.0)
@@ -175,19 +172,19 @@ def joint_grad_kernel(
         force[i, l] = force[i, l] + f
         moment[i, l] = moment[i, l] + wp.cross(centres[i, s], f)
     for l in range(L - 1, -1, -1):  # children first: push each subtree sum to the parent
-        p = link_parent[l]
+        p = tree.parent[l]
         if p >= 0:
             force[i, p] = force[i, p] + force[i, l]
             moment[i, p] = moment[i, p] + moment[i, l]
     for l in range(L):
-        j = link_q_index[l]
+        j = tree.q_index[l]
         if j >= 0:
             pose = link_pose[i, l]
-            axis = wp.quat_rotate(wp.transform_get_rotation(pose), link_joint_axis[l])
+            axis = wp.quat_rotate(wp.transform_get_rotation(pose), tree.joint_axis[l])
             value = float(0.0)
-            if link_joint_type[l] == JOINT_REVOLUTE:
+            if tree.joint_type[l] == JOINT_REVOLUTE:
                 value = wp.dot(axis, moment[i, l] - wp.cross(wp.transform_get_translation(pose), force[i, l]))
-            elif link_joint_type[l] == JOINT_PRISMATIC:
+            elif tree.joint_type[l] == JOINT_PRISMATIC:
                 value = wp.dot(axis, force[i, l])
             q_grad[i, j] = value
 
@@ -304,8 +301,7 @@ def self_sphere_grad(centres, link_pose, groups: SelfGroups, *, seeds: int, per_
 def joint_grad(link_pose, centres, sphere_grad, sphere_link, tree: LinkTree, *, force, moment, q_grad) -> None:
     """Launch joint_grad_kernel over the q_grad.shape[0] configurations (force, moment: scratch [N, L])."""
     wp.launch(joint_grad_kernel, dim=q_grad.shape[0], device=link_pose.device,
-              inputs=[link_pose, centres, sphere_grad, sphere_link, tree.parent, tree.joint_type, tree.joint_axis,
-                      tree.q_index, force, moment], outputs=[q_grad])
+              inputs=[link_pose, centres, sphere_grad, sphere_link, tree, force, moment], outputs=[q_grad])
 
 
 def waypoint_grad(x, q_grad, lower, upper, *, seeds: int, waypoints: int, substeps: int, w_vel: float, w_acc: float,
