@@ -17,6 +17,8 @@ import dataclasses
 import numpy as np
 import warp as wp
 
+from .poses import matrix_to_transform, transforms_to_matrices  # noqa: F401  (re-exported)
+
 JOINT_FIXED = wp.constant(0)
 JOINT_REVOLUTE = wp.constant(1)
 JOINT_PRISMATIC = wp.constant(2)
@@ -61,6 +63,27 @@ def fk_tree(
             link_pose[i, l] = base_pose * local
         else:
             link_pose[i, l] = link_pose[i, p] * local
+
+
+@wp.struct
+class LinkTree:
+    """A robot's kinematic tree as one kernel argument (fields as fk_links_kernel's link_* arguments; built by
+    `link_tree` over the same device arrays as a KinematicArrays, so a gripper-opening update reaches it)."""
+
+    base_pose: wp.transform                        # world_from_root
+    parent: wp.array(dtype=int)                    # [L], -1 for the root
+    parent_from_joint: wp.array(dtype=wp.transform)  # [L]
+    joint_type: wp.array(dtype=int)                # [L]
+    joint_axis: wp.array(dtype=wp.vec3)            # [L] unit axis in the joint frame
+    q_index: wp.array(dtype=int)                   # [L] column of q, -1 if not actuated
+    q_fixed: wp.array(dtype=float)                 # [L] value of non-actuated joints
+
+
+@wp.func
+def fk_link_tree(q: wp.array2d(dtype=float), i: int, tree: LinkTree, link_pose: wp.array2d(dtype=wp.transform)):
+    """`fk_tree` over a LinkTree: world pose of every link of configuration row i into link_pose[i, :]."""
+    fk_tree(q, i, tree.base_pose, tree.parent, tree.parent_from_joint, tree.joint_type, tree.joint_axis,
+            tree.q_index, tree.q_fixed, link_pose)
 
 
 @wp.kernel
@@ -119,28 +142,14 @@ class KinematicArrays:
         return self.sphere_link.shape[0]
 
 
-def matrix_to_transform(T: np.ndarray) -> wp.transform:
-    """A 4x4 homogeneous matrix as a `wp.transform` (position, quaternion xyzw)."""
-    q = wp.quat_from_matrix(wp.mat33(*np.asarray(T[:3, :3], dtype=np.float64).ravel().tolist()))
-    return wp.transform(wp.vec3(*np.asarray(T[:3, 3], dtype=np.float64).tolist()), wp.normalize(q))
-
-
-def transforms_to_matrices(tf: np.ndarray) -> np.ndarray:
-    """Array of transforms (..., 7) = (px, py, pz, qx, qy, qz, qw) -> homogeneous matrices (..., 4, 4)."""
-    p, x, y, z, w = tf[..., :3], tf[..., 3], tf[..., 4], tf[..., 5], tf[..., 6]
-    T = np.zeros(tf.shape[:-1] + (4, 4), dtype=tf.dtype)
-    T[..., 0, 0] = 1 - 2 * (y * y + z * z)
-    T[..., 0, 1] = 2 * (x * y - z * w)
-    T[..., 0, 2] = 2 * (x * z + y * w)
-    T[..., 1, 0] = 2 * (x * y + z * w)
-    T[..., 1, 1] = 1 - 2 * (x * x + z * z)
-    T[..., 1, 2] = 2 * (y * z - x * w)
-    T[..., 2, 0] = 2 * (x * z - y * w)
-    T[..., 2, 1] = 2 * (y * z + x * w)
-    T[..., 2, 2] = 1 - 2 * (x * x + y * y)
-    T[..., :3, 3] = p
-    T[..., 3, 3] = 1.0
-    return T
+def link_tree(arrays: KinematicArrays) -> LinkTree:
+    """The LinkTree struct over a KinematicArrays' link tables (the same device arrays, not copies)."""
+    out = LinkTree()
+    out.base_pose = arrays.base_pose
+    out.parent, out.parent_from_joint = arrays.link_parent, arrays.link_parent_from_joint
+    out.joint_type, out.joint_axis = arrays.link_joint_type, arrays.link_joint_axis
+    out.q_index, out.q_fixed = arrays.link_q_index, arrays.link_q_fixed
+    return out
 
 
 def joint_motion_matrix(joint_type: int, axis: np.ndarray, value: float) -> np.ndarray:
