@@ -37,42 +37,26 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
-from .kinematics import fk_tree
+from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .kinematics import LinkTree, fk_link_tree
 
 
 @wp.struct
 class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
-    Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
-    names); lipschitz [dof] [m/rad]; term_bounds [T, dof] [m/rad]: per term (L links vs the world, K
+    tree, spheres, self_link_pairs, held, world: the robot, held object and world as
+    kernels/validity.py's check_configurations_kernel takes them (the checker's own structs); lipschitz [dof] [m/rad]; term_bounds [T, dof] [m/rad]: per term (L links vs the world, K
     self-collision pairs, the held object vs the world, V held-object-vs-link pairs) the Lipschitz bound of
     its clearance per joint; kappa_scale [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 /
     each term's motion per unit t along the edge a row checks; threshold, cap, resolution [m];
     angular_resolution [rad]; evaluations: a counter per scratch row that certified_radius increments (one
     row per thread)."""
 
-    base_pose: wp.transform
-    link_parent: wp.array(dtype=int)
-    link_parent_from_joint: wp.array(dtype=wp.transform)
-    link_joint_type: wp.array(dtype=int)
-    link_joint_axis: wp.array(dtype=wp.vec3)
-    link_q_index: wp.array(dtype=int)
-    link_q_fixed: wp.array(dtype=float)
-    sphere_local: wp.array(dtype=wp.vec3)
-    sphere_radius: wp.array(dtype=float)
-    link_sphere_start: wp.array(dtype=int)
-    link_sphere_count: wp.array(dtype=int)
-    link_bound_local: wp.array(dtype=wp.vec3)
-    link_bound_radius: wp.array(dtype=float)
+    tree: LinkTree
+    spheres: RobotSpheres
     self_link_pairs: wp.array(dtype=wp.vec2i)
-    attach_link: int
-    attached_local: wp.array(dtype=wp.vec3)
-    attached_radius: wp.array(dtype=float)
-    attached_bound_local: wp.vec3
-    attached_bound_radius: float
-    attached_vs_links: wp.array(dtype=int)
+    held: HeldObject
     world: Primitives
     lipschitz: wp.array(dtype=float)
     term_bounds: wp.array2d(dtype=float)
@@ -129,50 +113,50 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
     Writes the link poses of row i to link_pose[i, :], the world centres to m.centres[i, :] (robot spheres,
     link bounds, held spheres, held bound) and counts the evaluation in m.evaluations[i]."""
     m.evaluations[i] = m.evaluations[i] + 1
-    fk_tree(q, i, m.base_pose, m.link_parent, m.link_parent_from_joint, m.link_joint_type, m.link_joint_axis,
-            m.link_q_index, m.link_q_fixed, link_pose)
-    n_s = m.sphere_local.shape[0]
-    n_l = m.link_parent.shape[0]
-    n_a = m.attached_local.shape[0]
+    fk_link_tree(q, i, m.tree, link_pose)
+    sp = m.spheres
+    n_s = sp.local.shape[0]
+    n_l = m.tree.parent.shape[0]
+    n_a = m.held.local.shape[0]
     for l in range(n_l):
         T = link_pose[i, l]
-        m.centres[i, n_s + l] = wp.transform_point(T, m.link_bound_local[l])
-        for s in range(m.link_sphere_start[l], m.link_sphere_start[l] + m.link_sphere_count[l]):
-            m.centres[i, s] = wp.transform_point(T, m.sphere_local[s])
+        m.centres[i, n_s + l] = wp.transform_point(T, sp.bound_local[l])
+        for s in range(sp.link_start[l], sp.link_start[l] + sp.link_count[l]):
+            m.centres[i, s] = wp.transform_point(T, sp.local[s])
     held = n_s + n_l  # the held object's centres, then its bound
     if n_a > 0:
-        Th = link_pose[i, m.attach_link]
+        Th = link_pose[i, m.held.link]
         for a in range(n_a):
-            m.centres[i, held + a] = wp.transform_point(Th, m.attached_local[a])
-        m.centres[i, held + n_a] = wp.transform_point(Th, m.attached_bound_local)
+            m.centres[i, held + a] = wp.transform_point(Th, m.held.local[a])
+        m.centres[i, held + n_a] = wp.transform_point(Th, m.held.bound_local)
     best = float(level)
     n_k = m.self_link_pairs.shape[0]
     for l in range(n_l):
-        if m.link_sphere_count[l] > 0 and best > 0.0:
-            s0 = m.link_sphere_start[l]
-            best = _world_radius(m, i, m.centres[i, n_s + l], m.link_bound_radius[l], m.sphere_radius, s0, s0,
-                                 m.link_sphere_count[l], scales[srow, l], best)
+        if sp.link_count[l] > 0 and best > 0.0:
+            s0 = sp.link_start[l]
+            best = _world_radius(m, i, m.centres[i, n_s + l], sp.bound_radius[l], sp.radius, s0, s0,
+                                 sp.link_count[l], scales[srow, l], best)
     for kp in range(n_k):
         if best > 0.0:
             la = m.self_link_pairs[kp][0]
             lb = m.self_link_pairs[kp][1]
-            sa0 = m.link_sphere_start[la]
-            sb0 = m.link_sphere_start[lb]
-            best = _pair_radius(m, i, sa0, m.sphere_radius, sa0, m.link_sphere_count[la], m.centres[i, n_s + la],
-                                m.link_bound_radius[la], sb0, m.sphere_radius, sb0, m.link_sphere_count[lb],
-                                m.centres[i, n_s + lb], m.link_bound_radius[lb],
+            sa0 = sp.link_start[la]
+            sb0 = sp.link_start[lb]
+            best = _pair_radius(m, i, sa0, sp.radius, sa0, sp.link_count[la], m.centres[i, n_s + la],
+                                sp.bound_radius[la], sb0, sp.radius, sb0, sp.link_count[lb],
+                                m.centres[i, n_s + lb], sp.bound_radius[lb],
                                 scales[srow, n_l + kp], best)
     if n_a > 0 and best > 0.0:
         ch = m.centres[i, held + n_a]
-        best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a,
+        best = _world_radius(m, i, ch, m.held.bound_radius, m.held.radius, held, 0, n_a,
                              scales[srow, n_l + n_k], best)
-        for v in range(m.attached_vs_links.shape[0]):
+        for v in range(m.held.vs_links.shape[0]):
             if best > 0.0:
-                l = m.attached_vs_links[v]
-                s0 = m.link_sphere_start[l]
-                best = _pair_radius(m, i, held, m.attached_radius, 0, n_a, ch, m.attached_bound_radius, s0,
-                                    m.sphere_radius, s0, m.link_sphere_count[l], m.centres[i, n_s + l],
-                                    m.link_bound_radius[l],
+                l = m.held.vs_links[v]
+                s0 = sp.link_start[l]
+                best = _pair_radius(m, i, held, m.held.radius, 0, n_a, ch, m.held.bound_radius, s0,
+                                    sp.radius, s0, sp.link_count[l], m.centres[i, n_s + l],
+                                    sp.bound_radius[l],
                                     scales[srow, n_l + n_k + 1 + v], best)
     return best
 
@@ -285,7 +269,7 @@ def scratch(model: CheckModel, rows: int) -> None:
     fewer)."""
     if model.evaluations is None or model.evaluations.shape[0] < rows:
         device = model.lipschitz.device
-        width = model.sphere_local.shape[0] + model.link_parent.shape[0] + model.attached_local.shape[0] + 1
+        width = model.spheres.local.shape[0] + model.tree.parent.shape[0] + model.held.local.shape[0] + 1
         model.evaluations = wp.zeros(rows, dtype=int, device=device)
         model.edge_scale = wp.zeros((rows, model.term_bounds.shape[0]), dtype=float, device=device)
         model.centres = wp.zeros((rows, width), dtype=wp.vec3, device=device)
@@ -296,7 +280,7 @@ def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
     n = q.shape[0]
     scratch(model, n)
     radius = wp.empty(n, dtype=float, device=q.device)
-    link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=q.device)
+    link_pose = wp.empty((n, model.tree.parent.shape[0]), dtype=wp.transform, device=q.device)
     wp.launch(certified_radius_kernel, dim=n, device=q.device, inputs=[model, q, link_pose], outputs=[radius])
     return radius
 
@@ -307,6 +291,6 @@ def edges_free(model: CheckModel, ends: wp.array) -> wp.array:
     scratch(model, n)
     free = wp.empty(n, dtype=int, device=ends.device)
     q = wp.empty((n, ends.shape[1]), dtype=float, device=ends.device)
-    link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=ends.device)
+    link_pose = wp.empty((n, model.tree.parent.shape[0]), dtype=wp.transform, device=ends.device)
     wp.launch(edge_free_kernel, dim=n, device=ends.device, inputs=[model, ends, q, link_pose], outputs=[free])
     return free

@@ -97,6 +97,9 @@ class CollisionChecker:
     Attributes:
         lipschitz: per-joint bound [m/rad] on how fast any checked point moves, shape [dof].
         rigid_with_tcp: indices of the links that move rigidly with the TCP (not checked against the held object).
+        tables: the robot's kernel tables (checker_tables.RobotTables: collision model, link tree, spheres);
+            held, self_link_pairs, primitives: this checker's other kernel structs (for planners that run their
+            own kernels on the same collision model, as planning/motion/rrt_kernel.py).
         counts: CheckCounts of this checker and its `with_margin` copies (for tests and benchmarks); also as
             the properties launches, checked, transfers.
     """
@@ -140,6 +143,21 @@ class CollisionChecker:
             att = self.world.attached
             reach[r.tcp_index] = max(reach[r.tcp_index], float((np.linalg.norm(att.centres, axis=1) + att.radii).max()))
         return model.lipschitz(r.joint_fixed_values(), reach=reach)
+
+    @property
+    def held(self):
+        """The held object as the kernels take it (kernels.collision.HeldObject; empty arrays when none)."""
+        return self._args["held"]
+
+    @property
+    def self_link_pairs(self):
+        """The link pairs this checker tests for self-collision, wp.vec2i array [K] (empty when off)."""
+        return self._args["self_link_pairs"]
+
+    @property
+    def primitives(self):
+        """The world's obstacles as the kernels take them (kernels.collision.Primitives)."""
+        return self._args["world"]
 
     @property
     def launches(self) -> int:

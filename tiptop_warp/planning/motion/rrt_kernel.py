@@ -30,7 +30,7 @@ import weakref
 import numpy as np
 import warp as wp
 
-from tiptop_warp.errors import NoPathError, PlanningTimeoutError
+from tiptop_warp.errors import InputError, NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
@@ -44,23 +44,23 @@ FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
 MODEL_CACHE = 4
-_MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker._args) -> (its args, CheckModel)
-_BOUNDS: dict = {}  # (id(tables), held reach, id(pairs), id(vs links)) -> (tables, term_bounds)
+_MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker.held) -> (held, CheckModel)
+_BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
 
 
 def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
-    """The CheckModel of a CollisionChecker: its kernel arguments (robot, held object, world), Lipschitz
-    bounds, margin (collision at clearance <= margin) and resolution; certified radii capped at `cap` [m];
-    zeroed evaluation counters and scratch for `rows` threads. Built once per checker and its `with_margin`
-    copies (they share the kernel arguments; building takes milliseconds, most of a short search) and
-    cached for the last MODEL_CACHE checkers."""
-    args = checker._args  # noqa: SLF001 - the checker's kernel arguments are the one collision model
-    hit = _MODELS.get(id(args))
-    if hit is None or hit[0] is not args:
-        hit = _MODELS[id(args)] = (args, _build_model(checker, args))
+    """The CheckModel of a CollisionChecker: its kernel structs (robot tables, held object, self-collision
+    pairs, world), Lipschitz bounds, margin (collision at clearance <= margin) and resolution; certified radii
+    capped at `cap` [m]; zeroed evaluation counters and scratch for `rows` threads. Built once per checker and
+    its `with_margin` copies (they share the held-object struct; building takes milliseconds, most of a short
+    search) and cached for the last MODEL_CACHE checkers."""
+    held = checker.held
+    hit = _MODELS.get(id(held))
+    if hit is None or hit[0] is not held:
+        hit = _MODELS[id(held)] = (held, _build_model(checker))
         while len(_MODELS) > MODEL_CACHE:
             _MODELS.popitem(last=False)
-    _MODELS.move_to_end(id(args))
+    _MODELS.move_to_end(id(held))
     m = hit[1]
     m.threshold, m.cap = float(checker.margin), float(cap)
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
@@ -69,13 +69,12 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
     return m
 
 
-def _build_model(checker, args: dict) -> certify.CheckModel:
+def _build_model(checker) -> certify.CheckModel:
     m = certify.CheckModel()
-    for name in certify.CheckModel.vars:
-        if name in args:
-            setattr(m, name, args[name])
+    m.tree, m.spheres = checker.tables.tree, checker.tables.spheres
+    m.self_link_pairs, m.held, m.world = checker.self_link_pairs, checker.held, checker.primitives
     m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
-    bounds = _cached_term_bounds(checker, args)
+    bounds = _cached_term_bounds(checker)
     kappa = (bounds / np.asarray(checker.lipschitz)).max(axis=1)
     m.term_bounds = wp.array(bounds.astype(np.float32), dtype=float, device=checker.device)
     m.kappa_scale = wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float,
@@ -84,14 +83,20 @@ def _build_model(checker, args: dict) -> certify.CheckModel:
     return m
 
 
-def _cached_term_bounds(checker, args: dict) -> np.ndarray:
-    """term_bounds, computed once per robot tables, held-object reach and pair lists."""
+def _held_reach(checker) -> float:
+    """The farthest held-object sphere surface from the TCP [m] (0 when nothing is held)."""
     att = checker.world.attached
-    reach = None if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
-    key = (id(checker.tables), reach, id(args["self_link_pairs"]), id(args["attached_vs_links"]))
+    return 0.0 if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
+
+
+def _cached_term_bounds(checker) -> np.ndarray:
+    """term_bounds, computed once per collision model, gripper opening, held-object reach and pair lists."""
+    model = checker.tables.model
+    key = (id(model), checker.robot.gripper_opening, _held_reach(checker), checker.self_link_pairs.shape[0],
+           checker.held.vs_links.shape[0])
     hit = _BOUNDS.get(key)
-    if hit is None or hit[0] is not checker.tables:
-        hit = _BOUNDS[key] = (checker.tables, term_bounds(checker))
+    if hit is None or hit[0] is not model:
+        hit = _BOUNDS[key] = (model, term_bounds(checker))
         while len(_BOUNDS) > 4 * MODEL_CACHE:
             _BOUNDS.pop(next(iter(_BOUNDS)))
     return hit[1]
@@ -99,34 +104,37 @@ def _cached_term_bounds(checker, args: dict) -> np.ndarray:
 
 def term_bounds(checker) -> np.ndarray:
     """Per clearance term of kernels/certify.py (L links vs the world, the K self-collision link pairs, the
-    held object vs the world, the V held-object-vs-link pairs of the checker's kernel arguments) the
-    Lipschitz bound [m/rad] of that clearance per joint, shape [T, dof], from the checker's walk
-    (CollisionChecker._lipschitz_bounds): the points of a link (or of the held object) within their reach,
-    moved by the actuated joints from the root down; for a pair, the sum of both parts' bounds counting only
-    the joints below their deepest common ancestor link (the others move both rigidly together)."""
-    r, t, args = checker.robot, checker.tables, checker._args  # noqa: SLF001 - the checker's own walk and args
-    depth = t.ancestors @ (t.joint_offset + np.abs(r._joint_fixed_values()))  # noqa: SLF001
-    q_index, dof, tcp = r._q_index, r.dof, int(r.tcp_index)  # noqa: SLF001
-    att = checker.world.attached
-    held_reach = 0.0 if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
+    held object vs the world, the V held-object-vs-link pairs of the checker's structs) the Lipschitz bound
+    [m/rad] of that clearance per joint, shape [T, dof], from the collision model's walk
+    (CollisionModel.lipschitz): the points of a link (or of the held object) within their reach, moved by the
+    actuated joints from the root down; for a pair, the sum of both parts' bounds counting only the joints
+    below their deepest common ancestor link (the others move both rigidly together)."""
+    r, c = checker.robot, checker.tables.model
+    depth = c.ancestors @ (c.joint_offset + np.abs(r.joint_fixed_values()))
+    q_index, dof, tcp, held_reach = c.q_index, r.dof, int(c.tcp_index), _held_reach(checker)
+    # The checker's structs are the model's tables or empty (self-collision / held object vs robot off).
+    pairs = c.self_link_pairs if checker.self_link_pairs.shape[0] else np.zeros((0, 2), np.int32)
+    vs_links = c.held_vs_links if checker.held.vs_links.shape[0] else np.zeros(0, np.int32)
+    if len(pairs) != checker.self_link_pairs.shape[0] or len(vs_links) != checker.held.vs_links.shape[0]:
+        raise InputError("rrtc: the checker's pair lists are not its robot's collision model's")
 
     def bounds(link: int, reach: float, below: int = -1) -> np.ndarray:
-        a = t.ancestors[link] & (q_index >= 0)
+        a = c.ancestors[link] & (q_index >= 0)
         if below >= 0:
-            a &= ~t.ancestors[below]
+            a &= ~c.ancestors[below]
         out = np.zeros(dof)
         np.maximum.at(out, q_index[a], reach + depth[link] - depth[a])
         return out
 
     def pair(a: int, ra: float, b: int, rb: float) -> np.ndarray:
-        both = np.flatnonzero(t.ancestors[a] & t.ancestors[b])
-        c = int(both[np.argmax(depth[both])]) if len(both) else -1
-        return bounds(a, ra, c) + bounds(b, rb, c)
+        both = np.flatnonzero(c.ancestors[a] & c.ancestors[b])
+        k = int(both[np.argmax(depth[both])]) if len(both) else -1
+        return bounds(a, ra, k) + bounds(b, rb, k)
 
-    rows = [bounds(l, t.reach[l]) for l in range(len(t.reach))]
-    rows += [pair(int(a), t.reach[a], int(b), t.reach[b]) for a, b in args["self_link_pairs"].numpy().reshape(-1, 2)]
+    rows = [bounds(l, c.reach[l]) for l in range(len(c.reach))]
+    rows += [pair(int(a), c.reach[a], int(b), c.reach[b]) for a, b in pairs]
     rows.append(bounds(tcp, held_reach))
-    rows += [pair(tcp, held_reach, int(l), t.reach[l]) for l in args["attached_vs_links"].numpy()]
+    rows += [pair(tcp, held_reach, int(l), c.reach[l]) for l in vs_links]
     return np.array(rows)
 
 
@@ -230,7 +238,7 @@ def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, att
     buf[:len(path)] = path
     d_path = wp.array(buf, dtype=float, device=device)
     length = wp.array([len(path)], dtype=int, device=device)
-    n_links = model.link_parent.shape[0]
+    n_links = model.tree.parent.shape[0]
     kshortcut.shortcut(model, d_path, length, wp.zeros(len(buf), dtype=float, device=device),
                        wp.zeros((2, dof), dtype=float, device=device), wp.zeros((1, dof), dtype=float, device=device),
                        wp.zeros((1, n_links), dtype=wp.transform, device=device), seed=seed, attempts=attempts)
