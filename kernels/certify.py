@@ -1,10 +1,12 @@
 """Certified collision checks of one configuration and of one straight joint-space edge, as `wp.func`s for
 planners that run whole searches in one kernel (kernels/rrt_connect.py, kernels/shortcut.py).
 
-The collision model is the fused validity kernel's (kernels/validity.py): FK of the link tree, robot
-spheres behind per-link bounding spheres against the world's primitives, self-collision link pairs, and
-the held object against the world and the links not rigid with the TCP. A configuration is in collision
-when any clearance is <= `threshold` [m], as in the validity kernel.
+The collision model and its traversal are the fused validity kernel's (kernels/validity.py, `clearance_terms`:
+FK of the link tree, robot spheres behind per-link bounding spheres against the world's primitives,
+self-collision link pairs, and the held object against the world and the links not rigid with the TCP),
+called here with the threshold as offset and per-term scales, so the checker and the in-kernel planners run
+one traversal. A configuration is in collision when any clearance is <= `threshold` [m], as in the validity
+kernel.
 
 Certified radius. Besides validity, `certified_radius` returns a radius r [m] (a lower bound): every
 configuration q' with sum_j L_j |q'_j - q_j| < r is collision-free too. L_j [m/rad] is the checker's
@@ -37,8 +39,9 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .collision import HeldObject, Primitives, RobotSpheres
 from .kinematics import LinkTree, fk_link_tree
+from .validity import clearance_terms
 
 
 @wp.struct
@@ -66,99 +69,21 @@ class CheckModel:
     cap: float
     resolution: float
     angular_resolution: float
-    centres: wp.array2d(dtype=wp.vec3)  # [rows, S + L + A + 1] scratch: world centres of one configuration per row
     evaluations: wp.array(dtype=int)  # [rows] configurations evaluated, per scratch row (statistics)
-
-
-@wp.func
-def _world_radius(m: CheckModel, i: int, cb: wp.vec3, rb: float, radius: wp.array(dtype=float), c0: int, s0: int,
-                  n_s: int, scale: float, best: float):
-    """`best` lowered by `scale` times the clearances (minus the threshold) to the world of spheres s0 ..
-    s0 + n_s of `radius`, whose centres are m.centres[i, c0 ..], behind their bounding sphere (cb, rb)."""
-    for kind in range(PRIMITIVE_KINDS):
-        for k in range(primitive_count(m.world, kind)):
-            if best > 0.0:
-                if scale * (primitive_clearance(cb, rb, m.world, kind, k) - m.threshold) < best:
-                    for s in range(n_s):
-                        d = primitive_clearance(m.centres[i, c0 + s], radius[s0 + s], m.world, kind, k)
-                        best = wp.min(best, scale * (d - m.threshold))
-    return best
-
-
-@wp.func
-def _pair_radius(m: CheckModel, i: int, a0: int, ra: wp.array(dtype=float), sa0: int, n_a: int, ca: wp.vec3,
-                 rba: float, b0: int, rb: wp.array(dtype=float), sb0: int, n_b: int, cb: wp.vec3, rbb: float,
-                 scale: float, best: float):
-    """`best` lowered by `scale` times the clearances (minus the threshold) between two moving sphere sets
-    (centres m.centres[i, a0 ..] and [i, b0 ..], radii ra[sa0 ..] and rb[sb0 ..]) behind their bounding
-    spheres."""
-    thr = m.threshold
-    if scale * (wp.length(ca - cb) - rba - rbb - thr) < best:
-        for u in range(n_a):
-            cu = m.centres[i, a0 + u]
-            ru = ra[sa0 + u]
-            if scale * (wp.length(cu - cb) - ru - rbb - thr) < best:
-                for v in range(n_b):
-                    d = wp.length(cu - m.centres[i, b0 + v]) - ru - rb[sb0 + v]
-                    best = wp.min(best, scale * (d - thr))
-    return best
 
 
 @wp.func
 def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
                      scales: wp.array2d(dtype=float), srow: int, level: float):
-    """Certified radius of configuration row i of q (module docstring): the smallest clearance excess of
-    every term t (links vs the world, self-collision pairs, held object vs the world and vs links, in that
-    order) times scales[srow, t], looked for up to `level`; > 0 if and only if the configuration is valid.
-    Writes the link poses of row i to link_pose[i, :], the world centres to m.centres[i, :] (robot spheres,
-    link bounds, held spheres, held bound) and counts the evaluation in m.evaluations[i]."""
+    """Certified radius of configuration row i of q (module docstring): the smallest clearance excess over
+    m.threshold of every term t (kernels/validity.py's clearance terms: links vs the world, self-collision
+    pairs, held object vs the world and vs links) times scales[srow, t], looked for up to `level`; > 0 if and
+    only if the configuration is valid. Writes the link poses of row i to link_pose[i, :] and counts the
+    evaluation in m.evaluations[i]."""
     m.evaluations[i] = m.evaluations[i] + 1
     fk_link_tree(q, i, m.tree, link_pose)
-    sp = m.spheres
-    n_s = sp.local.shape[0]
-    n_l = m.tree.parent.shape[0]
-    n_a = m.held.local.shape[0]
-    for l in range(n_l):
-        T = link_pose[i, l]
-        m.centres[i, n_s + l] = wp.transform_point(T, sp.bound_local[l])
-        for s in range(sp.link_start[l], sp.link_start[l] + sp.link_count[l]):
-            m.centres[i, s] = wp.transform_point(T, sp.local[s])
-    held = n_s + n_l  # the held object's centres, then its bound
-    if n_a > 0:
-        Th = link_pose[i, m.held.link]
-        for a in range(n_a):
-            m.centres[i, held + a] = wp.transform_point(Th, m.held.local[a])
-        m.centres[i, held + n_a] = wp.transform_point(Th, m.held.bound_local)
-    best = float(level)
-    n_k = m.self_link_pairs.shape[0]
-    for l in range(n_l):
-        if sp.link_count[l] > 0 and best > 0.0:
-            s0 = sp.link_start[l]
-            best = _world_radius(m, i, m.centres[i, n_s + l], sp.bound_radius[l], sp.radius, s0, s0,
-                                 sp.link_count[l], scales[srow, l], best)
-    for kp in range(n_k):
-        if best > 0.0:
-            la = m.self_link_pairs[kp][0]
-            lb = m.self_link_pairs[kp][1]
-            sa0 = sp.link_start[la]
-            sb0 = sp.link_start[lb]
-            best = _pair_radius(m, i, sa0, sp.radius, sa0, sp.link_count[la], m.centres[i, n_s + la],
-                                sp.bound_radius[la], sb0, sp.radius, sb0, sp.link_count[lb],
-                                m.centres[i, n_s + lb], sp.bound_radius[lb],
-                                scales[srow, n_l + kp], best)
-    if n_a > 0 and best > 0.0:
-        ch = m.centres[i, held + n_a]
-        best = _world_radius(m, i, ch, m.held.bound_radius, m.held.radius, held, 0, n_a,
-                             scales[srow, n_l + n_k], best)
-        for v in range(m.held.vs_links.shape[0]):
-            if best > 0.0:
-                l = m.held.vs_links[v]
-                s0 = sp.link_start[l]
-                best = _pair_radius(m, i, held, m.held.radius, 0, n_a, ch, m.held.bound_radius, s0,
-                                    sp.radius, s0, sp.link_count[l], m.centres[i, n_s + l],
-                                    sp.bound_radius[l],
-                                    scales[srow, n_l + n_k + 1 + v], best)
-    return best
+    return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold, scales,
+                           srow, link_pose)
 
 
 @wp.func
@@ -265,14 +190,12 @@ def edge_free_kernel(
 
 
 def scratch(model: CheckModel, rows: int) -> None:
-    """Gives `model` evaluation counters and centre scratch rows for `rows` threads (new ones if its own are
+    """Gives `model` evaluation counters and edge-scale scratch rows for `rows` threads (new ones if its own are
     fewer)."""
     if model.evaluations is None or model.evaluations.shape[0] < rows:
         device = model.lipschitz.device
-        width = model.spheres.local.shape[0] + model.tree.parent.shape[0] + model.held.local.shape[0] + 1
         model.evaluations = wp.zeros(rows, dtype=int, device=device)
         model.edge_scale = wp.zeros((rows, model.term_bounds.shape[0]), dtype=float, device=device)
-        model.centres = wp.zeros((rows, width), dtype=wp.vec3, device=device)
 
 
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:

@@ -18,10 +18,22 @@ or just itself); once an edge fails, the group's first failing edge index is rec
 edge or of a later edge of its group returns at once. On the CPU (threads in order) this is early termination;
 on the GPU it only saves work, the answer is the same.
 
+Clearance terms. The per-configuration functions (`clearance_terms` and the three it calls) are the one
+collision traversal of the robot model: this kernel and the certified checks of kernels/certify.py (the
+in-kernel planners) both call them. They lower a running value `best` by scale_t * (d - offset) over the
+clearances d [m] of each term t: t = l < L the spheres of link l against the world, L + k self-collision link
+pair k, L + K the held object against the world, L + K + 1 + v the held object against link held.vs_links[v];
+scale_t = term_scale(scales, row, t) (a float for every term, or a [rows, T] array). A bound (link or held
+object bounding sphere) is opened only when its own scaled excess is below min(best, cutoff), and the walk
+stops once best <= stop. This kernel passes offset 0 and scale 1.0, so `best` is the clearance itself
+(stop = threshold); certify passes its threshold as the offset and per-term motion scales, stop 0.
+
 Not differentiable (no adjoint is generated); lengths in metres, angles in radians.
 """
 
 from __future__ import annotations
+
+from typing import Any
 
 import warp as wp
 
@@ -34,86 +46,127 @@ BIG = wp.constant(1.0e30)
 
 
 @wp.func
+def term_scale(scales: wp.array2d(dtype=float), row: int, t: int):
+    """Scale of clearance term t: scales[row, t] (kernels/certify.py's per-term motion scales)."""
+    return scales[row, t]
+
+
+@wp.func
+def term_scale(scales: float, row: int, t: int):
+    """Scale of every clearance term: `scales` itself (1.0 for plain clearances)."""
+    return scales
+
+
+@wp.func
+def spheres_world(T: wp.transform, local: wp.array(dtype=wp.vec3), radius: wp.array(dtype=float), s0: int, n: int,
+                  cb: wp.vec3, rb: float, world: Primitives, best: float, stop: float, cutoff: float, offset: float,
+                  scale: float):
+    """`best` lowered by scale * (d - offset) for the clearance d [m] of spheres s0 .. s0 + n (centres `local`
+    in frame T) to each world primitive whose clearance to their bound (world centre cb, radius rb) gives a
+    value below min(best, cutoff); stops once best <= stop."""
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            if best > stop:
+                if scale * (primitive_clearance(cb, rb, world, kind, k) - offset) < wp.min(best, cutoff):
+                    for s in range(s0, s0 + n):
+                        d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], world, kind, k)
+                        best = wp.min(best, scale * (d - offset))
+    return best
+
+
+@wp.func
+def spheres_pair(Ta: wp.transform, local_a: wp.array(dtype=wp.vec3), radius_a: wp.array(dtype=float), a0: int,
+                 n_a: int, ca: wp.vec3, ra: float, Tb: wp.transform, local_b: wp.array(dtype=wp.vec3),
+                 radius_b: wp.array(dtype=float), b0: int, n_b: int, cb: wp.vec3, rb: float, best: float,
+                 stop: float, cutoff: float, offset: float, scale: float):
+    """`best` lowered by scale * (d - offset) for the clearances d [m] between two moving sphere sets (a0 ..
+    a0 + n_a of a in frame Ta, b0 .. of b in frame Tb) behind their bounds (world centres ca, cb, radii ra,
+    rb): the two bounds, then each sphere of a against b's bound, then against b's spheres (in b's frame: one
+    transform per sphere of a instead of one per sphere pair); values not below min(best, cutoff) are
+    skipped; nothing is done once best <= stop."""
+    if best <= stop or scale * (wp.length(ca - cb) - ra - rb - offset) >= wp.min(best, cutoff):
+        return best
+    b_from_a = wp.transform_inverse(Tb) * Ta
+    for u in range(a0, a0 + n_a):
+        ru = radius_a[u]
+        if scale * (wp.length(wp.transform_point(Ta, local_a[u]) - cb) - ru - rb - offset) < wp.min(best, cutoff):
+            cu = wp.transform_point(b_from_a, local_a[u])
+            for v in range(b0, b0 + n_b):
+                d = wp.length(cu - local_b[v]) - ru - radius_b[v]
+                best = wp.min(best, scale * (d - offset))
+    return best
+
+
+@wp.func
 def robot_world_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
-                          world: Primitives, best: float, threshold: float, cutoff: float):
-    """Smallest of `best` and the robot spheres' clearances [m] to the world at configuration row m (poses in
-    link_pose[m]); each link's bound first; stops once <= threshold; links whose bound cannot beat
-    min(best, cutoff) are skipped."""
+                          world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
+                          srow: int):
+    """Smallest of `best` and the robot spheres' scaled clearance excesses to the world at configuration row m
+    (poses in link_pose[m]; module docstring, "Clearance terms": term l is link l); each link's bound first."""
     for l in range(spheres.link_count.shape[0]):
         n_s = spheres.link_count[l]
-        if n_s > 0 and best > threshold:
+        if n_s > 0 and best > stop:
             T = link_pose[m, l]
-            cb = wp.transform_point(T, spheres.bound_local[l])
-            rb = spheres.bound_radius[l]
-            s0 = spheres.link_start[l]
-            for kind in range(PRIMITIVE_KINDS):
-                for k in range(primitive_count(world, kind)):
-                    if best > threshold:
-                        if primitive_clearance(cb, rb, world, kind, k) < wp.min(best, cutoff):
-                            for s in range(s0, s0 + n_s):
-                                d = primitive_clearance(wp.transform_point(T, spheres.local[s]), spheres.radius[s],
-                                                        world, kind, k)
-                                best = wp.min(best, d)
+            best = spheres_world(T, spheres.local, spheres.radius, spheres.link_start[l], n_s,
+                                 wp.transform_point(T, spheres.bound_local[l]), spheres.bound_radius[l], world, best,
+                                 stop, cutoff, offset, term_scale(scales, srow, l))
     return best
 
 
 @wp.func
 def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
-                         self_link_pairs: wp.array(dtype=wp.vec2i), best: float, threshold: float, cutoff: float):
-    """Smallest of `best` and the self-collision clearances [m] of configuration row m, link pair by link pair
-    (pair bound, then each sphere against the other link's bound); stops once <= threshold."""
+                         self_link_pairs: wp.array(dtype=wp.vec2i), best: float, stop: float, cutoff: float,
+                         offset: float, scales: Any, srow: int):
+    """Smallest of `best` and the scaled self-collision clearance excesses of configuration row m, link pair by
+    link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound)."""
+    n_l = spheres.link_count.shape[0]
     for kp in range(self_link_pairs.shape[0]):
-        if best > threshold:
-            la = self_link_pairs[kp][0]
-            lb = self_link_pairs[kp][1]
-            Ta = link_pose[m, la]
-            Tb = link_pose[m, lb]
-            cb = wp.transform_point(Tb, spheres.bound_local[lb])
-            rb = spheres.bound_radius[lb]
-            db = wp.length(wp.transform_point(Ta, spheres.bound_local[la]) - cb) - spheres.bound_radius[la] - rb
-            if db < wp.min(best, cutoff):
-                sb0 = spheres.link_start[lb]
-                for sa in range(spheres.link_start[la], spheres.link_start[la] + spheres.link_count[la]):
-                    ca = wp.transform_point(Ta, spheres.local[sa])
-                    ra = spheres.radius[sa]
-                    if wp.length(ca - cb) - ra - rb < wp.min(best, cutoff):
-                        for sb in range(sb0, sb0 + spheres.link_count[lb]):
-                            d = wp.length(ca - wp.transform_point(Tb, spheres.local[sb])) - ra - spheres.radius[sb]
-                            best = wp.min(best, d)
+        la = self_link_pairs[kp][0]
+        lb = self_link_pairs[kp][1]
+        Ta = link_pose[m, la]
+        Tb = link_pose[m, lb]
+        best = spheres_pair(Ta, spheres.local, spheres.radius, spheres.link_start[la], spheres.link_count[la],
+                            wp.transform_point(Ta, spheres.bound_local[la]), spheres.bound_radius[la], Tb,
+                            spheres.local, spheres.radius, spheres.link_start[lb], spheres.link_count[lb],
+                            wp.transform_point(Tb, spheres.bound_local[lb]), spheres.bound_radius[lb], best, stop,
+                            cutoff, offset, term_scale(scales, srow, n_l + kp))
     return best
 
 
 @wp.func
 def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres, held: HeldObject,
-                   world: Primitives, best: float, threshold: float, cutoff: float):
-    """Smallest of `best` and the held object's clearances [m] to the world and to the links held.vs_links at
-    configuration row m (bounds first); stops once <= threshold."""
+                   world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
+                   srow: int, t0: int):
+    """Smallest of `best` and the held object's scaled clearance excesses to the world (term t0) and to the
+    links held.vs_links (term t0 + 1 + v, each link's spheres against the held object's bound first) at
+    configuration row m."""
     n_a = held.local.shape[0]
-    if n_a == 0 or best <= threshold:
+    if n_a == 0 or best <= stop:
         return best
     Th = link_pose[m, held.link]
-    cb = wp.transform_point(Th, held.bound_local)
-    for kind in range(PRIMITIVE_KINDS):
-        for k in range(primitive_count(world, kind)):
-            if best > threshold:
-                if primitive_clearance(cb, held.bound_radius, world, kind, k) < wp.min(best, cutoff):
-                    for a in range(n_a):
-                        d = primitive_clearance(wp.transform_point(Th, held.local[a]), held.radius[a], world, kind, k)
-                        best = wp.min(best, d)
+    ch = wp.transform_point(Th, held.bound_local)
+    best = spheres_world(Th, held.local, held.radius, 0, n_a, ch, held.bound_radius, world, best, stop, cutoff,
+                         offset, term_scale(scales, srow, t0))
     for v in range(held.vs_links.shape[0]):
-        if best > threshold:
-            l = held.vs_links[v]
-            T = link_pose[m, l]
-            db = (wp.length(cb - wp.transform_point(T, spheres.bound_local[l])) - held.bound_radius
-                  - spheres.bound_radius[l])
-            if db < wp.min(best, cutoff):
-                s0 = spheres.link_start[l]
-                for s in range(s0, s0 + spheres.link_count[l]):
-                    cs = wp.transform_point(T, spheres.local[s])
-                    for a in range(n_a):
-                        d = wp.length(cs - wp.transform_point(Th, held.local[a])) - spheres.radius[s] - held.radius[a]
-                        best = wp.min(best, d)
+        l = held.vs_links[v]
+        T = link_pose[m, l]
+        best = spheres_pair(T, spheres.local, spheres.radius, spheres.link_start[l], spheres.link_count[l],
+                            wp.transform_point(T, spheres.bound_local[l]), spheres.bound_radius[l], Th, held.local,
+                            held.radius, 0, n_a, ch, held.bound_radius, best, stop, cutoff, offset,
+                            term_scale(scales, srow, t0 + 1 + v))
     return best
+
+
+@wp.func
+def clearance_terms(m: int, spheres: RobotSpheres, self_link_pairs: wp.array(dtype=wp.vec2i), held: HeldObject,
+                    world: Primitives, best: float, stop: float, cutoff: float, offset: float,
+                    scales: Any, srow: int, link_pose: wp.array2d(dtype=wp.transform)):
+    """Smallest of `best` and every term's scaled clearance excess (module docstring, "Clearance terms") of
+    configuration row m, whose link poses are in link_pose[m]: world, self and held-object terms in order."""
+    best = robot_world_clearance(m, link_pose, spheres, world, best, stop, cutoff, offset, scales, srow)
+    best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, stop, cutoff, offset, scales, srow)
+    return held_clearance(m, link_pose, spheres, held, world, best, stop, cutoff, offset, scales, srow,
+                          spheres.link_count.shape[0] + self_link_pairs.shape[0])
 
 
 @wp.func
@@ -123,9 +176,8 @@ def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, 
     """Clearance [m] of configuration row m of q (module docstring: exact with cutoff = BIG, else only its
     comparison with threshold counts): FK into link_pose[m], then world, self and held-object pairs."""
     fk_link_tree(q, m, tree, link_pose)
-    best = robot_world_clearance(m, link_pose, spheres, world, float(BIG), threshold, cutoff)
-    best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, threshold, cutoff)
-    return held_clearance(m, link_pose, spheres, held, world, best, threshold, cutoff)
+    return clearance_terms(m, spheres, self_link_pairs, held, world, float(BIG), threshold, cutoff, 0.0, 1.0, 0,
+                           link_pose)
 
 
 @wp.kernel(enable_backward=False)

@@ -74,6 +74,27 @@ def test_certified_radius_is_a_lipschitz_certificate(robot, held):
             assert reference_clearance(robot, world, moved[None], rigid_with_tcp=rigid(robot))[0] > 0.002 - 1e-5
 
 
+@pytest.mark.parametrize("held", [False, True])
+def test_unit_scales_give_the_clearance_excess(robot, held):
+    """With every term's scale 1 the certified radius is the exact clearance excess over the margin, capped:
+    kernels/validity.py's shared traversal, called with an offset and per-term scales, prunes nothing that
+    matters (NumPy reference; the checker's own clearance, the same traversal unscaled, agrees too)."""
+    world, qs, _ = load(robot, "shelf/0001")
+    if held:
+        world = world.with_attached(SphereSet("cube", [[0.0, 0.0, -0.005], [0.0, 0.02, -0.005]], [0.025, 0.02]))
+    checker = CollisionChecker(robot, world, margin=0.002)
+    model = check_model(checker, cap=0.3)
+    model.kappa_scale = wp.ones_like(model.kappa_scale)
+    q = np.concatenate([random_configurations(robot, 200, seed=7), qs[None]])
+    r = certify.certified_radii(model, wp.array(q.astype(np.float32), dtype=float, device=robot.device)).numpy()
+    ref = reference_clearance(robot, world, q, rigid_with_tcp=rigid(robot)) - 0.002
+    valid = ref > 1e-4
+    assert 0 < valid.sum() < len(q)
+    np.testing.assert_allclose(r[valid], np.minimum(ref[valid], 0.3), atol=1e-4)
+    assert (r[ref < -1e-4] <= 0).all()
+    np.testing.assert_allclose(checker.clearance(q)[valid] - 0.002, ref[valid], atol=1e-4)
+
+
 def test_certified_edges_agree_with_the_checker(robot):
     """Random edges: the certified walk and CollisionChecker's sampled check give the same answer (they may
     differ only for an edge grazing an obstacle between the two checks' samples)."""
