@@ -48,13 +48,13 @@ from .validity import clearance_terms
 class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
-    tree, spheres, self_link_pairs, held, world: the robot, held object and world as
-    kernels/validity.py's check_configurations_kernel takes them (the checker's own structs); lipschitz [dof] [m/rad]; term_bounds [T, dof] [m/rad]: per term (L links vs the world, K
-    self-collision pairs, the held object vs the world, V held-object-vs-link pairs) the Lipschitz bound of
-    its clearance per joint; kappa_scale [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 /
-    each term's motion per unit t along the edge a row checks; threshold, cap, resolution [m];
-    angular_resolution [rad]; evaluations: a counter per scratch row that certified_radius increments (one
-    row per thread)."""
+    tree, spheres, self_link_pairs, held, world: the robot, held object and world as kernels/validity.py's
+    check_configurations_kernel takes them (the checker's own structs); lipschitz [dof] [m/rad];
+    term_bounds [T, dof] [m/rad]: per term (L links vs the world, K self-collision pairs, the held object vs
+    the world, V held-object-vs-link pairs) the Lipschitz bound of its clearance per joint; kappa_scale
+    [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 / each term's motion per unit t along
+    the edge a row checks; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter
+    per scratch row that certified_radius increments (one row per thread)."""
 
     tree: LinkTree
     spheres: RobotSpheres
