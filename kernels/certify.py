@@ -1,10 +1,12 @@
 """Certified collision checks of one configuration and of one straight joint-space edge, as `wp.func`s for
 planners that run whole searches in one kernel (kernels/rrt_connect.py, kernels/shortcut.py).
 
-The collision model is the fused validity kernel's (kernels/validity.py): FK of the link tree, robot
-spheres behind per-link bounding spheres against the world's primitives, self-collision link pairs, and
-the held object against the world and the links not rigid with the TCP. A configuration is in collision
-when any clearance is <= `threshold` [m], as in the validity kernel.
+The collision model and its traversal are the fused validity kernel's (kernels/validity.py, `clearance_terms`:
+FK of the link tree, robot spheres behind per-link bounding spheres against the world's primitives,
+self-collision link pairs, and the held object against the world and the links not rigid with the TCP),
+called here with the threshold as offset and per-term scales, so the checker and the in-kernel planners run
+one traversal. A configuration is in collision when any clearance is <= `threshold` [m], as in the validity
+kernel.
 
 Certified radius. Besides validity, `certified_radius` returns a radius r [m] (a lower bound): every
 configuration q' with sum_j L_j |q'_j - q_j| < r is collision-free too. L_j [m/rad] is the checker's
@@ -37,42 +39,27 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
-from .kinematics import fk_tree
+from .collision import HeldObject, Primitives, RobotSpheres
+from .kinematics import LinkTree, fk_link_tree
+from .validity import clearance_terms
 
 
 @wp.struct
 class CheckModel:
     """The robot, held object and world of one CollisionChecker, with the level and resolution of checks.
 
-    Link and sphere tables as in kernels/validity.py (check_configurations_kernel's arguments of the same
-    names); lipschitz [dof] [m/rad]; term_bounds [T, dof] [m/rad]: per term (L links vs the world, K
-    self-collision pairs, the held object vs the world, V held-object-vs-link pairs) the Lipschitz bound of
-    its clearance per joint; kappa_scale [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 /
-    each term's motion per unit t along the edge a row checks; threshold, cap, resolution [m];
-    angular_resolution [rad]; evaluations: a counter per scratch row that certified_radius increments (one
-    row per thread)."""
+    tree, spheres, self_link_pairs, held, world: the robot, held object and world as kernels/validity.py's
+    check_configurations_kernel takes them (the checker's own structs); lipschitz [dof] [m/rad];
+    term_bounds [T, dof] [m/rad]: per term (L links vs the world, K self-collision pairs, the held object vs
+    the world, V held-object-vs-link pairs) the Lipschitz bound of its clearance per joint; kappa_scale
+    [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 / each term's motion per unit t along
+    the edge a row checks; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter
+    per scratch row that certified_radius increments (one row per thread)."""
 
-    base_pose: wp.transform
-    link_parent: wp.array(dtype=int)
-    link_parent_from_joint: wp.array(dtype=wp.transform)
-    link_joint_type: wp.array(dtype=int)
-    link_joint_axis: wp.array(dtype=wp.vec3)
-    link_q_index: wp.array(dtype=int)
-    link_q_fixed: wp.array(dtype=float)
-    sphere_local: wp.array(dtype=wp.vec3)
-    sphere_radius: wp.array(dtype=float)
-    link_sphere_start: wp.array(dtype=int)
-    link_sphere_count: wp.array(dtype=int)
-    link_bound_local: wp.array(dtype=wp.vec3)
-    link_bound_radius: wp.array(dtype=float)
+    tree: LinkTree
+    spheres: RobotSpheres
     self_link_pairs: wp.array(dtype=wp.vec2i)
-    attach_link: int
-    attached_local: wp.array(dtype=wp.vec3)
-    attached_radius: wp.array(dtype=float)
-    attached_bound_local: wp.vec3
-    attached_bound_radius: float
-    attached_vs_links: wp.array(dtype=int)
+    held: HeldObject
     world: Primitives
     lipschitz: wp.array(dtype=float)
     term_bounds: wp.array2d(dtype=float)
@@ -82,99 +69,21 @@ class CheckModel:
     cap: float
     resolution: float
     angular_resolution: float
-    centres: wp.array2d(dtype=wp.vec3)  # [rows, S + L + A + 1] scratch: world centres of one configuration per row
     evaluations: wp.array(dtype=int)  # [rows] configurations evaluated, per scratch row (statistics)
-
-
-@wp.func
-def _world_radius(m: CheckModel, i: int, cb: wp.vec3, rb: float, radius: wp.array(dtype=float), c0: int, s0: int,
-                  n_s: int, scale: float, best: float):
-    """`best` lowered by `scale` times the clearances (minus the threshold) to the world of spheres s0 ..
-    s0 + n_s of `radius`, whose centres are m.centres[i, c0 ..], behind their bounding sphere (cb, rb)."""
-    for kind in range(PRIMITIVE_KINDS):
-        for k in range(primitive_count(m.world, kind)):
-            if best > 0.0:
-                if scale * (primitive_clearance(cb, rb, m.world, kind, k) - m.threshold) < best:
-                    for s in range(n_s):
-                        d = primitive_clearance(m.centres[i, c0 + s], radius[s0 + s], m.world, kind, k)
-                        best = wp.min(best, scale * (d - m.threshold))
-    return best
-
-
-@wp.func
-def _pair_radius(m: CheckModel, i: int, a0: int, ra: wp.array(dtype=float), sa0: int, n_a: int, ca: wp.vec3,
-                 rba: float, b0: int, rb: wp.array(dtype=float), sb0: int, n_b: int, cb: wp.vec3, rbb: float,
-                 scale: float, best: float):
-    """`best` lowered by `scale` times the clearances (minus the threshold) between two moving sphere sets
-    (centres m.centres[i, a0 ..] and [i, b0 ..], radii ra[sa0 ..] and rb[sb0 ..]) behind their bounding
-    spheres."""
-    thr = m.threshold
-    if scale * (wp.length(ca - cb) - rba - rbb - thr) < best:
-        for u in range(n_a):
-            cu = m.centres[i, a0 + u]
-            ru = ra[sa0 + u]
-            if scale * (wp.length(cu - cb) - ru - rbb - thr) < best:
-                for v in range(n_b):
-                    d = wp.length(cu - m.centres[i, b0 + v]) - ru - rb[sb0 + v]
-                    best = wp.min(best, scale * (d - thr))
-    return best
 
 
 @wp.func
 def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
                      scales: wp.array2d(dtype=float), srow: int, level: float):
-    """Certified radius of configuration row i of q (module docstring): the smallest clearance excess of
-    every term t (links vs the world, self-collision pairs, held object vs the world and vs links, in that
-    order) times scales[srow, t], looked for up to `level`; > 0 if and only if the configuration is valid.
-    Writes the link poses of row i to link_pose[i, :], the world centres to m.centres[i, :] (robot spheres,
-    link bounds, held spheres, held bound) and counts the evaluation in m.evaluations[i]."""
+    """Certified radius of configuration row i of q (module docstring): the smallest clearance excess over
+    m.threshold of every term t (kernels/validity.py's clearance terms: links vs the world, self-collision
+    pairs, held object vs the world and vs links) times scales[srow, t], looked for up to `level`; > 0 if and
+    only if the configuration is valid. Writes the link poses of row i to link_pose[i, :] and counts the
+    evaluation in m.evaluations[i]."""
     m.evaluations[i] = m.evaluations[i] + 1
-    fk_tree(q, i, m.base_pose, m.link_parent, m.link_parent_from_joint, m.link_joint_type, m.link_joint_axis,
-            m.link_q_index, m.link_q_fixed, link_pose)
-    n_s = m.sphere_local.shape[0]
-    n_l = m.link_parent.shape[0]
-    n_a = m.attached_local.shape[0]
-    for l in range(n_l):
-        T = link_pose[i, l]
-        m.centres[i, n_s + l] = wp.transform_point(T, m.link_bound_local[l])
-        for s in range(m.link_sphere_start[l], m.link_sphere_start[l] + m.link_sphere_count[l]):
-            m.centres[i, s] = wp.transform_point(T, m.sphere_local[s])
-    held = n_s + n_l  # the held object's centres, then its bound
-    if n_a > 0:
-        Th = link_pose[i, m.attach_link]
-        for a in range(n_a):
-            m.centres[i, held + a] = wp.transform_point(Th, m.attached_local[a])
-        m.centres[i, held + n_a] = wp.transform_point(Th, m.attached_bound_local)
-    best = float(level)
-    n_k = m.self_link_pairs.shape[0]
-    for l in range(n_l):
-        if m.link_sphere_count[l] > 0 and best > 0.0:
-            s0 = m.link_sphere_start[l]
-            best = _world_radius(m, i, m.centres[i, n_s + l], m.link_bound_radius[l], m.sphere_radius, s0, s0,
-                                 m.link_sphere_count[l], scales[srow, l], best)
-    for kp in range(n_k):
-        if best > 0.0:
-            la = m.self_link_pairs[kp][0]
-            lb = m.self_link_pairs[kp][1]
-            sa0 = m.link_sphere_start[la]
-            sb0 = m.link_sphere_start[lb]
-            best = _pair_radius(m, i, sa0, m.sphere_radius, sa0, m.link_sphere_count[la], m.centres[i, n_s + la],
-                                m.link_bound_radius[la], sb0, m.sphere_radius, sb0, m.link_sphere_count[lb],
-                                m.centres[i, n_s + lb], m.link_bound_radius[lb],
-                                scales[srow, n_l + kp], best)
-    if n_a > 0 and best > 0.0:
-        ch = m.centres[i, held + n_a]
-        best = _world_radius(m, i, ch, m.attached_bound_radius, m.attached_radius, held, 0, n_a,
-                             scales[srow, n_l + n_k], best)
-        for v in range(m.attached_vs_links.shape[0]):
-            if best > 0.0:
-                l = m.attached_vs_links[v]
-                s0 = m.link_sphere_start[l]
-                best = _pair_radius(m, i, held, m.attached_radius, 0, n_a, ch, m.attached_bound_radius, s0,
-                                    m.sphere_radius, s0, m.link_sphere_count[l], m.centres[i, n_s + l],
-                                    m.link_bound_radius[l],
-                                    scales[srow, n_l + n_k + 1 + v], best)
-    return best
+    fk_link_tree(q, i, m.tree, link_pose)
+    return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold, scales,
+                           srow, link_pose)
 
 
 @wp.func
@@ -281,14 +190,12 @@ def edge_free_kernel(
 
 
 def scratch(model: CheckModel, rows: int) -> None:
-    """Gives `model` evaluation counters and centre scratch rows for `rows` threads (new ones if its own are
+    """Gives `model` evaluation counters and edge-scale scratch rows for `rows` threads (new ones if its own are
     fewer)."""
     if model.evaluations is None or model.evaluations.shape[0] < rows:
         device = model.lipschitz.device
-        width = model.sphere_local.shape[0] + model.link_parent.shape[0] + model.attached_local.shape[0] + 1
         model.evaluations = wp.zeros(rows, dtype=int, device=device)
         model.edge_scale = wp.zeros((rows, model.term_bounds.shape[0]), dtype=float, device=device)
-        model.centres = wp.zeros((rows, width), dtype=wp.vec3, device=device)
 
 
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
@@ -296,7 +203,7 @@ def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
     n = q.shape[0]
     scratch(model, n)
     radius = wp.empty(n, dtype=float, device=q.device)
-    link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=q.device)
+    link_pose = wp.empty((n, model.tree.parent.shape[0]), dtype=wp.transform, device=q.device)
     wp.launch(certified_radius_kernel, dim=n, device=q.device, inputs=[model, q, link_pose], outputs=[radius])
     return radius
 
@@ -307,6 +214,6 @@ def edges_free(model: CheckModel, ends: wp.array) -> wp.array:
     scratch(model, n)
     free = wp.empty(n, dtype=int, device=ends.device)
     q = wp.empty((n, ends.shape[1]), dtype=float, device=ends.device)
-    link_pose = wp.empty((n, model.link_parent.shape[0]), dtype=wp.transform, device=ends.device)
+    link_pose = wp.empty((n, model.tree.parent.shape[0]), dtype=wp.transform, device=ends.device)
     wp.launch(edge_free_kernel, dim=n, device=ends.device, inputs=[model, ends, q, link_pose], outputs=[free])
     return free

@@ -6,7 +6,8 @@ the waypoints directly, in the order the work falls apart:
 
 1. `interpolate_fk_kernel` (one thread per configuration): interpolate, then the link poses (kinematics.fk_tree).
 2. `world_sphere_grad_kernel` (configuration x sphere): the sphere's centre and the gradient of its world
-   penetration cost with respect to that centre (sdf_grad's analytic SDF gradients).
+   penetration cost with respect to that centre (sdf_grad's analytic SDF gradients); `world_link_grad_kernel`
+   (configuration x link) gives the same with a link-level broadphase (the pipeline's default).
 3. `self_sphere_grad_kernel` (configuration x link pair, with the link-level broadphase of rollout.py): adds
    the self-collision cost's gradient to both spheres of every penetrating pair.
 4. `joint_grad_kernel` (configuration): Jacobian-transpose by spatial-force accumulation. With f_s the
@@ -26,9 +27,10 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, primitive_count
-from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, fk_tree
-from .rollout import interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
+from .collision import PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, LinkTree, fk_link_tree
+from .rollout import (SelfGroups, interpolated, link_bounds_gap, second_difference, strided_row, third_difference,
+                      xat)
 from .sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
 
 
@@ -38,13 +40,7 @@ def interpolate_fk_kernel(
     x: wp.array(dtype=float),                            # [K * T * dof] waypoints [rad]
     T: int,
     S: int,                                              # sub-steps per interval
-    base_pose: wp.transform,
-    link_parent: wp.array(dtype=int),                    # [L] kinematics tables (kinematics.KinematicArrays)
-    link_parent_from_joint: wp.array(dtype=wp.transform),
-    link_joint_type: wp.array(dtype=int),
-    link_joint_axis: wp.array(dtype=wp.vec3),
-    link_q_index: wp.array(dtype=int),
-    link_q_fixed: wp.array(dtype=float),
+    tree: LinkTree,                                      # kinematics.LinkTree
     # Out:
     q: wp.array2d(dtype=float),                          # [K * P, dof] interpolated configurations [rad]
     link_pose: wp.array2d(dtype=wp.transform),           # [K * P, L] world_from_link
@@ -53,8 +49,7 @@ def interpolate_fk_kernel(
     i = wp.tid()
     for j in range(q.shape[1]):
         q[i, j] = interpolated(x, T, S, q.shape[1], i, j)
-    fk_tree(q, i, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
-            link_q_fixed, link_pose)
+    fk_link_tree(q, i, tree, link_pose)
 
 
 @wp.kernel(enable_backward=False)
@@ -85,16 +80,48 @@ def world_sphere_grad_kernel(
 
 
 @wp.kernel(enable_backward=False)
+def world_link_grad_kernel(
+    # In:
+    link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
+    spheres: RobotSpheres,                       # contiguous per link, with link bounds (collision.RobotSpheres)
+    world: Primitives,
+    eta: float,                                  # activation distance [m]
+    weight: float,                               # cost weight (collision weight x normalized time of a sub-step)
+    # Out:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] world centres [m]
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre [1] (overwritten)
+):
+    """`world_sphere_grad_kernel` with a link-level broadphase; dim (N, L): one thread per configuration and
+    link writes its spheres' centres and gradients, and visits them for a primitive only when the link's
+    bounding sphere is closer than eta to it (a sphere inside the bound is then at least as far, so its
+    penetration slope is zero: the result is the same)."""
+    i, l = wp.tid()
+    n_s = spheres.link_count[l]
+    if n_s == 0:
+        return
+    T = link_pose[i, l]
+    s0 = spheres.link_start[l]
+    for s in range(s0, s0 + n_s):
+        centres[i, s] = wp.transform_point(T, spheres.local[s])
+        sphere_grad[i, s] = wp.vec3(0.0)
+    cb = wp.transform_point(T, spheres.bound_local[l])
+    rb = spheres.bound_radius[l]
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            if primitive_clearance(cb, rb, world, kind, k) < eta:
+                for s in range(s0, s0 + n_s):
+                    d, n = primitive_clearance_grad(centres[i, s], spheres.radius[s], world, kind, k)
+                    slope = penetration_slope(d, eta)
+                    if slope != 0.0:
+                        sphere_grad[i, s] = sphere_grad[i, s] + (weight * slope) * n
+
+
+@wp.kernel(enable_backward=False)
 def self_sphere_grad_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
     link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
-    radii: wp.array(dtype=float),                # [Sph] [m]
-    bound_centre: wp.array(dtype=wp.vec3),       # [L] link bounding-sphere centres, link frame [m]
-    bound_radius: wp.array(dtype=float),         # [L] [m]
-    group_links: wp.array(dtype=wp.vec2i),       # [G] link pair of each group
-    group_start: wp.array(dtype=int),            # [G + 1]
-    pairs: wp.array(dtype=wp.vec2i),             # [Q] sphere pairs sorted by group
+    groups: SelfGroups,                          # rollout.SelfGroups: pairs by link pair, bounds, radii
     P: int,                                      # configurations per seed
     stride: int,                                 # every stride-th configuration of a seed is costed
     eta: float,                                  # activation distance [m]
@@ -106,12 +133,13 @@ def self_sphere_grad_kernel(
     dim (K * ((P - 1) / stride + 1), G)."""
     w, g = wp.tid()
     k, i = strided_row(w, P, stride)
-    if link_bounds_gap(link_pose, i, group_links[g][0], group_links[g][1], bound_centre, bound_radius) < eta:
-        for p in range(group_start[g], group_start[g + 1]):
-            a = pairs[p][0]
-            b = pairs[p][1]
+    if link_bounds_gap(link_pose, i, groups.group_links[g][0], groups.group_links[g][1], groups.bound_centre,
+                       groups.bound_radius) < eta:
+        for p in range(groups.group_start[g], groups.group_start[g + 1]):
+            a = groups.pairs[p][0]
+            b = groups.pairs[p][1]
             v = centres[i, a] - centres[i, b]
-            slope = penetration_slope(wp.length(v) - radii[a] - radii[b], eta)
+            slope = penetration_slope(wp.length(v) - groups.radius[a] - groups.radius[b], eta)
             if slope != 0.0:
                 f = (weight * slope) * unit_or_zero(v)
                 wp.atomic_add(sphere_grad, i, a, f)
@@ -125,10 +153,7 @@ def joint_grad_kernel(
     centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
     sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
     sphere_link: wp.array(dtype=int),            # [Sph]
-    link_parent: wp.array(dtype=int),            # [L] parents before children
-    link_joint_type: wp.array(dtype=int),        # [L]
-    link_joint_axis: wp.array(dtype=wp.vec3),    # [L] joint axis in the joint (= child link) frame
-    link_q_index: wp.array(dtype=int),           # [L] column of q, -1 if not actuated
+    tree: LinkTree,                              # parents before children; joint axes in the child link frame
     # Scratch:
     force: wp.array2d(dtype=wp.vec3),            # [N, L] subtree sums of sphere gradients
     moment: wp.array2d(dtype=wp.vec3),           # [N, L] subtree sums of c x gradient [m]
@@ -137,7 +162,7 @@ def joint_grad_kernel(
 ):
     """d cost / d q of configuration i from its sphere gradients (module docstring, step 4); dim N."""
     i = wp.tid()
-    L = link_parent.shape[0]
+    L = tree.parent.shape[0]
     for l in range(L):
         force[i, l] = wp.vec3(0.0)
         moment[i, l] = wp.vec3(0.0)
@@ -147,19 +172,19 @@ def joint_grad_kernel(
         force[i, l] = force[i, l] + f
         moment[i, l] = moment[i, l] + wp.cross(centres[i, s], f)
     for l in range(L - 1, -1, -1):  # children first: push each subtree sum to the parent
-        p = link_parent[l]
+        p = tree.parent[l]
         if p >= 0:
             force[i, p] = force[i, p] + force[i, l]
             moment[i, p] = moment[i, p] + moment[i, l]
     for l in range(L):
-        j = link_q_index[l]
+        j = tree.q_index[l]
         if j >= 0:
             pose = link_pose[i, l]
-            axis = wp.quat_rotate(wp.transform_get_rotation(pose), link_joint_axis[l])
+            axis = wp.quat_rotate(wp.transform_get_rotation(pose), tree.joint_axis[l])
             value = float(0.0)
-            if link_joint_type[l] == JOINT_REVOLUTE:
+            if tree.joint_type[l] == JOINT_REVOLUTE:
                 value = wp.dot(axis, moment[i, l] - wp.cross(wp.transform_get_translation(pose), force[i, l]))
-            elif link_joint_type[l] == JOINT_PRISMATIC:
+            elif tree.joint_type[l] == JOINT_PRISMATIC:
                 value = wp.dot(axis, force[i, l])
             q_grad[i, j] = value
 
@@ -242,3 +267,46 @@ def waypoint_grad_kernel(
     g += smoothness_limits_grad(x, lower[j], upper[j], T, dof, k, t, j, w_vel, w_acc, w_jerk, w_limit, limit_margin)
     x_grad[(k * T + t) * dof + j] = g
 
+
+
+# ---------------------------------------------------------------------------- launches
+def interpolate_fk(x, tree: LinkTree, *, waypoints: int, substeps: int, q, link_pose) -> None:
+    """Launch interpolate_fk_kernel over the q.shape[0] interpolated configurations."""
+    wp.launch(interpolate_fk_kernel, dim=q.shape[0], device=x.device, inputs=[x, waypoints, substeps, tree],
+              outputs=[q, link_pose])
+
+
+def world_sphere_grad(link_pose, sphere_link, sphere_local, radii, world: Primitives, *, eta: float, weight: float,
+                      centres, sphere_grad) -> None:
+    """Launch world_sphere_grad_kernel over (N, Sph) = centres.shape."""
+    wp.launch(world_sphere_grad_kernel, dim=centres.shape, device=link_pose.device,
+              inputs=[link_pose, sphere_link, sphere_local, radii, world, eta, weight], outputs=[centres, sphere_grad])
+
+
+def world_link_grad(link_pose, spheres: RobotSpheres, world: Primitives, *, eta: float, weight: float, centres,
+                    sphere_grad) -> None:
+    """Launch world_link_grad_kernel over (N, L) = link_pose.shape (the same outputs as world_sphere_grad)."""
+    wp.launch(world_link_grad_kernel, dim=link_pose.shape, device=link_pose.device,
+              inputs=[link_pose, spheres, world, eta, weight], outputs=[centres, sphere_grad])
+
+
+def self_sphere_grad(centres, link_pose, groups: SelfGroups, *, seeds: int, per_seed: int, stride: int, eta: float,
+                     weight: float, sphere_grad) -> None:
+    """Launch self_sphere_grad_kernel over every stride-th of the per_seed configurations of each seed."""
+    rows = seeds * ((per_seed - 1) // stride + 1)
+    wp.launch(self_sphere_grad_kernel, dim=(rows, groups.group_links.shape[0]), device=centres.device,
+              inputs=[centres, link_pose, groups, per_seed, stride, eta, weight], outputs=[sphere_grad])
+
+
+def joint_grad(link_pose, centres, sphere_grad, sphere_link, tree: LinkTree, *, force, moment, q_grad) -> None:
+    """Launch joint_grad_kernel over the q_grad.shape[0] configurations (force, moment: scratch [N, L])."""
+    wp.launch(joint_grad_kernel, dim=q_grad.shape[0], device=link_pose.device,
+              inputs=[link_pose, centres, sphere_grad, sphere_link, tree, force, moment], outputs=[q_grad])
+
+
+def waypoint_grad(x, q_grad, lower, upper, *, seeds: int, waypoints: int, substeps: int, w_vel: float, w_acc: float,
+                  w_jerk: float, w_limit: float, limit_margin: float, x_grad) -> None:
+    """Launch waypoint_grad_kernel over (K, T, dof)."""
+    wp.launch(waypoint_grad_kernel, dim=(seeds, waypoints, lower.shape[0]), device=x.device,
+              inputs=[x, q_grad, lower, upper, waypoints, substeps, w_vel, w_acc, w_jerk, w_limit, limit_margin],
+              outputs=[x_grad])

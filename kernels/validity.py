@@ -18,19 +18,166 @@ or just itself); once an edge fails, the group's first failing edge index is rec
 edge or of a later edge of its group returns at once. On the CPU (threads in order) this is early termination;
 on the GPU it only saves work, the answer is the same.
 
+Clearance terms. The per-configuration functions (`clearance_terms` and the three it calls) are the one
+collision traversal of the robot model: this kernel and the certified checks of kernels/certify.py (the
+in-kernel planners) both call them. They lower a running value `best` by scale_t * (d - offset) over the
+clearances d [m] of each term t: t = l < L the spheres of link l against the world, L + k self-collision link
+pair k, L + K the held object against the world, L + K + 1 + v the held object against link held.vs_links[v];
+scale_t = term_scale(scales, row, t) (a float for every term, or a [rows, T] array). A bound (link or held
+object bounding sphere) is opened only when its own scaled excess is below min(best, cutoff), and the walk
+stops once best <= stop. This kernel passes offset 0 and scale 1.0, so `best` is the clearance itself
+(stop = threshold); certify passes its threshold as the offset and per-term motion scales, stop 0.
+
 Not differentiable (no adjoint is generated); lengths in metres, angles in radians.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, primitive_clearance, primitive_count
-from .kinematics import fk_tree
+from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .kinematics import LinkTree, fk_link_tree
 
 NO_FAILURE = wp.constant(2147483647)
 """group_fail value of a group without a failing edge."""
 BIG = wp.constant(1.0e30)
+
+
+@wp.func
+def term_scale(scales: wp.array2d(dtype=float), row: int, t: int):
+    """Scale of clearance term t: scales[row, t] (kernels/certify.py's per-term motion scales)."""
+    return scales[row, t]
+
+
+@wp.func
+def term_scale(scales: float, row: int, t: int):
+    """Scale of every clearance term: `scales` itself (1.0 for plain clearances)."""
+    return scales
+
+
+@wp.func
+def spheres_world(T: wp.transform, local: wp.array(dtype=wp.vec3), radius: wp.array(dtype=float), s0: int, n: int,
+                  cb: wp.vec3, rb: float, world: Primitives, best: float, stop: float, cutoff: float, offset: float,
+                  scale: float):
+    """`best` lowered by scale * (d - offset) for the clearance d [m] of spheres s0 .. s0 + n (centres `local`
+    in frame T) to each world primitive whose clearance to their bound (world centre cb, radius rb) gives a
+    value below min(best, cutoff); stops once best <= stop."""
+    for kind in range(PRIMITIVE_KINDS):
+        for k in range(primitive_count(world, kind)):
+            if best > stop:
+                if scale * (primitive_clearance(cb, rb, world, kind, k) - offset) < wp.min(best, cutoff):
+                    for s in range(s0, s0 + n):
+                        d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], world, kind, k)
+                        best = wp.min(best, scale * (d - offset))
+    return best
+
+
+@wp.func
+def spheres_pair(Ta: wp.transform, local_a: wp.array(dtype=wp.vec3), radius_a: wp.array(dtype=float), a0: int,
+                 n_a: int, ca: wp.vec3, ra: float, Tb: wp.transform, local_b: wp.array(dtype=wp.vec3),
+                 radius_b: wp.array(dtype=float), b0: int, n_b: int, cb: wp.vec3, rb: float, best: float,
+                 stop: float, cutoff: float, offset: float, scale: float):
+    """`best` lowered by scale * (d - offset) for the clearances d [m] between two moving sphere sets (a0 ..
+    a0 + n_a of a in frame Ta, b0 .. of b in frame Tb) behind their bounds (world centres ca, cb, radii ra,
+    rb): the two bounds, then each sphere of a against b's bound, then against b's spheres (in b's frame: one
+    transform per sphere of a instead of one per sphere pair); values not below min(best, cutoff) are
+    skipped; nothing is done once best <= stop."""
+    if best <= stop or scale * (wp.length(ca - cb) - ra - rb - offset) >= wp.min(best, cutoff):
+        return best
+    b_from_a = wp.transform_inverse(Tb) * Ta
+    for u in range(a0, a0 + n_a):
+        ru = radius_a[u]
+        if scale * (wp.length(wp.transform_point(Ta, local_a[u]) - cb) - ru - rb - offset) < wp.min(best, cutoff):
+            cu = wp.transform_point(b_from_a, local_a[u])
+            for v in range(b0, b0 + n_b):
+                d = wp.length(cu - local_b[v]) - ru - radius_b[v]
+                best = wp.min(best, scale * (d - offset))
+    return best
+
+
+@wp.func
+def robot_world_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
+                          world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
+                          srow: int):
+    """Smallest of `best` and the robot spheres' scaled clearance excesses to the world at configuration row m
+    (poses in link_pose[m]; module docstring, "Clearance terms": term l is link l); each link's bound first."""
+    for l in range(spheres.link_count.shape[0]):
+        n_s = spheres.link_count[l]
+        if n_s > 0 and best > stop:
+            T = link_pose[m, l]
+            best = spheres_world(T, spheres.local, spheres.radius, spheres.link_start[l], n_s,
+                                 wp.transform_point(T, spheres.bound_local[l]), spheres.bound_radius[l], world, best,
+                                 stop, cutoff, offset, term_scale(scales, srow, l))
+    return best
+
+
+@wp.func
+def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
+                         self_link_pairs: wp.array(dtype=wp.vec2i), best: float, stop: float, cutoff: float,
+                         offset: float, scales: Any, srow: int):
+    """Smallest of `best` and the scaled self-collision clearance excesses of configuration row m, link pair by
+    link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound)."""
+    n_l = spheres.link_count.shape[0]
+    for kp in range(self_link_pairs.shape[0]):
+        la = self_link_pairs[kp][0]
+        lb = self_link_pairs[kp][1]
+        Ta = link_pose[m, la]
+        Tb = link_pose[m, lb]
+        best = spheres_pair(Ta, spheres.local, spheres.radius, spheres.link_start[la], spheres.link_count[la],
+                            wp.transform_point(Ta, spheres.bound_local[la]), spheres.bound_radius[la], Tb,
+                            spheres.local, spheres.radius, spheres.link_start[lb], spheres.link_count[lb],
+                            wp.transform_point(Tb, spheres.bound_local[lb]), spheres.bound_radius[lb], best, stop,
+                            cutoff, offset, term_scale(scales, srow, n_l + kp))
+    return best
+
+
+@wp.func
+def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres, held: HeldObject,
+                   world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
+                   srow: int, t0: int):
+    """Smallest of `best` and the held object's scaled clearance excesses to the world (term t0) and to the
+    links held.vs_links (term t0 + 1 + v, each link's spheres against the held object's bound first) at
+    configuration row m."""
+    n_a = held.local.shape[0]
+    if n_a == 0 or best <= stop:
+        return best
+    Th = link_pose[m, held.link]
+    ch = wp.transform_point(Th, held.bound_local)
+    best = spheres_world(Th, held.local, held.radius, 0, n_a, ch, held.bound_radius, world, best, stop, cutoff,
+                         offset, term_scale(scales, srow, t0))
+    for v in range(held.vs_links.shape[0]):
+        l = held.vs_links[v]
+        T = link_pose[m, l]
+        best = spheres_pair(T, spheres.local, spheres.radius, spheres.link_start[l], spheres.link_count[l],
+                            wp.transform_point(T, spheres.bound_local[l]), spheres.bound_radius[l], Th, held.local,
+                            held.radius, 0, n_a, ch, held.bound_radius, best, stop, cutoff, offset,
+                            term_scale(scales, srow, t0 + 1 + v))
+    return best
+
+
+@wp.func
+def clearance_terms(m: int, spheres: RobotSpheres, self_link_pairs: wp.array(dtype=wp.vec2i), held: HeldObject,
+                    world: Primitives, best: float, stop: float, cutoff: float, offset: float,
+                    scales: Any, srow: int, link_pose: wp.array2d(dtype=wp.transform)):
+    """Smallest of `best` and every term's scaled clearance excess (module docstring, "Clearance terms") of
+    configuration row m, whose link poses are in link_pose[m]: world, self and held-object terms in order."""
+    best = robot_world_clearance(m, link_pose, spheres, world, best, stop, cutoff, offset, scales, srow)
+    best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, stop, cutoff, offset, scales, srow)
+    return held_clearance(m, link_pose, spheres, held, world, best, stop, cutoff, offset, scales, srow,
+                          spheres.link_count.shape[0] + self_link_pairs.shape[0])
+
+
+@wp.func
+def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, spheres: RobotSpheres,
+                            self_link_pairs: wp.array(dtype=wp.vec2i), held: HeldObject, world: Primitives,
+                            threshold: float, cutoff: float, link_pose: wp.array2d(dtype=wp.transform)):
+    """Clearance [m] of configuration row m of q (module docstring: exact with cutoff = BIG, else only its
+    comparison with threshold counts): FK into link_pose[m], then world, self and held-object pairs."""
+    fk_link_tree(q, m, tree, link_pose)
+    return clearance_terms(m, spheres, self_link_pairs, held, world, float(BIG), threshold, cutoff, 0.0, 1.0, 0,
+                           link_pose)
 
 
 @wp.kernel(enable_backward=False)
@@ -45,31 +192,12 @@ def check_configurations_kernel(
     edge_group: wp.array(dtype=int),                     # [E] group of each edge
     edge_first: int,                                     # this launch covers edges [edge_first, edge_last)
     edge_last: int,
-    # In: kinematics (kernels/kinematics.py)
-    base_pose: wp.transform,
-    link_parent: wp.array(dtype=int),                    # [L]
-    link_parent_from_joint: wp.array(dtype=wp.transform),  # [L]
-    link_joint_type: wp.array(dtype=int),                # [L]
-    link_joint_axis: wp.array(dtype=wp.vec3),            # [L]
-    link_q_index: wp.array(dtype=int),                   # [L]
-    link_q_fixed: wp.array(dtype=float),                 # [L]
-    # In: robot spheres, contiguous per link
-    sphere_local: wp.array(dtype=wp.vec3),               # [S] centre in its link frame [m]
-    sphere_radius: wp.array(dtype=float),                # [S] [m]
-    link_sphere_start: wp.array(dtype=int),              # [L] first sphere of each link
-    link_sphere_count: wp.array(dtype=int),              # [L] sphere count of each link (0: none)
-    link_bound_local: wp.array(dtype=wp.vec3),           # [L] bounding-sphere centre, link frame [m]
-    link_bound_radius: wp.array(dtype=float),            # [L] bounding-sphere radius [m]
+    # In: robot, held object, world
+    tree: LinkTree,                                      # kernels/kinematics.py
+    spheres: RobotSpheres,                               # contiguous per link, with link bounds
     self_link_pairs: wp.array(dtype=wp.vec2i),           # [K] link pairs checked for self-collision
-    # In: held object (spheres in the frame of link `attach_link`)
-    attach_link: int,
-    attached_local: wp.array(dtype=wp.vec3),             # [A] [m]
-    attached_radius: wp.array(dtype=float),              # [A] [m]
-    attached_bound_local: wp.vec3,
-    attached_bound_radius: float,
-    attached_vs_links: wp.array(dtype=int),              # [V] links the held object must not touch
-    # In: world (kernels/collision.py CollisionWorld.primitives())
-    world: Primitives,
+    held: HeldObject,                                    # spheres on link held.link (none: empty arrays)
+    world: Primitives,                                   # kernels/collision.py CollisionWorld.primitives()
     # In: mode
     threshold: float,                                    # a clearance <= threshold fails the configuration
     cutoff: float,                                       # pruning level: threshold (validity) or BIG (exact)
@@ -101,84 +229,40 @@ def check_configurations_kernel(
         t = float(k) / float(wp.max(n - 1, 1))
         for j in range(q.shape[1]):
             q[m, j] = edge_qa[e, j] + t * (edge_qb[e, j] - edge_qa[e, j])
-    fk_tree(q, m, base_pose, link_parent, link_parent_from_joint, link_joint_type, link_joint_axis, link_q_index,
-            link_q_fixed, link_pose)
-    best = float(BIG)
-    failed = bool(False)
-    # robot spheres against the world
-    for l in range(link_parent.shape[0]):
-        n_s = link_sphere_count[l]
-        if n_s > 0 and not failed:
-            T = link_pose[m, l]
-            cb = wp.transform_point(T, link_bound_local[l])
-            rb = link_bound_radius[l]
-            s0 = link_sphere_start[l]
-            for kind in range(PRIMITIVE_KINDS):
-                for k in range(primitive_count(world, kind)):
-                    if not failed:
-                        db = primitive_clearance(cb, rb, world, kind, k)
-                        if db < wp.min(best, cutoff):
-                            for s in range(s0, s0 + n_s):
-                                d = primitive_clearance(wp.transform_point(T, sphere_local[s]), sphere_radius[s],
-                                                        world, kind, k)
-                                best = wp.min(best, d)
-                            if best <= threshold:
-                                failed = True
-    # self-collision, link pair by link pair
-    for kp in range(self_link_pairs.shape[0]):
-        if not failed:
-            la = self_link_pairs[kp][0]
-            lb = self_link_pairs[kp][1]
-            Ta = link_pose[m, la]
-            Tb = link_pose[m, lb]
-            db = (wp.length(wp.transform_point(Ta, link_bound_local[la]) - wp.transform_point(Tb, link_bound_local[lb]))
-                  - link_bound_radius[la] - link_bound_radius[lb])
-            if db < wp.min(best, cutoff):
-                sa0 = link_sphere_start[la]
-                sb0 = link_sphere_start[lb]
-                cb = wp.transform_point(Tb, link_bound_local[lb])
-                for sa in range(sa0, sa0 + link_sphere_count[la]):
-                    ca = wp.transform_point(Ta, sphere_local[sa])
-                    ra = sphere_radius[sa]
-                    # this sphere against link b's bound first
-                    if wp.length(ca - cb) - ra - link_bound_radius[lb] < wp.min(best, cutoff):
-                        for sb in range(sb0, sb0 + link_sphere_count[lb]):
-                            d = wp.length(ca - wp.transform_point(Tb, sphere_local[sb])) - ra - sphere_radius[sb]
-                            best = wp.min(best, d)
-                if best <= threshold:
-                    failed = True
-    # held object against the world and against the arm
-    n_a = attached_local.shape[0]
-    if n_a > 0 and not failed:
-        Th = link_pose[m, attach_link]
-        cb = wp.transform_point(Th, attached_bound_local)
-        for kind in range(PRIMITIVE_KINDS):
-            for k in range(primitive_count(world, kind)):
-                if not failed:
-                    db = primitive_clearance(cb, attached_bound_radius, world, kind, k)
-                    if db < wp.min(best, cutoff):
-                        for a in range(n_a):
-                            d = primitive_clearance(wp.transform_point(Th, attached_local[a]), attached_radius[a],
-                                                    world, kind, k)
-                            best = wp.min(best, d)
-                        if best <= threshold:
-                            failed = True
-        for v in range(attached_vs_links.shape[0]):
-            if not failed:
-                l = attached_vs_links[v]
-                T = link_pose[m, l]
-                db = (wp.length(cb - wp.transform_point(T, link_bound_local[l])) - attached_bound_radius
-                      - link_bound_radius[l])
-                if db < wp.min(best, cutoff):
-                    s0 = link_sphere_start[l]
-                    for s in range(s0, s0 + link_sphere_count[l]):
-                        cs = wp.transform_point(T, sphere_local[s])
-                        for a in range(n_a):
-                            d = (wp.length(cs - wp.transform_point(Th, attached_local[a])) - sphere_radius[s]
-                                 - attached_radius[a])
-                            best = wp.min(best, d)
-                    if best <= threshold:
-                        failed = True
+    best = configuration_clearance(q, m, tree, spheres, self_link_pairs, held, world, threshold, cutoff, link_pose)
     clearance[m] = best
-    if failed and mode == 1:
+    if best <= threshold and mode == 1:
         wp.atomic_min(group_fail, g, e)
+
+
+class RecordedCheck:
+    """check_configurations_kernel recorded once over fixed buffers (wp.launch record_cmd); a launch repacks
+    only the scalars that changed and the thread count.
+
+    Args:
+        device: Warp device; args: every kernel argument by name (the SCALARS are their first values).
+    """
+
+    SCALARS = ("mode", "edge_first", "edge_last", "threshold", "cutoff")
+
+    def __init__(self, device, args: dict):
+        labels = [a.label for a in check_configurations_kernel.adj.args]
+        missing = set(labels) - set(args)
+        if missing:
+            raise ValueError(f"check_configurations_kernel arguments missing: {sorted(missing)}")
+        self.cmd = wp.launch(check_configurations_kernel, dim=1, device=device, record_cmd=True,
+                             inputs=[args[k] for k in labels])
+        self.index = {k: labels.index(k) for k in self.SCALARS}
+        self.values = {k: args[k] for k in self.SCALARS}
+        self.dim = 1
+
+    def __call__(self, m: int, **scalars) -> None:
+        """Launch over m configurations with the given scalar arguments (mode, edge_first, ...)."""
+        for k, v in scalars.items():
+            if self.values[k] != v:
+                self.cmd.set_param_at_index(self.index[k], v)
+                self.values[k] = v
+        if m != self.dim:
+            self.cmd.set_dim(m)
+            self.dim = m
+        self.cmd.launch()

@@ -193,10 +193,10 @@ def test_checkers_of_a_robot_share_tables_and_buffers(robot):
     assert a.tables is b.tables is robot_tables(robot)
     q = random_configurations(robot, 64, seed=10)
     want_a, want_b = a.clearance(q), b.clearance(q)
-    before = checker_module._shared_buffers(robot, 1, 1)
+    before = checker_module.shared_buffers(robot, 1, 1)
     big = random_configurations(robot, before.samples + 1, seed=11)  # grows the shared buffers
     np.testing.assert_array_equal(a.clearance(big)[:64], a.clearance(big[:64]))
-    assert checker_module._shared_buffers(robot, 1, 1).samples > before.samples
+    assert checker_module.shared_buffers(robot, 1, 1).samples > before.samples
     np.testing.assert_array_equal(b.clearance(q), want_b)  # b records its launch again over the new buffers
     np.testing.assert_array_equal(a.clearance(q), want_a)
     assert not np.array_equal(want_a, want_b)  # each checker keeps its own world
@@ -206,6 +206,6 @@ def test_bare_robot_lipschitz_bound_and_host_tcp_positions(robot):
     from tiptop_warp.planning.motion.host_kinematics import tcp_positions
 
     bare = CollisionChecker(robot, PlanningWorld())
-    np.testing.assert_allclose(bare.lipschitz, [1.14, 1.14, 0.82, 0.74, 0.35, 0.35, 0.26], atol=0.005)
+    np.testing.assert_allclose(bare.lipschitz, [1.143, 1.143, 0.827, 0.744, 0.351, 0.351, 0.263], atol=0.005)
     q = random_configurations(robot, 200, seed=12)
     np.testing.assert_allclose(tcp_positions(robot, q), robot.tcp_pose(q)[:, :3, 3], atol=3e-6)
