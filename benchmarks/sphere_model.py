@@ -2,6 +2,7 @@
 
     python benchmarks/sphere_model.py endpoints DIR [--old SPHERES.json] [--opening M] [--mesh]
     python benchmarks/sphere_model.py checker DIR [--old SPHERES.json] [--every 50] [--repeats 3]
+    python benchmarks/sphere_model.py planners DIR --planner rrtc|trajopt [--every 10] [--offset 0]
 
 `endpoints` counts, per family, the start and goal configurations of a MotionBenchMaker folder whose clearance
 under each model is <= 0 (in collision) and < -10 mm (beyond plan_motion's repair threshold); with --mesh also
@@ -9,7 +10,10 @@ the clearance of points sampled on the URDF's collision meshes (4000 per geometr
 reference the models approximate. --opening overrides the gripper opening the request sets [m] (the published
 requests hold each finger at 0.065 m: an opening of 0.13 m, beyond the Panda's 0.08 m, which the loader clamps).
 `checker` times exact clearances, validity and edge checks of random configurations in every --every-th scene,
-both models in the same run. --old defaults to the spheres.json of the repository's first commit that has one
+both models in the same run. `planners` runs motion-bench problems (every --every-th from --offset) with each
+model, for trajopt also with its link broadphase off (the per-sphere kernels), interleaved problem by problem,
+and prints success, the median time per timed trajectory and the median per-problem time ratio to the old
+model. --old defaults to the spheres.json of the repository's first commit that has one
 (read with git), the current model is robots/franka_panda/spheres.json.
 """
 
@@ -128,17 +132,48 @@ def checker(args) -> None:
     print("new / old: " + ", ".join(f"{k} {times['new'][k] / times['old'][k]:.2f}" for k in times["new"]))
 
 
+def planners(args) -> None:
+    from tiptop_warp.planning.motion.bench import run_problem
+    from tiptop_warp.planning.motion.trajopt import pipeline
+
+    models = robots(old_spheres(args.old))
+    variants = {"old": (models["old"], False), "new": (models["new"], True)}
+    if args.planner == "trajopt":  # a robot per variant: the planner keeps its optimizer per robot
+        variants = {"old, per-sphere kernels": (models["old"], False),
+                    "new, per-sphere kernels": (models["new"], False),
+                    "new, link broadphase": (Robot(load_config("franka_panda")), True)}
+    probs = find_problems(args.folder)[args.offset::args.every]
+    recs = {k: [] for k in variants}
+    for warm in (True, False):
+        for prob in probs[:1] if warm else probs:
+            for name, (robot, broadphase) in variants.items():
+                pipeline.LINK_BROADPHASE = broadphase
+                rec = run_problem(robot, prob, planner=args.planner, time_budget=5.0, seed=0, margin=0.0)
+                if not warm:
+                    recs[name].append(rec)
+    pipeline.LINK_BROADPHASE = True
+    base = recs[next(iter(recs))]
+    for name, rs in recs.items():
+        t = np.array([r["total_time"] for r in rs if r["success"]])
+        ratio = np.median([b["total_time"] / a["total_time"] for a, b in zip(base, rs) if a["success"] and b["success"]])
+        fails = collections.Counter(r["error"] for r in rs if not r["success"])
+        print(f"{name}: {len(t)}/{len(rs)} solved, median {1000 * np.median(t):.1f} ms per timed trajectory, "
+              f"time / old median {ratio:.2f}; failures {dict(fails)}")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["endpoints", "checker"])
+    p.add_argument("what", choices=["endpoints", "checker", "planners"])
     p.add_argument("folder", help="a MotionBenchMaker folder (scene/request pairs, or one folder per family)")
     p.add_argument("--old", help="the old model's spheres.json (default: from git history)")
     p.add_argument("--opening", type=float, help="gripper opening [m] instead of the request's (endpoints)")
     p.add_argument("--mesh", action="store_true", help="also count against the collision meshes (endpoints)")
-    p.add_argument("--every", type=int, default=50, help="every n-th scene (checker)")
+    p.add_argument("--every", type=int, default=50, help="every n-th scene (checker, planners)")
     p.add_argument("--repeats", type=int, default=3, help="passes over the scenes (checker)")
+    p.add_argument("--planner", default="rrtc", choices=["rrtc", "trajopt", "auto"], help="planner (planners)")
+    p.add_argument("--offset", type=int, default=0, help="first problem (planners)")
     args = p.parse_args()
-    endpoints(args) if args.what == "endpoints" else checker(args)
+    {"endpoints": endpoints, "checker": checker, "planners": planners}[args.what](args)
 
 
 if __name__ == "__main__":
