@@ -34,8 +34,8 @@ import numpy as np
 import yaml
 
 from tiptop_warp.errors import MotionPlanningError
-from tiptop_warp.planning.moveit_yaml import dump_motion_plan_request, dump_planning_scene
 from tiptop_warp.planning.motion import CollisionChecker, plan_motion
+from tiptop_warp.planning.moveit_yaml import dump_motion_plan_request, dump_planning_scene
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld
 from tiptop_warp.robot import load_robot
 

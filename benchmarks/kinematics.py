@@ -12,10 +12,10 @@ import argparse
 import time
 
 import numpy as np
+import pytorch_kinematics as pk
 import torch
 import warp as wp
 
-import pytorch_kinematics as pk
 from tiptop_warp.kernels import kinematics as kin
 from tiptop_warp.robot import load_robot
 

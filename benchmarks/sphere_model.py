@@ -121,8 +121,8 @@ def checker(args) -> None:
             for name, robot in models.items():
                 ch = CollisionChecker(robot, load_problem(robot, prob)[0])
                 ch.valid(Q[:8])
-                for what, fn in (("clearance", lambda: ch.clearance(Q)), ("valid", lambda: ch.valid(Q)),
-                                 ("edges", lambda: ch.edges_valid(A, B))):
+                for what, fn in (("clearance", lambda ch=ch: ch.clearance(Q)), ("valid", lambda ch=ch: ch.valid(Q)),
+                                 ("edges", lambda ch=ch: ch.edges_valid(A, B))):
                     t = time.perf_counter()
                     fn()
                     times[name][what] += time.perf_counter() - t
@@ -155,7 +155,8 @@ def planners(args) -> None:
     base = recs[next(iter(recs))]
     for name, rs in recs.items():
         t = np.array([r["total_time"] for r in rs if r["success"]])
-        ratio = np.median([b["total_time"] / a["total_time"] for a, b in zip(base, rs) if a["success"] and b["success"]])
+        ratio = np.median([b["total_time"] / a["total_time"] for a, b in zip(base, rs)
+                           if a["success"] and b["success"]])
         fails = collections.Counter(r["error"] for r in rs if not r["success"])
         print(f"{name}: {len(t)}/{len(rs)} solved, median {1000 * np.median(t):.1f} ms per timed trajectory, "
               f"time / old median {ratio:.2f}; failures {dict(fails)}")

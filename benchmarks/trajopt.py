@@ -22,7 +22,6 @@ from tiptop_warp.kernels import collision as col
 from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig
 from tiptop_warp.robot import load_robot
 
-
 TABLE = ((0.6, 0.0, -0.02), (0.4, 0.5, 0.02))  # (centre, half extents) [m]: top face at z = 0
 SCENES = {
     "post": dict(boxes=[TABLE, ((0.5, 0.0, 0.15), (0.06, 0.06, 0.15))],

@@ -29,8 +29,7 @@ import warp as wp
 
 from .collision import PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count
 from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, LinkTree, fk_link_tree
-from .rollout import (SelfGroups, interpolated, link_bounds_gap, second_difference, strided_row, third_difference,
-                      xat)
+from .rollout import SelfGroups, interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
 from .sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
 
 

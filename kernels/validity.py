@@ -52,7 +52,7 @@ def term_scale(scales: wp.array2d(dtype=float), row: int, t: int):
 
 
 @wp.func
-def term_scale(scales: float, row: int, t: int):
+def term_scale(scales: float, row: int, t: int):  # noqa: F811 - a Warp overload, chosen by argument type
     """Scale of every clearance term: `scales` itself (1.0 for plain clearances)."""
     return scales
 

@@ -6,9 +6,20 @@ import warp as wp
 def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
     """Load (compiling where the cache misses) all kernel modules of this package on `device`."""
     # importing a module registers its kernels with Warp
-    from . import (collision, ik, kinematics, optim, rollout, sampling, sdf_grad,  # noqa: F401
-                         trajopt_grad, validity)
-    from . import certify, rrt_connect, shortcut  # noqa: F401
+    from . import (  # noqa: F401  # noqa: F401
+        certify,
+        collision,
+        ik,
+        kinematics,
+        optim,
+        rollout,
+        rrt_connect,
+        sampling,
+        sdf_grad,
+        shortcut,
+        trajopt_grad,
+        validity,
+    )
 
     for dof in dofs:
         ik.ik_kernels(dof)

@@ -3,11 +3,11 @@ differences of an independent float64 reference (pytorch-kinematics FK + NumPy s
 
 import numpy as np
 import pytest
+import pytorch_kinematics as pk
 import torch
 import warp as wp
-
-import pytorch_kinematics as pk
 from conftest import random_configurations
+
 from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import kinematics as kin
 

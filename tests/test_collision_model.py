@@ -6,8 +6,8 @@ from __future__ import annotations
 import json
 
 import numpy as np
-
 from conftest import random_configurations
+
 from tiptop_warp.planning.motion.checker import CollisionChecker
 from tiptop_warp.planning.motion.trajopt import SphereModel, TrajOptConfig, lipschitz_bounds
 from tiptop_warp.planning.motion.trajopt.pipeline import TrajOptPipeline
@@ -64,7 +64,9 @@ def test_lipschitz_bounds_sphere_surface_motion(robot):
     u = rng.normal(size=(m.sphere_count, 3))
     local = m.sphere_local + m.sphere_radius[:, None] * u / np.linalg.norm(u, axis=1, keepdims=True)
     T, T2 = robot.fk(q)[:, m.sphere_link], robot.fk(q2)[:, m.sphere_link]  # [N, S, 4, 4]
-    world = lambda T: np.einsum("nsij,sj->nsi", T[..., :3, :3], local) + T[..., :3, 3]
+    def world(T):
+        return np.einsum("nsij,sj->nsi", T[..., :3, :3], local) + T[..., :3, 3]
+
     moved = np.linalg.norm(world(T2) - world(T), axis=-1).max(axis=1)
     assert (moved <= np.abs(q2 - q) @ L + 1e-6).all()
     # the walk's terms: joint 1 moves everything, so its bound is the largest

@@ -86,6 +86,7 @@ def test_joint_chain_folds_the_tcp_chain_exactly(robot_cpu):
 def test_joint_chain_rejects_joints_out_of_q_order():
     """A chain whose actuated joints are not q columns 0..dof-1 in order is refused with a named error."""
     import pytest
+
     from tiptop_warp.kernels import ik
     from tiptop_warp.kernels.kinematics import fold_chain
 

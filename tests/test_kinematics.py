@@ -3,11 +3,11 @@ central finite differences of the float64 reference."""
 
 import numpy as np
 import pytest
+import pytorch_kinematics as pk
 import torch
 import warp as wp
-
-import pytorch_kinematics as pk
 from conftest import random_configurations, rotation_angle
+
 from tiptop_warp.kernels import kinematics as kin
 
 

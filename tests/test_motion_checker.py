@@ -3,8 +3,8 @@ kernels of the robot model, a NumPy twin of every signed distance, and a slow pe
 
 import numpy as np
 import pytest
-
 from conftest import random_configurations
+
 from tiptop_warp.errors import InputError
 from tiptop_warp.planning.motion import checker as checker_module
 from tiptop_warp.planning.motion.checker import CollisionChecker

@@ -2,12 +2,12 @@
 
 import numpy as np
 import pytest
-
 from conftest import random_configurations
+
 from tiptop_warp.planning.motion import CollisionChecker
-from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.motion.problem import path_length
 from tiptop_warp.planning.motion.shortcut import remove_redundant, smooth
+from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
 
 

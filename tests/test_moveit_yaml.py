@@ -7,8 +7,12 @@ import pytest
 import yaml
 
 from tiptop_warp.errors import MoveItFormatError
-from tiptop_warp.planning.moveit_yaml import (dump_motion_plan_request, dump_planning_scene, load_motion_plan_request,
-                                              load_planning_scene)
+from tiptop_warp.planning.moveit_yaml import (
+    dump_motion_plan_request,
+    dump_planning_scene,
+    load_motion_plan_request,
+    load_planning_scene,
+)
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, SphereSet
 
 DATA = os.path.join(os.path.dirname(__file__), "data", "moveit")

@@ -5,6 +5,7 @@ by hand; this test fails when a new package folder is not in that list (it would
 """
 
 import os
+
 import tomllib
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -4,7 +4,6 @@ samplers equal the per-sample Trajectory.at_time reference."""
 
 import numpy as np
 import pytest
-
 from ruckig import InputParameter, Result, Ruckig, Trajectory
 
 from tiptop_warp.errors import InputError

@@ -9,14 +9,19 @@ import warp as wp
 
 wp.config.quiet = True
 
+from conftest import DEVICES, random_configurations  # noqa: E402
+
+from tiptop_warp.errors import InputError, JointLimitError  # noqa: E402
 from tiptop_warp.kernels import collision as col  # noqa: E402
 from tiptop_warp.kernels import kinematics as kin  # noqa: E402
 from tiptop_warp.kernels import optim, rollout  # noqa: E402
-from tiptop_warp.errors import InputError, JointLimitError  # noqa: E402
 from tiptop_warp.planning.motion.trajopt import (  # noqa: E402
-    SELF_CHECK_EXACT_BELOW, SphereModel, TrajectoryOptimizer, TrajOptConfig, self_collision_groups)
-
-from conftest import DEVICES, random_configurations  # noqa: E402
+    SELF_CHECK_EXACT_BELOW,
+    SphereModel,
+    TrajectoryOptimizer,
+    TrajOptConfig,
+    self_collision_groups,
+)
 
 TABLE = (np.array([0.6, 0.0, -0.02, 0, 0, 0, 1.0]), np.array([0.4, 0.5, 0.02]))  # top face at z = 0
 OBSTACLE = (np.array([0.5, 0.0, 0.15, 0, 0, 0, 1.0]), np.array([0.06, 0.06, 0.15]))  # 30 cm tall post
@@ -91,9 +96,9 @@ def test_self_collision_broadphase_matches_all_pairs(robot):
     """Grouped broadphase kernels vs the flat pair kernel of kernels/collision.py on random configurations."""
     q = random_configurations(robot, 64, seed=3)
     eta = 0.04
+    tables = self_collision_groups(SphereModel.of_robot(robot), len(robot.link_names), robot.collision)
     groups = [wp.array(a, dtype=t, device=robot.device)
-              for a, t in zip(self_collision_groups(SphereModel.of_robot(robot), len(robot.link_names), robot.collision),
-                              (wp.vec2i, int, wp.vec2i, wp.vec3, float))]
+              for a, t in zip(tables, (wp.vec2i, int, wp.vec2i, wp.vec3, float))]
     q_wp = wp.array(q.astype(np.float32), dtype=float, device=robot.device)
     link_pose = wp.zeros((len(q), len(robot.link_names)), dtype=wp.transform, device=robot.device)
     centres = wp.zeros((len(q), len(robot.sphere_radius)), dtype=wp.vec3, device=robot.device)

@@ -6,13 +6,12 @@ against central differences directly."""
 import numpy as np
 import pytest
 import warp as wp
+from conftest import DEVICES
+from test_trajopt import OBSTACLE, TABLE, TERMS, endpoints, make_world  # noqa: F401 (fixture)
 
 from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import sdf_grad
 from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig
-
-from conftest import DEVICES
-from test_trajopt import OBSTACLE, TABLE, TERMS, endpoints, make_world  # noqa: F401 (fixture)
 
 
 def every_kind_world(device):
@@ -165,6 +164,7 @@ def test_link_broadphase_world_gradient_equals_the_per_sphere_kernel(robot):
     """world_link_grad (a link's bound first) gives world_sphere_grad's centres and gradients exactly where the
     gradient is nonzero, on random configurations near every kind of primitive."""
     from conftest import random_configurations
+
     from tiptop_warp.kernels import kinematics as kin
     from tiptop_warp.kernels import trajopt_grad
 

@@ -5,12 +5,11 @@ update against a NumPy twin, and an escape from a local minimum that Adam alone 
 import numpy as np
 import pytest
 import warp as wp
+from conftest import DEVICES
+from test_trajopt import OBSTACLE, endpoints, make_world  # noqa: F401 (fixture)
 
 from tiptop_warp.kernels import sampling
 from tiptop_warp.planning.motion.trajopt import TrajectoryOptimizer, TrajOptConfig
-
-from conftest import DEVICES
-from test_trajopt import OBSTACLE, endpoints, make_world  # noqa: F401 (fixture)
 
 K, R, T, DOF, MODES = 2, 5, 9, 3, 3
 

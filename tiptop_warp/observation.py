@@ -165,7 +165,7 @@ class Observation:
         return path
 
     @classmethod
-    def load(cls, path: str | os.PathLike) -> "Observation":
+    def load(cls, path: str | os.PathLike) -> Observation:
         """Read a file written by `save` (fields are validated as on construction)."""
         path = os.fspath(path)
         try:

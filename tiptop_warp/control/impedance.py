@@ -45,7 +45,7 @@ class ImpedanceController:
         self.inertia_feedforward = inertia_feedforward
 
     @classmethod
-    def from_config(cls, config, **options) -> "ImpedanceController":
+    def from_config(cls, config, **options) -> ImpedanceController:
         """Gains and torque limits from a RobotConfig (robots/NAME/robot.toml)."""
         return cls(config.kp, config.kd, config.limits.torque, **options)
 

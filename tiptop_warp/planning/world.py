@@ -10,9 +10,9 @@ import dataclasses
 
 import numpy as np
 
+from tiptop_warp.errors import InputError
 from tiptop_warp.kernels.collision import CollisionWorld
 from tiptop_warp.kernels.poses import matrix_to_pose7
-from tiptop_warp.errors import InputError
 
 
 def _pose(T, name: str) -> np.ndarray:
@@ -125,17 +125,17 @@ class PlanningWorld:
         if dup:
             raise InputError(f"obstacle names must be unique, repeated: {sorted(dup)}")
 
-    def with_attached(self, attached: SphereSet | None) -> "PlanningWorld":
+    def with_attached(self, attached: SphereSet | None) -> PlanningWorld:
         return dataclasses.replace(self, attached=attached)
 
-    def without(self, *names: str) -> "PlanningWorld":
+    def without(self, *names: str) -> PlanningWorld:
         """The same world minus the named obstacles (e.g. the object about to be grasped)."""
         unknown = set(names) - {o.name for o in self.obstacles}
         if unknown:
             raise InputError(f"unknown obstacle(s) {sorted(unknown)}; obstacles are {[o.name for o in self.obstacles]}")
         return dataclasses.replace(self, obstacles=tuple(o for o in self.obstacles if o.name not in names))
 
-    def without_object(self, name: str) -> "PlanningWorld":
+    def without_object(self, name: str) -> PlanningWorld:
         """Drop obstacle `name` and its parts (obstacles named "name/..."), e.g. the object being carried."""
         keep = tuple(o for o in self.obstacles if o.name != name and not o.name.startswith(name + "/"))
         if len(keep) == len(self.obstacles):

@@ -172,7 +172,9 @@ class CollisionModel:
         np.maximum.at(reach, link, np.linalg.norm(local, axis=1) + radius)
         np.maximum.at(centre_reach, link, np.linalg.norm(local, axis=1))
         d = str(wp.get_device(device))
-        int_array = lambda x: wp.array(np.asarray(x, np.int32), dtype=int, device=d)
+        def int_array(x):
+            return wp.array(np.asarray(x, np.int32), dtype=int, device=d)
+
         spheres = col.robot_spheres(local, radius, start, count, bound_c, bound_r, device=d)
         return cls(
             sphere_link=link, sphere_local=local, sphere_radius=radius, link_sphere_start=start,

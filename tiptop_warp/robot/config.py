@@ -5,13 +5,12 @@ from __future__ import annotations
 import dataclasses
 import os
 import sys
-import tomllib
 
 import numpy as np
-
-from tiptop_warp.errors import RobotModelError, UnknownRobotError
+import tomllib
 
 import tiptop_warp.robots as _robots_pkg
+from tiptop_warp.errors import RobotModelError, UnknownRobotError
 
 ROBOTS_DIR = os.path.dirname(os.path.abspath(_robots_pkg.__file__))
 

@@ -11,11 +11,11 @@ import typing
 import numpy as np
 import warp as wp
 
+from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
 from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import ik as ik_kernels
 from tiptop_warp.kernels import kinematics as kin
 from tiptop_warp.kernels import poses
-from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
 from tiptop_warp.robot.collision_model import CollisionModel
 from tiptop_warp.robot.config import RobotConfig, load_config
 from tiptop_warp.robot.urdf import KinematicTree, parse_urdf

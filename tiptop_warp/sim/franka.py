@@ -8,8 +8,8 @@ import newton
 import numpy as np
 import warp as wp
 
-from tiptop_warp.robot.config import RobotConfig
 from tiptop_warp.errors import SceneError
+from tiptop_warp.robot.config import RobotConfig
 
 ARM_ARMATURE = 0.1  # [kg m^2] rotor inertia added to each arm joint (steadies explicit torque control)
 FINGER_KE = 400.0  # [N/m] finger position-drive stiffness

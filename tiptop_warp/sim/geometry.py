@@ -44,7 +44,7 @@ class OrientedBox:
         T[:3, :3], T[:3, 3] = self.rotation, self.centre
         return T
 
-    def transformed(self, T: np.ndarray) -> "OrientedBox":
+    def transformed(self, T: np.ndarray) -> OrientedBox:
         """This box moved by the rigid transform T (4, 4)."""
         return OrientedBox(T[:3, :3] @ self.centre + T[:3, 3], T[:3, :3] @ self.rotation, self.half)
 

@@ -15,8 +15,8 @@ import dataclasses
 
 import numpy as np
 
-from tiptop_warp.sim import geometry as geo
 from tiptop_warp.errors import SceneError
+from tiptop_warp.sim import geometry as geo
 from tiptop_warp.sim.specs import PLACEMENT_TOLERANCE, ObjectSpec, TableSpec, finite_floats
 
 RESERVED_NAMES = ("table",)
@@ -158,18 +158,18 @@ class SceneBuilder:
         self._q0: np.ndarray | None = None
         self._opening0 = 0.08
 
-    def table(self, **fields) -> "SceneBuilder":
+    def table(self, **fields) -> SceneBuilder:
         """Set the table; fields as TableSpec (size, top_z, centre_xy, texture, colour, friction)."""
         self._table = TableSpec(**fields)
         return self
 
-    def robot(self, q0=None, *, gripper_opening: float = 0.08) -> "SceneBuilder":
+    def robot(self, q0=None, *, gripper_opening: float = 0.08) -> SceneBuilder:
         """Initial arm configuration [rad] (None: the robot's q_home) and finger opening [m]."""
         self._q0, self._opening0 = q0, gripper_opening
         return self
 
     def _add(self, name, shape, size, *, xy, yaw=0.0, z=None, on=None, mass=0.1, friction=1.0,
-             colour=(0.6, 0.6, 0.6), category=None, texture=None, static=False, **extra) -> "SceneBuilder":
+             colour=(0.6, 0.6, 0.6), category=None, texture=None, static=False, **extra) -> SceneBuilder:
         who = f"object {name!r}"
         unknown = sorted(set(extra) - set(_INTERNAL_OPTIONS))
         if unknown:
@@ -185,26 +185,26 @@ class SceneBuilder:
         self._pending.append(_Pending(spec, xy, yaw, z, on))
         return self
 
-    def add_box(self, name: str, *, size, xy, **options) -> "SceneBuilder":
+    def add_box(self, name: str, *, size, xy, **options) -> SceneBuilder:
         """A box of full extents `size` (x, y, z) [m]."""
         return self._add(name, "box", size, xy=xy, **options)
 
-    def add_cylinder(self, name: str, *, radius: float, height: float, xy, **options) -> "SceneBuilder":
+    def add_cylinder(self, name: str, *, radius: float, height: float, xy, **options) -> SceneBuilder:
         """An upright cylinder of `radius` and `height` [m]."""
         return self._add(name, "cylinder", (radius, height), xy=xy, **options)
 
-    def add_sphere(self, name: str, *, radius: float, xy, **options) -> "SceneBuilder":
+    def add_sphere(self, name: str, *, radius: float, xy, **options) -> SceneBuilder:
         """A sphere of `radius` [m]."""
         return self._add(name, "sphere", (radius,), xy=xy, **options)
 
-    def add_mesh(self, name: str, path: str, *, xy, scale=1.0, **options) -> "SceneBuilder":
+    def add_mesh(self, name: str, path: str, *, xy, scale=1.0, **options) -> SceneBuilder:
         """A mesh from a trimesh-loadable file, scaled by `scale` (scalar or per axis); MuJoCo collides its
         convex hull."""
         return self._add(name, "mesh", (), xy=xy, mesh_path=path, mesh_scale=tuple(np.broadcast_to(scale, 3)),
                          **options)
 
     def add_tray(self, name: str, *, xy, size=(0.2, 0.15, 0.02), static: bool = True, mass: float = 0.3,
-                 **options) -> "SceneBuilder":
+                 **options) -> SceneBuilder:
         """A tray: a base plate with low rim walls, `size` (x, y, rim height) [m]; objects go on its base."""
         options.setdefault("category", "tray")
         return self._add(name, "tray", size, xy=xy, static=static, mass=mass, is_container=True, **options)

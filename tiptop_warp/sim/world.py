@@ -12,11 +12,10 @@ import newton
 import numpy as np
 import warp as wp
 
-from tiptop_warp.errors import InputError
+from tiptop_warp.errors import InputError, SceneError, SimulationError
 from tiptop_warp.robot.config import RobotConfig
 from tiptop_warp.sim.assembly import ObjectHandles, add_object, add_table
 from tiptop_warp.sim.dynamics import ArmDynamics
-from tiptop_warp.errors import SceneError, SimulationError
 from tiptop_warp.sim.franka import add_franka
 from tiptop_warp.sim.readout import WorldReadout
 from tiptop_warp.sim.scene import SceneSpec
@@ -110,7 +109,7 @@ class SimWorld(WorldReadout):
                             enumerate(self.solver.mjc_geom_to_newton_shape.numpy()[0]) if s >= 0}
 
     @property
-    def state(self) -> "newton.State":
+    def state(self) -> newton.State:
         """The current Newton state (the two state buffers swap every step: don't keep a reference)."""
         return self._state
 

@@ -42,8 +42,8 @@ import dataclasses
 
 import numpy as np
 
-from tiptop_warp.kernels import validity as kv
 from tiptop_warp.errors import InputError
+from tiptop_warp.kernels import validity as kv
 from tiptop_warp.planning.motion.checker_buffers import Buffers, kernel_buffers, shared_buffers
 from tiptop_warp.planning.motion.checker_tables import RobotTables, robot_tables  # noqa: F401  (RobotTables re-exported)
 from tiptop_warp.planning.motion.host_kinematics import tcp_positions  # noqa: F401  (re-exported)

@@ -16,7 +16,6 @@ import weakref
 import numpy as np
 import warp as wp
 
-
 MIN_SAMPLES, MIN_EDGES = 1 << 13, 1 << 10  # smallest device buffers [configurations], [edges]
 
 

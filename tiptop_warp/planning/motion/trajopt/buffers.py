@@ -80,7 +80,7 @@ class Arena:
                        for off, (dtype, shape) in zip(offsets, specs)]
 
     @staticmethod
-    def view(arena: "Arena", first: int, last: int) -> wp.array:
+    def view(arena: Arena, first: int, last: int) -> wp.array:
         """Floats spanning arrays first .. last - 1 (with their alignment padding)."""
         end = arena.offsets[last] if last < len(arena.offsets) else arena.buffer.shape[0] * 4
         return wp.array(ptr=arena.buffer.ptr + arena.offsets[first], dtype=float,

@@ -96,7 +96,7 @@ class TrajOptConfig:
     graph_chunk: int = 10
 
     @classmethod
-    def for_device(cls, device: str, **overrides) -> "TrajOptConfig":
+    def for_device(cls, device: str, **overrides) -> TrajOptConfig:
         """Defaults for a device: the CPU defaults, or more seeds / waypoints / iterations on CUDA."""
         if wp.get_device(device).is_cuda:
             overrides = {"seeds": 32, "waypoints": 24, "iterations": 60, "check_every": 10, "graph_chunk": 10,

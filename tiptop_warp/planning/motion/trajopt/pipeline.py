@@ -15,13 +15,10 @@ import dataclasses
 import numpy as np
 import warp as wp
 
+from tiptop_warp.errors import InputError
 from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import kinematics as kin
-from tiptop_warp.kernels import optim
-from tiptop_warp.kernels import rollout
-from tiptop_warp.kernels import sampling
-from tiptop_warp.kernels import trajopt_grad
-from tiptop_warp.errors import InputError
+from tiptop_warp.kernels import optim, rollout, sampling, trajopt_grad
 from tiptop_warp.planning.motion.trajopt.buffers import Arena, alias, padded_world
 from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.trajopt.spheres import SphereModel, lipschitz_bounds, self_collision_groups
@@ -301,7 +298,7 @@ class TrajOptPipeline:
                                    w_vel=c.velocity_weight, w_acc=c.acceleration_weight, w_jerk=c.jerk_weight,
                                    w_limit=c.limit_weight, limit_margin=c.limit_margin, x_grad=self.x.grad)
 
-    def _sampler(self) -> "TrajOptPipeline":
+    def _sampler(self) -> TrajOptPipeline:
         """The pipeline that costs the rollouts: same robot spheres and world, K * R seeds (made on first use)."""
         if self._sampler_pipeline is None:
             c = self.config

@@ -10,7 +10,7 @@ this pulls the seeds out of the walls that the first round was stuck in.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 

@@ -32,12 +32,12 @@ class SphereModel:
         return len(self.radius)
 
     @classmethod
-    def of_robot(cls, robot) -> "SphereModel":
+    def of_robot(cls, robot) -> SphereModel:
         """The robot's collision-model spheres and self-collision sphere pairs (the model's own arrays)."""
         m = robot.collision
         return cls(m.sphere_link, m.sphere_local, m.sphere_radius, m.self_sphere_pairs)
 
-    def with_attached(self, robot, centres: np.ndarray, radii: np.ndarray) -> "SphereModel":
+    def with_attached(self, robot, centres: np.ndarray, radii: np.ndarray) -> SphereModel:
         """Adds spheres on the TCP link, paired with the spheres of every link that is not rigid with the TCP
         (the collision model's held-object links: the hand, fingers and last link hold the object)."""
         extra = robot.collision.held_pairs(self.count, len(radii))
