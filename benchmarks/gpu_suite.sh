@@ -28,5 +28,6 @@ fi
 if [[ $phase == tests || $phase == all ]]; then
   run "$py" -m pytest -q -rs -k cuda tests/test_kinematics.py tests/test_collision.py tests/test_ik.py \
     tests/test_motion_checker.py tests/test_trajopt.py tests/test_trajopt_grad.py tests/test_trajopt_sampling.py \
+    tests/test_rrt_kernel.py tests/test_collision_model.py \
     2>&1 | tee "$out/tests.log"
 fi

@@ -98,26 +98,37 @@ def test_optimizers_live_and_die_with_their_robot():
     assert gone() is None  # no global table keeps the robot (or its buffers) alive
 
 
-@pytest.fixture
-def published_problem(tmp_path):
-    """table_under_pick_panda/0092 of the published MotionBenchMaker set: a goal under the table that the
-    optimizer's own seeds reach only through the table top."""
-    names = [f"problems/table_under_pick_panda/{kind}0092.yaml" for kind in ("scene", "request")]
+def _published(tmp_path, number: str) -> list[str]:
+    """(scene, request) paths of table_under_pick_panda/NUMBER of the published MotionBenchMaker set."""
+    names = [f"problems/table_under_pick_panda/{kind}{number}.yaml" for kind in ("scene", "request")]
     with tarfile.open(MBM) as tar:
         for name in names:
             tar.extract(name, tmp_path, filter="data")
     return [str(tmp_path / n) for n in names]
 
 
+@pytest.fixture
+def published_problem(tmp_path):
+    """table_under_pick_panda/0092: a goal under the table, its retract chain backs out of the pocket."""
+    return _published(tmp_path, "0092")
+
+
+@pytest.fixture
+def narrow_problem(tmp_path):
+    """table_under_pick_panda/0005: a goal under the table that the optimizer's own seeds (no retries) do not
+    reach with 12 or 4 waypoints on the 178-sphere model (0092 was such a goal on the 79-sphere model)."""
+    return _published(tmp_path, "0005")
+
+
 @pytest.mark.parametrize("waypoints", [12, 4])
-def test_guided_round_solves_a_published_narrow_passage(published_problem, waypoints):
+def test_guided_round_solves_a_published_narrow_passage(narrow_problem, waypoints):
     """With 4 waypoints the guide has more vertices than the optimizer has waypoints: the guided round then
     runs on an optimizer with room for every vertex."""
     from tiptop_warp.robot import load_robot
 
     robot = load_robot("franka_panda", device="cpu")  # its own: the request sets the gripper opening
-    world = load_planning_scene(published_problem[0])
-    request = load_motion_plan_request(published_problem[1], robot)
+    world = load_planning_scene(narrow_problem[0])
+    request = load_motion_plan_request(narrow_problem[1], robot)
     robot.set_gripper_opening(request.gripper_opening)
     qs, qg = request.q_start, request.q_goal
     with pytest.raises(NoPathError):  # the same rounds without the guide find no way
