@@ -151,9 +151,9 @@ class PlanningWorld:
             spheres.extend(zip(s.centres, s.radii))
         cylinders = [o for o in self.obstacles if isinstance(o, Cylinder)]
         return CollisionWorld.from_numpy(
-            boxes=(np.array([matrix_to_pose7(b.pose) for b in boxes]).reshape(-1, 7),
+            boxes=(matrix_to_pose7(np.array([b.pose for b in boxes]).reshape(-1, 4, 4)),
                    np.array([0.5 * b.size for b in boxes]).reshape(-1, 3)),
             spheres=(np.array([c for c, _ in spheres]).reshape(-1, 3), np.array([r for _, r in spheres])),
-            cylinders=(np.array([matrix_to_pose7(c.pose) for c in cylinders]).reshape(-1, 7),
+            cylinders=(matrix_to_pose7(np.array([c.pose for c in cylinders]).reshape(-1, 4, 4)),
                        np.array([c.radius for c in cylinders]), np.array([0.5 * c.height for c in cylinders])),
             device=device)
