@@ -380,3 +380,15 @@ def test_rest_to_rest_samples_lie_on_the_polyline(robot_cpu):
         assert on_polyline(off, path)
         if n > 2:
             assert not on_polyline(time_parameterize(path, lim, dt=0.002, blend=True).positions, path)
+
+
+@pytest.mark.parametrize("obstacles, message", [(("wall",), "obstacle 0 is a str"), ("wall", "tuple of Box"),
+                                                ((TABLE, 3), "obstacle 1 is a int"), (None, "tuple of Box")])
+def test_a_world_of_non_obstacles_is_named(obstacles, message):
+    with pytest.raises(InputError, match=message):
+        PlanningWorld(obstacles)
+
+
+def test_plan_motion_names_a_world_that_is_not_one(robot_cpu, pair):
+    with pytest.raises(InputError, match="world must be a PlanningWorld, got str"):
+        plan_motion(robot_cpu, "world", *pair)

@@ -120,6 +120,16 @@ class PlanningWorld:
     attached: SphereSet | None = None
 
     def __post_init__(self):
+        if isinstance(self.obstacles, (str, bytes)) or not isinstance(self.obstacles, (tuple, list)):
+            raise InputError(f"obstacles must be a tuple of Box / Sphere / Cylinder / SphereSet, got "
+                             f"{type(self.obstacles).__name__}")
+        object.__setattr__(self, "obstacles", tuple(self.obstacles))
+        for k, o in enumerate(self.obstacles):
+            if not isinstance(o, (Box, Sphere, Cylinder, SphereSet)):
+                raise InputError(f"obstacle {k} is a {type(o).__name__}, not a Box / Sphere / Cylinder / SphereSet")
+        if self.attached is not None and not isinstance(self.attached, SphereSet):
+            raise InputError(f"attached must be a SphereSet (spheres in the TCP frame) or None, got "
+                             f"{type(self.attached).__name__}")
         names = [o.name for o in self.obstacles]
         dup = {n for n in names if names.count(n) > 1}
         if dup:

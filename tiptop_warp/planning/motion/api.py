@@ -118,6 +118,10 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, request: MotionOpt
     req = MotionOptions.from_keywords(request, **options) if options or request is None else request
     if not isinstance(req, MotionOptions):
         raise InputError(f"request must be a MotionOptions, got {type(req).__name__}")
+    if not isinstance(world, PlanningWorld):
+        raise InputError(f"world must be a PlanningWorld, got {type(world).__name__}")
+    if checker is not None and not isinstance(checker, CollisionChecker):
+        raise InputError(f"checker must be a CollisionChecker, got {type(checker).__name__}")
     qs, qg = endpoint_configuration(robot, q_start, "start"), endpoint_configuration(robot, q_goal, "goal")
     check_planner_options(req.planner, req.planner_options, robot.device)
     if checker is None:
