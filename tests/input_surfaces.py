@@ -162,7 +162,29 @@ def feed_robot_ik(data, robot):
     robot.ik(data, num_seeds=2, max_iters=3)
 
 
+# ------------------------------------------------------------------------------------------ planning world
+pose_values = json_values | st.lists(st.lists(finite_or_not, min_size=4, max_size=4), min_size=4, max_size=4)
+obstacle_args = st.tuples(st.sampled_from(["box", "sphere", "cylinder", "raw"]), scalars | st.just("o"),
+                          pose_values, builder_values | st.just((0.1, 0.2, 0.3)))
+
+
+def feed_world(args, robot):
+    from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere
+
+    kind, name, pose, size = args
+    if kind == "box":
+        obstacle = Box(name, pose, size)
+    elif kind == "sphere":
+        obstacle = Sphere(name, size, pose)
+    elif kind == "cylinder":
+        obstacle = Cylinder(name, pose, radius=size, height=name)
+    else:
+        obstacle = size  # anything at all in the obstacle list
+    PlanningWorld((obstacle,)).collision_world()
+
+
 SURFACES = {  # name -> (strategy, feed(input, robot))
+    "planning world obstacles": (obstacle_args, feed_world),
     "robot.fk": (robot_arrays, feed_robot_fk),
     "robot.ik": (robot_arrays, feed_robot_ik),
     "plan JSON (plan_from_dict + check_plan_limits)": (plan_inputs, feed_plan),

@@ -15,20 +15,42 @@ from tiptop_warp.kernels.collision import CollisionWorld
 from tiptop_warp.kernels.poses import matrix_to_pose7
 
 
+def _numbers(values, name: str, what: str) -> np.ndarray:
+    """`values` as a float64 array; InputError naming the obstacle for strings, booleans, ragged or non-numeric
+    values (numpy would read "0.1" or True as numbers, or raise from deep inside)."""
+    raw = np.asarray(values, dtype=object) if not isinstance(values, np.ndarray) else values
+    if raw.dtype == object and any(isinstance(v, (str, bytes, bool)) for v in np.ravel(raw)):
+        raise InputError(f"obstacle {_shown(name)}: {what} must be numbers")
+    try:
+        return np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"obstacle {_shown(name)}: {what} must be numbers of a regular shape") from None
+
+
+def _shown(name) -> str:
+    return repr(name) if len(repr(name)) <= 40 else repr(name)[:37] + "..."
+
+
+def _name(name) -> str:
+    if not isinstance(name, str) or not name:
+        raise InputError(f"obstacle names must be non-empty strings, got {_shown(name)}")
+    return name
+
+
 def _pose(T, name: str) -> np.ndarray:
-    T = np.asarray(T, dtype=np.float64)
+    T = _numbers(T, name, "pose")
     if T.shape != (4, 4) or not np.isfinite(T).all():
         raise InputError(f"obstacle {name!r}: pose must be a finite 4x4 matrix, got shape {T.shape}")
     R = T[:3, :3]
-    if np.abs(R @ R.T - np.eye(3)).max() > 1e-4 or np.linalg.det(R) < 0:
-        raise InputError(f"obstacle {name!r}: pose rotation is not a rotation matrix")
+    if np.abs(R @ R.T - np.eye(3)).max() > 1e-4 or np.linalg.det(R) < 0 or np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-9:
+        raise InputError(f"obstacle {name!r}: pose is not a rigid transform (rotation, bottom row [0, 0, 0, 1])")
     return T
 
 
 def _positive(values, n: int, name: str, what: str) -> np.ndarray:
-    v = np.asarray(values, dtype=np.float64).reshape(-1)
+    v = _numbers(values, name, what).reshape(-1)
     if v.shape != (n,) or not np.isfinite(v).all() or (v <= 0).any():
-        raise InputError(f"obstacle {name!r}: {what} must be {n} positive number(s), got {values}")
+        raise InputError(f"obstacle {name!r}: {what} must be {n} positive number(s), got {str(values)[:60]}")
     return v
 
 
@@ -41,6 +63,7 @@ class Box:
     size: np.ndarray
 
     def __post_init__(self):
+        _name(self.name)
         object.__setattr__(self, "pose", _pose(self.pose, self.name))
         object.__setattr__(self, "size", _positive(self.size, 3, self.name, "box size"))
 
@@ -54,7 +77,8 @@ class Sphere:
     radius: float
 
     def __post_init__(self):
-        c = np.asarray(self.centre, dtype=np.float64)
+        _name(self.name)
+        c = _numbers(self.centre, self.name, "centre")
         if c.shape != (3,) or not np.isfinite(c).all():
             raise InputError(f"obstacle {self.name!r}: centre must be 3 finite numbers")
         object.__setattr__(self, "centre", c)
@@ -71,6 +95,7 @@ class Cylinder:
     height: float
 
     def __post_init__(self):
+        _name(self.name)
         object.__setattr__(self, "pose", _pose(self.pose, self.name))
         r, h = _positive([self.radius, self.height], 2, self.name, "cylinder radius and height")
         object.__setattr__(self, "radius", float(r))
@@ -87,7 +112,11 @@ class SphereSet:
     radii: np.ndarray
 
     def __post_init__(self):
-        c = np.asarray(self.centres, dtype=np.float64).reshape(-1, 3)
+        _name(self.name)
+        c = _numbers(self.centres, self.name, "centres")
+        if c.size % 3:
+            raise InputError(f"sphere set {self.name!r}: centres must be rows of 3 numbers, got shape {c.shape}")
+        c = c.reshape(-1, 3)
         r = _positive(self.radii, len(c), self.name, "sphere radii")
         if len(c) == 0 or not np.isfinite(c).all():
             raise InputError(f"sphere set {self.name!r}: needs at least one finite centre")
