@@ -194,15 +194,19 @@ SURFACES = {  # name -> (strategy, feed(input, robot))
 }
 
 
+MAX_MESSAGE = 400  # characters: an error message names the problem, it does not print the input back
+
+
 def outcome(feed, value, robot) -> str:
-    """'valid', 'named error' (a TiptopError) or 'other: TypeName' for one input."""
+    """'valid', 'named error' (a TiptopError with a short message), 'long message (N characters)' or
+    'other: TypeName' for one input."""
     from tiptop_warp.errors import TiptopError
 
     try:
         with np.errstate(all="ignore"):
             feed(value, robot)
-    except TiptopError:
-        return "named error"
+    except TiptopError as e:
+        return "named error" if len(str(e)) <= MAX_MESSAGE else f"long message ({len(str(e))} characters)"
     except Exception as e:  # noqa: BLE001 - the outcome being counted
         return f"other: {type(e).__name__}"
     return "valid"

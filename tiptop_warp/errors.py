@@ -1,6 +1,18 @@
 """Typed exceptions. Each says what was wrong in words a user can act on."""
 
 
+def short(value) -> str:
+    """`value` as an error message shows it: numbers with 6 significant digits, anything else cut to 40
+    characters (a message names the problem; it does not print a 300-digit input back)."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        try:
+            return f"{float(value):.6g}"
+        except OverflowError:  # an int beyond float range
+            pass
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
 class TiptopError(Exception):
     """Base class of every error this package raises on purpose."""
 

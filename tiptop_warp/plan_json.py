@@ -17,7 +17,7 @@ import os
 
 import numpy as np
 
-from tiptop_warp.errors import PlanFormatError
+from tiptop_warp.errors import PlanFormatError, short
 from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
 
 VERSION = "1.0.0"
@@ -119,7 +119,7 @@ def plan_from_dict(data, dof: int = 7) -> Plan:
     if not isinstance(data, dict):
         raise PlanFormatError("a plan must be a JSON object")
     if data.get("version") != VERSION:
-        raise PlanFormatError(f"unsupported plan version {data.get('version')!r}; expected {VERSION!r}")
+        raise PlanFormatError(f"unsupported plan version {short(data.get('version'))}; expected {VERSION!r}")
     q_init = _matrix(data.get("q_init"), "q_init", dof, ndim=1)
     if not isinstance(data.get("steps"), list):
         raise PlanFormatError("plan has no 'steps' list")

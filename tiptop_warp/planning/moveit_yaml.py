@@ -32,7 +32,7 @@ import os
 import numpy as np
 import yaml
 
-from tiptop_warp.errors import InputError, MoveItFormatError
+from tiptop_warp.errors import InputError, MoveItFormatError, short
 from tiptop_warp.kernels.poses import matrix_to_pose7, pose7_to_matrix
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, SphereSet
 
@@ -175,7 +175,7 @@ def load_planning_scene(source) -> PlanningWorld:
             kind = _get(prim, "type", pw)
             kind = PRIMITIVE_CODES.get(kind, kind) if isinstance(kind, int) else str(kind).lower()
             if kind not in DIMENSIONS:
-                raise MoveItFormatError(f"{pw}: unknown primitive type {prim['type']!r} "
+                raise MoveItFormatError(f"{pw}: unknown primitive type {short(prim['type'])} "
                                         f"(supported: {', '.join(DIMENSIONS)})")
             dims = _get(prim, "dimensions", pw, list)
             if len(dims) != DIMENSIONS[kind]:

@@ -163,7 +163,7 @@ class Robot:
                 row, col = np.argwhere(outside)[0]
                 raise JointLimitError(
                     f"{outside.any(axis=1).sum()} configuration(s) outside the joint limits, first: row {row}, "
-                    f"{self.joint_names[col]} = {q[row, col]:.4f} rad not in "
+                    f"{self.joint_names[col]} = {q[row, col]:.4g} rad not in "
                     f"[{self.joint_limits.lower[col]:.4f}, {self.joint_limits.upper[col]:.4f}]")
         return q.astype(np.float32)
 

@@ -15,7 +15,7 @@ import dataclasses
 
 import numpy as np
 
-from tiptop_warp.errors import SceneError
+from tiptop_warp.errors import SceneError, short
 from tiptop_warp.sim import geometry as geo
 from tiptop_warp.sim.specs import PLACEMENT_TOLERANCE, ObjectSpec, TableSpec, finite_floats
 
@@ -170,7 +170,7 @@ class SceneBuilder:
 
     def _add(self, name, shape, size, *, xy, yaw=0.0, z=None, on=None, mass=0.1, friction=1.0,
              colour=(0.6, 0.6, 0.6), category=None, texture=None, static=False, **extra) -> SceneBuilder:
-        who = f"object {name!r}"
+        who = f"object {short(name)}"
         unknown = sorted(set(extra) - set(_INTERNAL_OPTIONS))
         if unknown:
             raise SceneError(f"{who}: unknown option(s) {', '.join(unknown)}; options: {', '.join(OBJECT_OPTIONS)}")

@@ -13,7 +13,7 @@ import math
 import numbers
 from collections.abc import Callable, Mapping
 
-from tiptop_warp.errors import InputError, PlannerUnavailableError
+from tiptop_warp.errors import InputError, PlannerUnavailableError, short
 from tiptop_warp.planning.motion.endpoints import REPAIR_THRESHOLD
 from tiptop_warp.planning.motion.registry import auto_order, get_planner
 
@@ -22,14 +22,6 @@ MAX_SEED = 2**32 - 1  # seeds reach Warp kernels as 32-bit unsigned integers
 MAX_TIME_BUDGET = 3600.0  # [s] one motion query; a larger budget is a typo (and an infeasible query would hang)
 MAX_MARGIN = 0.5  # [m] clearance larger than the arm's reach is a typo
 DT_RANGE = (1e-4, 1.0)  # [s] trajectory sample period: 0.1 ms keeps a long motion's samples in the 1e5s
-
-
-def short(value) -> str:
-    """`value` for an error message: numbers with 6 significant digits, anything else cut to 40 characters."""
-    if isinstance(value, numbers.Real) and not isinstance(value, bool):
-        return f"{float(value):.6g}"
-    text = repr(value)
-    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def _real(value) -> bool:
