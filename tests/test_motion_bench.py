@@ -148,3 +148,41 @@ def test_problem_folder_that_is_missing_or_a_file(tmp_path, capsys):
         find_problems(str(tmp_path / "f.yaml"))
     assert main(["motion-bench", str(tmp_path / "missing")]) == 2
     assert "no folder" in capsys.readouterr().err
+
+
+def test_one_bad_problem_does_not_stop_the_benchmark(tmp_path):
+    """A published-layout folder (no index) where one scene is binary junk: that problem is recorded as failed
+    with the loader's named error, and the next one is still planned."""
+    import shutil
+
+    from tiptop_warp.planning.motion.bench import run_bench
+
+    family = tmp_path / "table_pick"
+    family.mkdir()
+    for k, name in (("0001", "0001"), ("0002", "0002")):
+        shutil.copy(os.path.join(PROBLEMS, "table_pick", f"scene{name}.yaml"), family / f"scene{k}.yaml")
+        shutil.copy(os.path.join(PROBLEMS, "table_pick", f"request{name}.yaml"), family / f"request{k}.yaml")
+    (family / "scene0001.yaml").write_bytes(b"\xff\xfe\x00\x01 not yaml")
+    result = run_bench(str(tmp_path), planner="rrtc")
+    by_name = {r["name"]: r for r in result["problems"]}
+    assert not by_name["table_pick/0001"]["success"]
+    assert by_name["table_pick/0001"]["error"] == "MoveItFormatError"
+    assert "not a text file" in by_name["table_pick/0001"]["message"]
+    assert by_name["table_pick/0002"]["success"]
+
+
+def test_replay_refuses_a_10000_s_plan_before_building_a_scene(tmp_path, monkeypatch):
+    """The plan that hung `tiptop-warp replay` (dt 10000 s on two samples) is refused by its limits check;
+    nothing is simulated (the episode runner would fail the test if it were reached)."""
+    import tiptop_warp.pipeline as pipeline
+    from tiptop_warp.errors import PlanFormatError
+    from tiptop_warp.scenario import replay_plan
+
+    q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
+    path = tmp_path / "long.json"
+    path.write_text(json.dumps({"version": "1.0.0", "q_init": q, "steps": [
+        {"type": "trajectory", "label": "wait", "dt": 10000, "positions": [q, q], "velocities": [[0] * 7] * 2}]}))
+    monkeypatch.setattr(pipeline, "run_scripted_episode", lambda *a, **k: pytest.fail("a scene was simulated"))
+    with pytest.raises(PlanFormatError, match="lasts 1e\\+04 s"):
+        replay_plan(str(path))
+    assert main(["replay", str(path)]) == 2
