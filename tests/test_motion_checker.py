@@ -209,3 +209,25 @@ def test_bare_robot_lipschitz_bound_and_host_tcp_positions(robot):
     np.testing.assert_allclose(bare.lipschitz, [1.143, 1.143, 0.827, 0.744, 0.351, 0.351, 0.263], atol=0.005)
     q = random_configurations(robot, 200, seed=12)
     np.testing.assert_allclose(tcp_positions(robot, q), robot.tcp_pose(q)[:, :3, 3], atol=3e-6)
+
+
+def test_exact_below_is_exact_under_its_cutoff_and_a_lower_bound_above(robot_cpu):
+    """check_paths(exact=True, exact_below=c): below margin + c the clearance equals the fully exact one; above
+    it the value reported is margin + c, a lower bound of the exact clearance; validity is the same."""
+    from tiptop_warp.planning.world import Box
+
+    pose = np.eye(4)
+    pose[:3, 3] = (0.5, 0.0, 0.3)
+    world = PlanningWorld((Box("post", pose, (0.1, 0.1, 0.6)),))
+    checker = CollisionChecker(robot_cpu, world, margin=0.002)
+    rng = np.random.default_rng(5)
+    lim = robot_cpu.joint_limits
+    paths = [rng.uniform(lim.lower, lim.upper, (rng.integers(1, 3), 7)) for _ in range(200)]
+    full = checker.check_paths(paths, exact=True)
+    for cut in (0.03, 0.05):  # random arms stay within about 7 cm of themselves (self-collision pairs)
+        fast = checker.check_paths(paths, exact=True, exact_below=cut)
+        np.testing.assert_array_equal(fast.valid, full.valid)
+        near = full.clearance < 0.002 + cut
+        assert near.any() and (~near).any()  # both cases occur
+        np.testing.assert_allclose(fast.clearance[near], full.clearance[near], atol=1e-6)
+        np.testing.assert_allclose(fast.clearance[~near], 0.002 + cut, atol=1e-6)

@@ -35,6 +35,7 @@ from tiptop_warp.planning.timing import time_parameterize
 from tiptop_warp.planning.world import PlanningWorld
 from tiptop_warp.types import TrajectoryStep
 
+EXACT_BELOW = 0.1  # [m] MotionResult.min_clearance is exact below margin + this, reported as that value above
 
 @dataclasses.dataclass(frozen=True)
 class Attempt:
@@ -57,9 +58,10 @@ class MotionResult:
         planning_time: seconds from the call to a shortcut path [s] (the planner's own path validated).
         timing_time: seconds of Ruckig timing plus the final validation of the path and the timed samples [s].
         path_length: joint-space length of the timed motion [rad]; tcp_path_length: TCP distance travelled [m].
-        min_clearance: smallest clearance [m] over the final validation's samples: the path and the straight
-            pieces between the timed samples at the validation resolution (the escape segment of a repaired
-            start excluded).
+        min_clearance: smallest clearance [m] over the final validation's samples: the path (and, for blended
+            or planner-timed motions, the straight pieces between the timed samples) at the validation
+            resolution, the escape segment of a repaired start excluded; exact below margin + EXACT_BELOW
+            (0.1 m), and equal to that where the motion stays farther from everything.
         repairs: endpoints moved out of collision; attempts: every planner tried, in order.
         stats: planner numbers (iterations, nodes, ...) plus the checker's kernel passes (launches),
             configurations checked and host-device copies (transfers) of this call.
@@ -270,11 +272,13 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     planner_timed = out.trajectory is not None
     traj = out.trajectory if planner_timed else timing(out.blend)
     if not planner_timed and not out.blend and on_polyline(traj.positions, path):
-        path_check = known if known is not None else checker.check_paths([path], exact=True)
+        path_check = known if known is not None else checker.check_paths([path], exact=True,
+                                                                          exact_below=EXACT_BELOW)
         if not path_check.valid[0]:
             return None, "the path failed validation at the checker's resolution"
         return _Timed(traj, float(path_check.clearance[0])), None
-    check = checker.check_paths([traj.positions] if known is not None else [path, traj.positions], exact=True)
+    check = checker.check_paths([traj.positions] if known is not None else [path, traj.positions], exact=True,
+                                exact_below=EXACT_BELOW)
     path_check = known if known is not None else check
     if not planner_timed and not path_check.valid[0]:
         return None, "the path failed validation at the checker's resolution"
@@ -284,7 +288,7 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
         if on_polyline(traj.positions, path):
             samples_ok, samples_clearance = True, float(path_check.clearance[0])
         else:
-            check = checker.check_paths([traj.positions], exact=True)
+            check = checker.check_paths([traj.positions], exact=True, exact_below=EXACT_BELOW)
             samples_ok, samples_clearance = bool(check.valid[0]), float(check.clearance[0])
     if not samples_ok:
         return None, "the timed trajectory failed validation at the checker's resolution"
@@ -321,7 +325,7 @@ def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionCh
     if out.trajectory is not None:
         return out, None
     final = not _smoothed(out, smooth)  # then its exact clearance is the result's
-    check = checker.check_paths([path], exact=final)
+    check = checker.check_paths([path], exact=final, exact_below=EXACT_BELOW)
     if not check.valid[0]:
         raise MotionPlanningError(f"{name}: the returned path failed validation at the checker's resolution")
     return out, check if final else None

@@ -301,7 +301,7 @@ class CollisionChecker:
         return np.arange(n_e) < fail[group_ids]
 
     # ------------------------------------------------------------------ polylines
-    def check_paths(self, paths, *, exact: bool = False) -> PathCheck:
+    def check_paths(self, paths, *, exact: bool = False, exact_below: float | None = None) -> PathCheck:
         """Validity and minimum clearance of joint polylines [M_i, dof] at the validation resolution, all
         their samples (`dense_samples`) checked in one kernel pass with one upload and one download.
 
@@ -310,13 +310,18 @@ class CollisionChecker:
             exact: exact minimum clearances (about a third more work per sample on the CPU); otherwise
                 the kernel skips links that cannot come closer than the margin and stops a configuration at
                 its first clearance <= margin.
+            exact_below: with `exact`, clearances are exact only below margin + exact_below [m] and reported
+                as that value where they are larger (a lower bound): links farther than that are not opened,
+                which on the published problems halves the work per sample. None: exact everywhere.
         """
         dense = [self.dense_samples(p) for p in paths]
         counts = np.array([len(x) for x in dense])
         inside = np.array([self.robot.within_limits(self._configurations(p)).all() for p in paths])
         big = float(kv.BIG)
-        c = self._check(np.concatenate(dense), threshold=-big if exact else self.margin,
-                        cutoff=big if exact else self.margin)
+        cutoff = (big if exact_below is None else self.margin + float(exact_below)) if exact else self.margin
+        c = self._check(np.concatenate(dense), threshold=-big if exact else self.margin, cutoff=cutoff)
+        if exact and exact_below is not None:  # unopened bounds leave best above the cutoff: a lower bound
+            c = np.minimum(c, np.float32(cutoff))
         clearance = np.minimum.reduceat(c, np.concatenate([[0], np.cumsum(counts)[:-1]]))
         return PathCheck(inside & (clearance > np.float32(self.margin)), clearance, counts)
 
