@@ -6,8 +6,8 @@ from __future__ import annotations
 import errno
 import os
 
-from tiptop_warp.errors import InputError
-from tiptop_warp.planning.motion.options import MAX_MARGIN, MAX_SEED, MAX_TIME_BUDGET, check_int, check_number, short
+from tiptop_warp.errors import InputError, short
+from tiptop_warp.planning.motion.options import MAX_MARGIN, MAX_SEED, MAX_TIME_BUDGET, check_int, check_number
 
 
 def check_writable(path: str, option: str) -> None:

@@ -148,8 +148,7 @@ def _step(raw, k: int, dof: int):
         return GripperStep(label, raw["action"])
     dt = raw.get("dt")
     if not _positive_seconds(dt):
-        shown = repr(dt) if len(repr(dt)) <= 40 else repr(dt)[:37] + "..."
-        raise PlanFormatError(f"{where} ({label!r}): dt must be a positive number of seconds, got {shown}")
+        raise PlanFormatError(f"{where} ({label!r}): dt must be a positive number of seconds, got {short(dt)}")
     pos = _matrix(raw.get("positions"), f"{where} positions", dof)
     vel = _matrix(raw.get("velocities"), f"{where} velocities", dof)
     if pos.shape != vel.shape:

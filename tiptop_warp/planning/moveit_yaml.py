@@ -87,8 +87,7 @@ def _number(v, where: str) -> float:
     except OverflowError:  # an int too large for a float
         x = None
     if x is None or not np.isfinite(x):
-        shown = repr(v) if len(repr(v)) <= 40 else repr(v)[:37] + "..."
-        raise MoveItFormatError(f"{where}: expected a finite number, got {shown}")
+        raise MoveItFormatError(f"{where}: expected a finite number, got {short(v)}")
     return x
 
 

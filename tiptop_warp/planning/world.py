@@ -10,7 +10,7 @@ import dataclasses
 
 import numpy as np
 
-from tiptop_warp.errors import InputError
+from tiptop_warp.errors import InputError, short
 from tiptop_warp.kernels.collision import CollisionWorld
 from tiptop_warp.kernels.poses import matrix_to_pose7
 
@@ -20,20 +20,16 @@ def _numbers(values, name: str, what: str) -> np.ndarray:
     values (numpy would read "0.1" or True as numbers, or raise from deep inside)."""
     raw = np.asarray(values, dtype=object) if not isinstance(values, np.ndarray) else values
     if raw.dtype == object and any(isinstance(v, (str, bytes, bool)) for v in np.ravel(raw)):
-        raise InputError(f"obstacle {_shown(name)}: {what} must be numbers")
+        raise InputError(f"obstacle {short(name)}: {what} must be numbers")
     try:
         return np.asarray(values, dtype=np.float64)
     except (TypeError, ValueError, OverflowError):
-        raise InputError(f"obstacle {_shown(name)}: {what} must be numbers of a regular shape") from None
-
-
-def _shown(name) -> str:
-    return repr(name) if len(repr(name)) <= 40 else repr(name)[:37] + "..."
+        raise InputError(f"obstacle {short(name)}: {what} must be numbers of a regular shape") from None
 
 
 def _name(name) -> str:
     if not isinstance(name, str) or not name:
-        raise InputError(f"obstacle names must be non-empty strings, got {_shown(name)}")
+        raise InputError(f"obstacle names must be non-empty strings, got {short(name)}")
     return name
 
 

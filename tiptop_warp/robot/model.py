@@ -11,7 +11,7 @@ import typing
 import numpy as np
 import warp as wp
 
-from tiptop_warp.errors import InputError, JointLimitError, RobotModelError
+from tiptop_warp.errors import InputError, JointLimitError, RobotModelError, short
 from tiptop_warp.kernels import collision as col
 from tiptop_warp.kernels import ik as ik_kernels
 from tiptop_warp.kernels import kinematics as kin
@@ -235,10 +235,10 @@ class Robot:
         n = T.shape[0]
         for name, value, least in (("seed", seed, 0), ("num_seeds", num_seeds, 1), ("max_iters", max_iters, 1)):
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not least <= value < 2**32:
-                raise InputError(f"{name} must be an integer in [{least}, 2**32 - 1], got {str(value)[:40]}")
+                raise InputError(f"{name} must be an integer in [{least}, 2**32 - 1], got {short(value)}")
         for name, value in (("pos_tol", pos_tol), ("rot_tol", rot_tol), ("limit_margin", limit_margin)):
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-                raise InputError(f"{name} must be a finite number, got {str(value)[:40]}")
+                raise InputError(f"{name} must be a finite number, got {short(value)}")
         if not (pos_tol > 0 and rot_tol > 0):
             raise InputError(f"pos_tol and rot_tol must be > 0, got {pos_tol}, {rot_tol}")
         lower, upper = self.joint_limits.lower + limit_margin, self.joint_limits.upper - limit_margin

@@ -12,7 +12,7 @@ import typing
 
 import numpy as np
 
-from tiptop_warp.errors import SceneError
+from tiptop_warp.errors import SceneError, short
 from tiptop_warp.sim import geometry as geo
 
 SHAPES = ("box", "cylinder", "sphere", "mesh", "tray")
@@ -23,7 +23,7 @@ PLACEMENT_TOLERANCE = 1e-3  # [m] how far a footprint may stick out of the table
 
 def finite_floats(values, n: int | None, what: str) -> tuple[float, ...]:
     """`values` as a tuple of finite floats (of length `n` unless None); SceneError naming `what` otherwise."""
-    shown = repr(values) if len(repr(values)) <= 60 else repr(values)[:57] + "..."
+    shown = short(values)
     if isinstance(values, (str, bytes, bool)) or (isinstance(values, (list, tuple))
                                                   and any(isinstance(v, (bool, str)) for v in values)):
         raise SceneError(f"{what} must be numbers, got {shown}")
