@@ -1,13 +1,13 @@
-"""Simulation: scene descriptions (pure Python) and the Newton world that simulates them.
+"""Simulation: the Newton world that simulates a scene (tiptop_warp.scene, re-exported here).
 
 This is the only package that imports newton. `SceneBuilder`, the specs and `SceneError` import without it;
 `SimWorld` and the predicates load newton on first use.
 """
 
 from tiptop_warp.errors import SceneError, SimulationError
-from tiptop_warp.sim.geometry import pose_xyz_yaw
-from tiptop_warp.sim.scene import SceneBuilder, SceneSpec, resting_pose, validate_layout
-from tiptop_warp.sim.specs import ObjectSpec, SupportSurface, TableSpec
+from tiptop_warp.scene.geometry import pose_xyz_yaw
+from tiptop_warp.scene.builder import SceneBuilder, SceneSpec, resting_pose, validate_layout
+from tiptop_warp.scene.specs import ObjectSpec, SupportSurface, TableSpec
 
 _LAZY = {"SimWorld": "tiptop_warp.sim.world", "StereoCamera": "tiptop_warp.sim.camera", "on": "tiptop_warp.sim.predicates",
          "holding": "tiptop_warp.sim.predicates", "displacement": "tiptop_warp.sim.predicates"}

@@ -8,8 +8,8 @@ import newton
 import numpy as np
 import warp as wp
 
-from tiptop_warp.sim import geometry as geo
-from tiptop_warp.sim.specs import ObjectSpec, TableSpec
+from tiptop_warp.scene import geometry as geo
+from tiptop_warp.scene.specs import ObjectSpec, TableSpec
 
 
 @dataclasses.dataclass(frozen=True)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tiptop_warp.sim.specs import SupportSurface
+from tiptop_warp.scene.specs import SupportSurface
 
 REST_SPEED = 0.01  # [m/s] an object slower than this is at rest
 

@@ -10,8 +10,8 @@ import numpy as np
 from meshcat.animation import Animation
 
 from tiptop_warp.robot import Robot
-from tiptop_warp.sim.scene import SceneSpec
-from tiptop_warp.sim.specs import ObjectSpec
+from tiptop_warp.scene.builder import SceneSpec
+from tiptop_warp.scene.specs import ObjectSpec
 from tiptop_warp.viz.meshcat_scene import SceneViewer
 
 

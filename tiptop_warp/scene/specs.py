@@ -13,7 +13,7 @@ import typing
 import numpy as np
 
 from tiptop_warp.errors import SceneError, short
-from tiptop_warp.sim import geometry as geo
+from tiptop_warp.scene import geometry as geo
 
 SHAPES = ("box", "cylinder", "sphere", "mesh", "tray")
 SIZE_LENGTHS = {"box": 3, "cylinder": 2, "sphere": 1, "mesh": 0, "tray": 3}

@@ -16,8 +16,8 @@ import dataclasses
 import numpy as np
 
 from tiptop_warp.errors import SceneError, short
-from tiptop_warp.sim import geometry as geo
-from tiptop_warp.sim.specs import PLACEMENT_TOLERANCE, ObjectSpec, TableSpec, finite_floats
+from tiptop_warp.scene import geometry as geo
+from tiptop_warp.scene.specs import PLACEMENT_TOLERANCE, ObjectSpec, TableSpec, finite_floats
 
 RESERVED_NAMES = ("table",)
 REST_TOLERANCE = 2e-3  # [m] largest gap under an object that still counts as resting (settling closes it)
