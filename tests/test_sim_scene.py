@@ -5,8 +5,8 @@ import pytest
 import trimesh
 
 from tiptop_warp.errors import TiptopError
-from tiptop_warp.sim import ObjectSpec, SceneBuilder, SceneError, pose_xyz_yaw, resting_pose
 from tiptop_warp.scene.specs import TRAY_WALL
+from tiptop_warp.sim import ObjectSpec, SceneBuilder, SceneError, pose_xyz_yaw, resting_pose
 
 
 def test_scene_error_is_a_value_error():

@@ -5,8 +5,8 @@ This is the only package that imports newton. `SceneBuilder`, the specs and `Sce
 """
 
 from tiptop_warp.errors import SceneError, SimulationError
-from tiptop_warp.scene.geometry import pose_xyz_yaw
 from tiptop_warp.scene.builder import SceneBuilder, SceneSpec, resting_pose, validate_layout
+from tiptop_warp.scene.geometry import pose_xyz_yaw
 from tiptop_warp.scene.specs import ObjectSpec, SupportSurface, TableSpec
 
 _LAZY = {"SimWorld": "tiptop_warp.sim.world", "StereoCamera": "tiptop_warp.sim.camera", "on": "tiptop_warp.sim.predicates",

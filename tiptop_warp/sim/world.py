@@ -14,11 +14,11 @@ import warp as wp
 
 from tiptop_warp.errors import InputError, SceneError, SimulationError
 from tiptop_warp.robot.config import RobotConfig
+from tiptop_warp.scene.builder import SceneSpec
 from tiptop_warp.sim.assembly import ObjectHandles, add_object, add_table
 from tiptop_warp.sim.dynamics import ArmDynamics
 from tiptop_warp.sim.franka import add_franka
 from tiptop_warp.sim.readout import WorldReadout
-from tiptop_warp.scene.builder import SceneSpec
 
 # Contact stiffness / damping of every shape: MuJoCo solref (timeconst 2/kd = 5 ms, damping ratio 1), stiffer than
 # Newton's default (20 ms) so a grasped 4 cm box reads 0.3 mm narrower, not 2.5 mm. MuJoCo raises timeconst
