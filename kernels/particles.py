@@ -17,8 +17,8 @@ Each term is >= 0 and exactly 0 when satisfied, written to row k of `terms` [TER
   released excluded), each measured against a buffer distance [m] (hinge: 0 when every clearance >= buffer).
 - OBJECT_WORLD, OBJECT_OBJECT: the released object's spheres against the fixed world and against the other
   movable objects (its movable support excluded: RESTING and SUPPORT hold it there).
-- SUPPORT: squared distance [m^2] by which its footprint points leave the support face (box or disc).
-- RESTING: squared height error [m^2] of its lowest point above the support face (a small release gap).
+- SUPPORT: summed distance [m] by which its footprint points leave the support face (box or disc).
+- RESTING: height error [m] of its lowest point above the support face (a small release gap).
 """
 
 from __future__ import annotations
@@ -27,7 +27,8 @@ import dataclasses
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .collision import (PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count, sdf_box,
+                        sdf_cylinder, sdf_sphere)
 from .kinematics import LinkTree, fk_link_tree
 from .rollout import SelfGroups, link_bounds_gap
 
@@ -42,6 +43,9 @@ TERM_OBJECT_OBJECT = wp.constant(7)
 TERM_SUPPORT = wp.constant(8)
 TERM_RESTING = wp.constant(9)
 TERM_COUNT = 10
+SOLID_BOX = wp.constant(0)
+SOLID_CYLINDER = wp.constant(1)
+SOLID_SPHERE = wp.constant(2)
 TERM_NAMES = ("position", "rotation", "limits", "self", "robot_world", "robot_movable", "object_world",
               "object_object", "support", "resting")
 
@@ -62,6 +66,9 @@ class MovableObjects:
     foot_start: wp.array(dtype=int)        # [J] first footprint point of each object
     foot_count: wp.array(dtype=int)        # [J]
     foot: wp.array(dtype=wp.vec3)          # [F] footprint points (bottom outline), object frame [m]
+    solid_kind: wp.array(dtype=int)        # [J] the exact solid others are checked against: SOLID_BOX / _CYLINDER / _SPHERE
+    solid_frame: wp.array(dtype=wp.transform)  # [J] object_from_solid (its centre)
+    solid_size: wp.array(dtype=wp.vec3)    # [J] box half extents; cylinder (radius, -, half height); sphere (radius, -, -) [m]
 
 
 @wp.struct
@@ -76,16 +83,47 @@ class SkeletonTables:
     pose_source: wp.array2d(dtype=int)           # [M + 1, J] move whose placement sets object j at time t, or -1
     grasp_start: wp.array(dtype=int)             # [J] first grasp of each object in object_from_tcp
     object_from_tcp: wp.array(dtype=wp.transform)  # [G] grasp candidates, all objects
+    grasp_width: wp.array(dtype=float)           # [G] finger opening holding the object [m]
 
 
 @wp.struct
 class Settings:
-    """Buffers [m] of the hinge terms, the release gap [m] and the TCP link index."""
+    """Buffers [m] of the hinge terms, the release gap [m], the TCP link index, and the fingers: the opening
+    the robot model's link poses assume [m] and, per robot sphere, the direction its finger moves as the
+    gripper opens (link frame; zero off the fingers), so that at a release the fingers close on the object."""
 
     robot_buffer: float
     object_buffer: float
     release_gap: float
     tcp_link: int
+    model_opening: float
+    finger_axis: wp.array(dtype=wp.vec3)         # [S]
+
+
+SOFT = wp.constant(1.0e-4)  # [m] (or sine) below which soft_norm turns quadratic
+
+
+@wp.func
+def soft_norm(square: float):
+    """sqrt(square + SOFT^2) - SOFT: a norm from its square, smooth at zero, linear (slope 1) away from it, so
+    the pose and resting terms pull with the same strength as the hinge collision terms near their tolerance."""
+    return wp.sqrt(square + SOFT * SOFT) - SOFT
+
+
+@wp.func
+def solid_clearance(c: wp.vec3, r: float, objects: MovableObjects, j: int, world_from_object: wp.transform):
+    """Clearance [m] of sphere (c, r) to movable object j's exact solid (bounding box, cylinder or sphere)."""
+    X = world_from_object * objects.solid_frame[j]
+    size = objects.solid_size[j]
+    kind = objects.solid_kind[j]
+    d = float(0.0)
+    if kind == SOLID_BOX:
+        d = sdf_box(c, X, size)
+    elif kind == SOLID_CYLINDER:
+        d = sdf_cylinder(c, X, size[0], size[2])
+    else:
+        d = sdf_sphere(c, wp.transform_get_translation(X), size[0])
+    return d - r
 
 
 @wp.kernel
@@ -131,12 +169,25 @@ def robot_centres_kernel(
     link_pose: wp.array2d(dtype=wp.transform),   # [N * C, L]
     spheres: RobotSpheres,
     sphere_link: wp.array(dtype=int),            # [S] link of each sphere
+    grasp: wp.array(dtype=int),                  # [N * M]
+    skeleton: SkeletonTables,
+    settings: Settings,
     # Out:
     centres: wp.array2d(dtype=wp.vec3),          # [N * C, S] world centres [m]
 ):
-    """World centre of robot sphere s in configuration row; dim (N * C, S)."""
+    """World centre of robot sphere s in configuration row; dim (N * C, S). At a release (odd c) each finger
+    sphere moves in by half of (model opening - grasp width): the fingers hold the object."""
     row, s = wp.tid()
-    centres[row, s] = wp.transform_point(link_pose[row, sphere_link[s]], spheres.local[s])
+    T = link_pose[row, sphere_link[s]]
+    c = wp.transform_point(T, spheres.local[s])
+    C = 2 * skeleton.move_object.shape[0]
+    k = row - (row / C) * C
+    if k % 2 == 1:
+        m = k / 2
+        j = skeleton.move_object[m]
+        w = skeleton.grasp_width[skeleton.grasp_start[j] + grasp[(row / C) * (C / 2) + m]]
+        c = c + (0.5 * (w - settings.model_opening)) * wp.transform_vector(T, settings.finger_axis[s])
+    centres[row, s] = c
 
 
 @wp.kernel
@@ -152,9 +203,11 @@ def grasp_limit_kernel(
     settings: Settings,
     # Out:
     terms: wp.array2d(dtype=float),              # [TERM_COUNT, N]
+    worst: wp.array2d(dtype=float),              # [TERM_COUNT, N] rows POSITION [m], ROTATION (sin of half the angle)
 ):
     """TCP pose error against the grasp (at the pick, object where it is; at the release, where it goes) and
-    joint-limit excess; dim (N, C)."""
+    joint-limit excess; dim (N, C). `worst` keeps the largest position and rotation error over the configs
+    (not differentiated: the satisfaction check reads it)."""
     i, c = wp.tid()
     C = 2 * skeleton.move_object.shape[0]
     M = C / 2
@@ -170,8 +223,11 @@ def grasp_limit_kernel(
     qa = wp.transform_get_rotation(tcp)
     qb = wp.transform_get_rotation(target)
     d = qa[0] * qb[0] + qa[1] * qb[1] + qa[2] * qb[2] + qa[3] * qb[3]
-    wp.atomic_add(terms, TERM_POSITION, i, wp.dot(dp, dp))
-    wp.atomic_add(terms, TERM_ROTATION, i, 1.0 - d * d)
+    sin2 = wp.max(1.0 - d * d, 0.0)
+    wp.atomic_add(terms, TERM_POSITION, i, soft_norm(wp.dot(dp, dp)))
+    wp.atomic_add(terms, TERM_ROTATION, i, soft_norm(sin2))
+    wp.atomic_max(worst, TERM_POSITION, i, wp.length(dp))
+    wp.atomic_max(worst, TERM_ROTATION, i, wp.sqrt(sin2))
     excess = float(0.0)
     for k in range(q.shape[1]):
         e = wp.max(q[row, k] - upper[k], 0.0) + wp.max(lower[k] - q[row, k], 0.0)
@@ -239,8 +295,8 @@ def robot_movable_kernel(
     # Out:
     terms: wp.array2d(dtype=float),
 ):
-    """Robot link l of configuration row against movable object j at that time, bounding spheres first;
-    dim (N * C, L, J)."""
+    """Robot link l of configuration row against movable object j's exact solid at that time, bounding
+    spheres first; dim (N * C, L, J)."""
     row, l, j = wp.tid()
     n_s = spheres.link_count[l]
     if n_s == 0:
@@ -259,12 +315,9 @@ def robot_movable_kernel(
     if wp.length(lb - ob) - spheres.bound_radius[l] - objects.bound_radius[j] >= buffer:
         return
     s0 = spheres.link_start[l]
-    k0 = objects.sphere_start[j]
     total = float(0.0)
     for s in range(s0, s0 + n_s):
-        for k in range(k0, k0 + objects.sphere_count[j]):
-            d = wp.length(centres[row, s] - wp.transform_point(T, objects.local[k])) - spheres.radius[s] - objects.radius[k]
-            total += wp.max(buffer - d, 0.0)
+        total += wp.max(buffer - solid_clearance(centres[row, s], spheres.radius[s], objects, j, T), 0.0)
     wp.atomic_add(terms, TERM_ROBOT_MOVABLE, i, total)
 
 
@@ -307,7 +360,8 @@ def object_object_kernel(
     # Out:
     terms: wp.array2d(dtype=float),
 ):
-    """The object released by move m against movable object b after the release; dim (N * M, J)."""
+    """The spheres of the object released by move m against movable object b's exact solid after the release
+    (so only the released object's sphere excess counts); dim (N * M, J)."""
     r, b = wp.tid()
     M = skeleton.move_object.shape[0]
     J = objects.initial.shape[0]
@@ -325,9 +379,7 @@ def object_object_kernel(
     total = float(0.0)
     for ka in range(objects.sphere_start[a], objects.sphere_start[a] + objects.sphere_count[a]):
         ca = wp.transform_point(Ta, objects.local[ka])
-        for kb in range(objects.sphere_start[b], objects.sphere_start[b] + objects.sphere_count[b]):
-            d = wp.length(ca - wp.transform_point(Tb, objects.local[kb])) - objects.radius[ka] - objects.radius[kb]
-            total += wp.max(buffer - d, 0.0)
+        total += wp.max(buffer - solid_clearance(ca, objects.radius[ka], objects, b, Tb), 0.0)
     wp.atomic_add(terms, TERM_OBJECT_OBJECT, i, total)
 
 
@@ -365,16 +417,13 @@ def support_kernel(
     for k in range(objects.foot_start[j], objects.foot_start[j] + objects.foot_count[j]):
         p = wp.transform_point(face_from_world, wp.transform_point(T, objects.foot[k]))
         if skeleton.support_round[m] == 1:
-            e = wp.max(wp.sqrt(p[0] * p[0] + p[1] * p[1] + 1.0e-12) - half[0], 0.0)
-            outside += e * e
+            outside += wp.max(wp.sqrt(p[0] * p[0] + p[1] * p[1] + 1.0e-12) - half[0], 0.0)
         else:
-            ex = wp.max(wp.abs(p[0]) - half[0], 0.0)
-            ey = wp.max(wp.abs(p[1]) - half[1], 0.0)
-            outside += ex * ex + ey * ey
+            outside += wp.max(wp.abs(p[0]) - half[0], 0.0) + wp.max(wp.abs(p[1]) - half[1], 0.0)
     height = wp.transform_get_translation(T)[2] - objects.below[j] - wp.transform_get_translation(F)[2]
     e = height - settings.release_gap
     wp.atomic_add(terms, TERM_SUPPORT, i, outside)
-    wp.atomic_add(terms, TERM_RESTING, i, e * e)
+    wp.atomic_add(terms, TERM_RESTING, i, soft_norm(e * e))
 
 
 @wp.kernel
@@ -428,6 +477,7 @@ class ParticleData:
     link_pose: wp.array
     centres: wp.array
     terms: wp.array
+    worst: wp.array
     loss: wp.array
 
     @property
@@ -445,7 +495,7 @@ class ParticleData:
                    grasp=wp.zeros(n * M, dtype=int, device=d), pose=grad_zeros((n, (M + 1) * J), wp.transform),
                    link_pose=grad_zeros((n * C, model.link_count), wp.transform),
                    centres=grad_zeros((n * C, spheres), wp.vec3), terms=grad_zeros((TERM_COUNT, n)),
-                   loss=grad_zeros(1))
+                   worst=wp.zeros((TERM_COUNT, n), dtype=float, device=d), loss=grad_zeros(1))
 
     def zero_grads(self) -> None:
         for a in (self.q, self.place, self.pose, self.link_pose, self.centres, self.terms, self.loss):
@@ -457,19 +507,21 @@ def prepare(model: ParticleModel, data: ParticleData) -> None:
     n, M, J, d = data.count, model.moves, model.object_count, model.device
     rows = n * 2 * M
     data.terms.zero_()
+    data.worst.zero_()
     data.loss.zero_()
     wp.launch(object_poses_kernel, dim=(n, (M + 1) * J), inputs=[data.place, model.objects, model.skeleton],
               outputs=[data.pose], device=d)
     wp.launch(link_poses_kernel, dim=rows, inputs=[data.q, model.tree], outputs=[data.link_pose], device=d)
     wp.launch(robot_centres_kernel, dim=(rows, model.sphere_link.shape[0]),
-              inputs=[data.link_pose, model.spheres, model.sphere_link], outputs=[data.centres], device=d)
+              inputs=[data.link_pose, model.spheres, model.sphere_link, data.grasp, model.skeleton, model.settings],
+              outputs=[data.centres], device=d)
 
 
 def grasp_and_limits(model: ParticleModel, data: ParticleData) -> None:
     """Terms POSITION, ROTATION, LIMITS."""
     wp.launch(grasp_limit_kernel, dim=(data.count, 2 * model.moves),
               inputs=[data.q, data.link_pose, data.pose, data.grasp, model.skeleton, model.lower, model.upper,
-                      model.settings], outputs=[data.terms], device=model.device)
+                      model.settings], outputs=[data.terms, data.worst], device=model.device)
 
 
 def self_collision(model: ParticleModel, data: ParticleData) -> None:

@@ -31,10 +31,13 @@ class TampConfig:
             configuration; object_buffer [m]: clearance of a released object from everything but its support;
             release_gap [m]: height of a released object's lowest point above its support face.
         weights: per term (kernels.particles.TERM_NAMES), the loss weight; tolerances: per term, the largest
-            value that counts as satisfied (position and rotation terms are sums of squares over the
-            skeleton's configurations; collision terms sums of penetration [m]).
+            value that counts as satisfied: for position [m] and rotation (sine of half the angle), the largest
+            error at any one configuration of the skeleton; for the others the term itself (collision terms
+            are sums of penetration [m], support a sum of footprint excess [m], resting a height error [m]).
         limit_margin [rad]: configurations stay this far inside the joint limits.
-        time_budget [s]: for the whole solve; max_skeletons: skeletons tried at most; refine_candidates:
+        time_budget [s]: for the whole solve; max_skeletons: skeletons tried at most; ranked_skeletons: how
+            many of the first skeletons are initialized up front and tried in the order of their best initial
+            loss (the rest follow in search order, each initialized when reached); refine_candidates:
             satisfying particles refined into motions per skeleton before the next skeleton.
         approach [m]: straight approach / retreat along the gripper axis; lift [m]: straight lift / lowering
             along world z; speed_scale, dt [s]: trajectory timing (TiPToP emits dt = 0.02 s).
@@ -51,11 +54,12 @@ class TampConfig:
     robot_buffer: float = 0.005
     object_buffer: float = 0.0
     release_gap: float = 0.005
-    weights: tuple = (1e3, 1e2, 1e3, 1e2, 1e2, 1e2, 1e2, 1e2, 1e3, 1e4)
-    tolerances: tuple = (5e-3 ** 2, 0.05 ** 2, 1e-6, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 2e-3 ** 2, 1e-3 ** 2)
+    weights: tuple = (1e3, 3e2, 1e3, 1e3, 1e3, 1e3, 1e3, 1e3, 1e3, 1e3)
+    tolerances: tuple = (5e-3, 0.05, 1e-6, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 2e-3, 1e-3)
     limit_margin: float = 0.01
     time_budget: float = 60.0
     max_skeletons: int = 32
+    ranked_skeletons: int = 6
     refine_candidates: int = 8
     approach: float = 0.08
     lift: float = 0.10
@@ -63,7 +67,7 @@ class TampConfig:
     dt: float = 0.02
 
     def __post_init__(self):
-        for name in ("particles", "steps", "check_every", "max_skeletons", "refine_candidates", "ik_seeds"):
+        for name in ("particles", "steps", "check_every", "max_skeletons", "ranked_skeletons", "refine_candidates", "ik_seeds"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 1_000_000:
                 raise InputError(f"TampConfig.{name} must be an integer in [1, 1000000], got {short(value)}")

@@ -20,7 +20,7 @@ PLACE_RANGE = 2.0  # [m] placements stay within this box around the robot base (
 
 @dataclasses.dataclass(frozen=True)
 class OptimizeResult:
-    """terms [TERM_COUNT, N] after the last step; satisfied [N]; steps taken; seconds; step_ms (mean)."""
+    """terms: measured values [TERM_COUNT, N] after the last step; satisfied [N]; steps taken; seconds."""
 
     terms: np.ndarray
     satisfied: np.ndarray
@@ -32,9 +32,16 @@ class OptimizeResult:
         return 1e3 * self.seconds / max(self.steps, 1)
 
 
-def satisfied(terms: np.ndarray, config: TampConfig) -> np.ndarray:
-    """Particles whose every term is within its tolerance, bool [N]."""
-    return (terms <= config.tolerance_array()).all(axis=0)
+def measured(terms: np.ndarray, worst: np.ndarray) -> np.ndarray:
+    """What the tolerances apply to [TERM_COUNT, N]: the worst per-configuration pose errors, the other terms."""
+    out = terms.copy()
+    out[[pk.TERM_POSITION, pk.TERM_ROTATION]] = worst[[pk.TERM_POSITION, pk.TERM_ROTATION]]
+    return out
+
+
+def satisfied(values: np.ndarray, config: TampConfig) -> np.ndarray:
+    """Particles whose every measured value (`measured`) is within its tolerance, bool [N]."""
+    return (values <= config.tolerance_array()).all(axis=0)
 
 
 class ParticleOptimizer:
@@ -79,9 +86,9 @@ class ParticleOptimizer:
         wp.capture_launch(self.graph)
 
     def terms(self) -> np.ndarray:
-        """Evaluate the current batch (no tape) and return its terms [TERM_COUNT, N]."""
+        """Evaluate the current batch (no tape); its measured values (`measured`) [TERM_COUNT, N]."""
         evaluate(self.model, self.data, self.costs)
-        return self.data.terms.numpy()
+        return measured(self.data.terms.numpy(), self.data.worst.numpy())
 
     def run(self, *, deadline: float = float("inf")) -> OptimizeResult:
         """Steps until `satisfied_fraction` of the particles satisfy every term, the step budget runs out or

@@ -14,6 +14,7 @@ from tiptop_warp.kernels import rollout
 from tiptop_warp.kernels.poses import matrix_to_transform
 from tiptop_warp.planning.motion.trajopt.spheres import SphereModel, self_collision_groups
 from tiptop_warp.planning.tamp.config import TampConfig
+from tiptop_warp.planning.tamp.placements import sample_placements, yaw_pose
 from tiptop_warp.planning.tamp.scene_model import TampScene, TampSceneError
 from tiptop_warp.planning.tamp.skeleton import Skeleton
 
@@ -40,7 +41,22 @@ def _objects(scene: TampScene, device: str) -> pk.MovableObjects:
     o.below = wp.array([m.below for m in scene.movable], dtype=float, device=device)
     o.foot_start, o.foot_count = ints(np.r_[0, np.cumsum(feet)[:-1]]), ints(feet)
     o.foot = vec3(np.concatenate([m.foot for m in scene.movable]))
+    kinds, frames, sizes = zip(*(_solid(m.spec) for m in scene.movable))
+    o.solid_kind, o.solid_frame, o.solid_size = ints(kinds), _transforms(frames, device), vec3(sizes)
     return o
+
+
+def _solid(spec) -> tuple[int, np.ndarray, np.ndarray]:
+    """The exact solid of an object for the others' checks: kind, object_from_solid [4, 4], size (see
+    kernels.particles.MovableObjects); boxes, trays and meshes as their bounding box."""
+    lo, hi = spec.local_bounds()
+    frame = np.eye(4)
+    frame[:3, 3] = 0.5 * (lo + hi)
+    if spec.shape == "cylinder":
+        return int(pk.SOLID_CYLINDER), frame, np.array([spec.size[0], spec.size[0], 0.5 * spec.size[1]])
+    if spec.shape == "sphere":
+        return int(pk.SOLID_SPHERE), frame, np.full(3, spec.size[0])
+    return int(pk.SOLID_BOX), frame, 0.5 * (hi - lo)
 
 
 def pose_sources(scene: TampScene, skeleton: Skeleton) -> np.ndarray:
@@ -68,7 +84,20 @@ def _tables(scene: TampScene, skeleton: Skeleton, device: str) -> pk.SkeletonTab
     grasps = [m.grasps.object_from_tcp if m.grasps is not None else np.zeros((0, 4, 4)) for m in scene.movable]
     t.grasp_start = ints(np.r_[0, np.cumsum([len(g) for g in grasps])[:-1]])
     t.object_from_tcp = _transforms(np.concatenate(grasps), device)
+    widths = [m.grasps.width if m.grasps is not None else np.zeros(0) for m in scene.movable]
+    t.grasp_width = wp.array(np.concatenate(widths).astype(np.float32), dtype=float, device=device)
     return t
+
+
+def finger_axes(robot) -> np.ndarray:
+    """Per robot sphere, the unit direction [S, 3] (link frame) its link moves along as the gripper opens: the
+    axis of the link's prismatic joint where that joint is a non-actuated finger joint, zero elsewhere."""
+    tree = robot.tree
+    fingers = {tree.joint_names.index(name) for name in robot.config.finger_joints}
+    axis = np.zeros((len(robot.link_names), 3))
+    for link in fingers:  # joint k moves link k
+        axis[link] = tree.joint_axis[link] / np.linalg.norm(tree.joint_axis[link])
+    return axis[robot.collision.sphere_link]
 
 
 def build_model(robot, scene: TampScene, skeleton: Skeleton, config: TampConfig) -> pk.ParticleModel:
@@ -83,6 +112,8 @@ def build_model(robot, scene: TampScene, skeleton: Skeleton, config: TampConfig)
     settings = pk.Settings()
     settings.robot_buffer, settings.object_buffer = config.robot_buffer, config.object_buffer
     settings.release_gap, settings.tcp_link = config.release_gap, robot.tcp_index
+    settings.model_opening = robot.gripper_opening
+    settings.finger_axis = wp.array(finger_axes(robot).astype(np.float32), dtype=wp.vec3, device=d)
     world = scene.fixed_world().collision_world(d)
     lim = robot.joint_limits
     model = pk.ParticleModel(
@@ -98,40 +129,6 @@ def build_model(robot, scene: TampScene, skeleton: Skeleton, config: TampConfig)
     return model
 
 
-def _yaw_pose(x, y, z, yaw, R0) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    T = np.eye(4)
-    T[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ R0
-    T[:3, 3] = (x, y, z)
-    return T
-
-
-def sample_placements(scene: TampScene, skeleton: Skeleton, n: int, rng: np.random.Generator,
-                      config: TampConfig) -> np.ndarray:
-    """Placements [n, M, 4] (x, y, z [m], yaw [rad]): uniform over each support face shrunk by the object's
-    footprint radius (the face where the support is at that time, for a movable one), any yaw, z resting on
-    the face with the release gap."""
-    M = len(skeleton.moves)
-    out = np.zeros((n, M, 4))
-    where = {m.spec.name: np.repeat(m.spec.world_from_object[None], n, 0) for m in scene.movable}
-    for k, mv in enumerate(skeleton.moves):
-        obj = scene.movable[scene.index(mv.obj)]
-        face = scene.support(mv.support)
-        reach = float(np.linalg.norm(obj.foot[:, :2], axis=1).max())
-        half = np.maximum(face.half - reach, 0.0)
-        u = rng.uniform(-1.0, 1.0, (n, 2))
-        if face.round:
-            u *= np.sqrt(rng.uniform(0, 1, (n, 1))) / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-9)
-        local = np.c_[u * half, np.zeros(n), np.ones(n)]
-        frames = face.frame[None] if face.movable is None else where[face.movable] @ face.frame
-        p = np.einsum("nij,nj->ni", np.broadcast_to(frames, (n, 4, 4)), local)[:, :3]
-        yaw = rng.uniform(-np.pi, np.pi, n)
-        out[:, k] = np.c_[p[:, 0], p[:, 1], p[:, 2] + obj.below + config.release_gap, yaw]
-        R0 = obj.spec.world_from_object[:3, :3]
-        where[mv.obj] = np.stack([_yaw_pose(*out[i, k], R0) for i in range(n)])
-    return out
-
-
 def grasp_targets(scene: TampScene, skeleton: Skeleton, place: np.ndarray, grasp: np.ndarray) -> np.ndarray:
     """world_from_tcp [n, C, 4, 4] at every pick (object where it is) and release (where it goes)."""
     n, M = grasp.shape
@@ -142,7 +139,7 @@ def grasp_targets(scene: TampScene, skeleton: Skeleton, place: np.ndarray, grasp
         tcp = obj.grasps.object_from_tcp[grasp[:, k]]
         out[:, 2 * k] = where[mv.obj] @ tcp
         R0 = obj.spec.world_from_object[:3, :3]
-        where[mv.obj] = np.stack([_yaw_pose(*place[i, k], R0) for i in range(n)])
+        where[mv.obj] = np.stack([yaw_pose(*place[i, k], R0) for i in range(n)])
         out[:, 2 * k + 1] = where[mv.obj] @ tcp
     return out
 

@@ -73,12 +73,22 @@ class _Candidate:
         self.model = build_model(robot, scene, skeleton, config)
         self.data = initialize(robot, scene, skeleton, self.model, config.particles, seed=seed, config=config)
         self.optimizer = ParticleOptimizer(self.model, self.data, config)
-        terms = self.optimizer.terms()
-        self.rank = (skeleton.clear_moves, float(np.min(np.asarray(config.weights) @ terms)))
+        self.optimizer.terms()
+        self.rank = (skeleton.clear_moves, float(np.min(self.data.terms.numpy().T @ np.asarray(config.weights))))
 
 
 def _order(candidates: list[_Candidate]) -> list[_Candidate]:
     return sorted(candidates, key=lambda c: c.rank)
+
+
+def _lazy(ranked, rest, robot, scene, config, seed, attempts):
+    """The ranked candidates, then the remaining skeletons in search order, initialized only when reached."""
+    yield from ranked
+    for k, skeleton in enumerate(rest):
+        try:
+            yield _Candidate(robot, scene, skeleton, config, seed + config.ranked_skeletons + k)
+        except TampSceneError as e:
+            attempts.append(SkeletonAttempt(skeleton, failure=str(e)))
 
 
 def _unsatisfied(terms: np.ndarray, config: TampConfig) -> str:
@@ -134,13 +144,13 @@ def plan_tamp(problem: TampProblem, robot, *, config: TampConfig = TampConfig(),
         return TampResult(Plan(q_start, ()), skeletons[0], [], time.perf_counter() - t0, 0.0)
     scene = build_scene(problem.scene, GripperModel.from_robot(robot))
     candidates, attempts = [], []
-    for k, skeleton in enumerate(skeletons):
+    for k, skeleton in enumerate(skeletons[:config.ranked_skeletons]):
         try:
             candidates.append(_Candidate(robot, scene, skeleton, config, seed + k))
         except TampSceneError as e:
             attempts.append(SkeletonAttempt(skeleton, failure=str(e)))
     first = None
-    for c in _order(candidates):
+    for c in _lazy(_order(candidates), skeletons[config.ranked_skeletons:], robot, scene, config, seed, attempts):
         if time.perf_counter() > deadline:
             c.attempt.failure = "not tried: the time budget ran out"
             attempts.append(c.attempt)

@@ -16,7 +16,8 @@ from tiptop_warp.errors import MotionPlanningError, TiptopError
 from tiptop_warp.planning.motion import plan_motion
 from tiptop_warp.planning.motion.cartesian import approach_retreat
 from tiptop_warp.planning.tamp.config import TampConfig
-from tiptop_warp.planning.tamp.particles import _yaw_pose
+from tiptop_warp.planning.tamp.particles import grasp_targets
+from tiptop_warp.planning.tamp.placements import yaw_pose
 from tiptop_warp.planning.tamp.scene_model import TampScene, held_sphere_set
 from tiptop_warp.planning.tamp.skeleton import Skeleton
 from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
@@ -68,10 +69,24 @@ class _Refiner:
         self.transit(held, above, f"carry {obj}")
         self._append(lower)
         self.steps.append(GripperStep(f"release {obj}", "open"))
-        self.poses[obj] = _yaw_pose(*place, model.spec.world_from_object[:3, :3])
+        self.poses[obj] = yaw_pose(*place, model.spec.world_from_object[:3, :3])
         _, retreat = self.line(self.scene.world_at(self.poses, without=(obj,)), q_place, self.cfg.approach, "-tcp_z",
                                f"retreat from {obj}", towards=False)
         self._append(retreat)
+
+
+SNAP_POSITION, SNAP_ROTATION = 5e-4, 5e-3  # [m], [rad]: how close snapped configurations reach their targets
+
+
+def snap(robot, scene: TampScene, skeleton: Skeleton, q: np.ndarray, place: np.ndarray, grasp: np.ndarray,
+         config: TampConfig) -> np.ndarray:
+    """The particle's configurations [2M, dof] moved onto their exact grasp targets (IK started from each; a
+    satisfying particle is within the 5 mm tolerance, so this is a small step), where IK converges; the
+    carried object then sits in the hand as planned."""
+    targets = grasp_targets(scene, skeleton, place[None], grasp[None])[0]
+    ik = robot.ik(targets, q_init=q, num_seeds=1, max_iters=50, pos_tol=SNAP_POSITION, rot_tol=SNAP_ROTATION,
+                  limit_margin=config.limit_margin)
+    return np.where(ik.success[:, None], ik.q, q)
 
 
 def refine(robot, scene: TampScene, skeleton: Skeleton, q: np.ndarray, place: np.ndarray, grasp: np.ndarray,
@@ -85,6 +100,7 @@ def refine(robot, scene: TampScene, skeleton: Skeleton, q: np.ndarray, place: np
     Raises:
         RefinementError: a transit, carry or straight segment could not be planned (the message names it).
     """
+    q = snap(robot, scene, skeleton, q, place, grasp, config)
     r = _Refiner(robot, scene, q_start, config, seed)
     for m, mv in enumerate(skeleton.moves):
         try:
