@@ -17,6 +17,7 @@ from tiptop_warp.control import ImpedanceController, execute_plan
 from tiptop_warp.control.tracker import ExecutionReport
 from tiptop_warp.errors import TiptopError
 from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan, top_down_tcp
+from tiptop_warp.planning.tamp.problem import GoalError, check_goal
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, box_spheres
 from tiptop_warp.robot import Robot, load_robot
 from tiptop_warp.sim import SceneSpec, SimWorld, displacement, on
@@ -24,10 +25,6 @@ from tiptop_warp.types import GoalAtom, Outcome, Plan
 
 PLACE_CLEARANCE = 0.005  # [m] gap between the object's bottom and the support when the gripper opens
 REPLAY_FPS = 30.0
-
-
-class GoalError(TiptopError, ValueError):
-    """A goal names an object the scene does not have, or asks for something the scripted planner can't do."""
 
 
 @dataclasses.dataclass
@@ -135,18 +132,6 @@ def scripted_plan(robot: Robot, scene: SceneSpec, world: SimWorld, goal: tuple[G
     return Plan(world.q(), tuple(steps))
 
 
-def check_goal(scene: SceneSpec, goal) -> tuple[GoalAtom, ...]:
-    atoms = tuple(g if isinstance(g, GoalAtom) else GoalAtom(*g) for g in goal)
-    known = set(scene.names) | {"table"}
-    for a in atoms:
-        for name in (a.obj, a.support):
-            if name not in known:
-                raise GoalError(f"goal {a} names unknown object {name!r}; the scene has {sorted(known)}")
-        if a.obj == "table" or a.obj == a.support:
-            raise GoalError(f"goal {a} is not a pick-and-place")
-    return atoms
-
-
 def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
                          settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None,
                          progress=None) -> Episode:
@@ -155,7 +140,7 @@ def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
     Args:
         progress: optional `progress(message: str)` called as each stage starts (the stages take seconds).
     """
-    atoms = check_goal(scene, goal)
+    atoms = check_goal(scene, goal) if plan is None or len(goal) else ()  # replaying a plan needs no goal
     robot = robot or load_robot("franka_panda")
     say = progress or (lambda message: None)
     outcome, timings, recording = Outcome(atoms), {}, Recording()
