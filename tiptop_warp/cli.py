@@ -1,6 +1,6 @@
 """`tiptop-warp` command line.
 
-    tiptop-warp run SCENARIO [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
+    tiptop-warp run SCENARIO|PROBLEM.yaml [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
     tiptop-warp replay PLAN.json [--scene SCENARIO] [--seed N] [--json OUT.json] [--html OUT.html]
     tiptop-warp demo [--device cpu|cuda] [--out out/demo.html] [--no-html] [--seed N]
     tiptop-warp motion-view PROBLEMS_DIR NAME [--planner P] [--device D] [--time-budget S] [--seed K]
@@ -192,8 +192,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     from tiptop_warp.scenario import add_run_arguments
 
-    run = _subparser(sub, "run", "run a scenario (scenarios/NAME.py) end to end in simulation")
-    run.add_argument("scenario", help="scenario name (e.g. box_to_tray) or path to a scenario .py file")
+    run = _subparser(sub, "run", "run a scenario (scenarios/NAME.py or NAME.yaml) or a problem file end to end in "
+                                 "simulation")
+    run.add_argument("scenario", help="scenario name (e.g. box_to_tray), or the path of a scenario .py file or a "
+                                      "problem .yaml file (whose scene is fixed: --seed does not change it)")
     add_run_arguments(run)
     run.set_defaults(func=_run)
 

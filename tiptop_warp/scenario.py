@@ -1,7 +1,9 @@
-"""Scenario scripts (scenarios/NAME.py): loading them, running them, reporting what happened.
+"""Scenarios (scenarios/NAME.py scripts and scenarios/NAME.yaml problem files): loading, running, reporting.
 
-A scenario module defines `build_scene(seed) -> SceneSpec`, `GOAL` (a list of (object, support) pairs) and
-`INSTRUCTION`. `tiptop-warp run NAME` and `python scenarios/NAME.py` both end up in `run_scenario`.
+A scenario script defines `build_scene(seed) -> SceneSpec`, `GOAL` (a list of (object, support) pairs) and
+`INSTRUCTION`. A problem file (planning.tamp.problem; any path ending .yaml or .yml, or scenarios/NAME.yaml)
+is a scenario whose scene is fixed: the seed does not change it. `tiptop-warp run NAME|FILE` and
+`python scenarios/NAME.py` both end up in `run_scenario`.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import json
 import os
 import sys
 import time
+import types
 
 from tiptop_warp.cli_checks import check_seed, check_writable
 from tiptop_warp.errors import TiptopError
@@ -23,17 +26,47 @@ class ScenarioError(TiptopError, ValueError):
     """A scenario cannot be found or does not define what a scenario must."""
 
 
+SCENARIO_SUFFIXES = (".py", ".yaml", ".yml")
+
+
 def known_scenarios() -> list[str]:
+    """Names of the scenarios in scenarios/ (scripts and problem files)."""
     if not os.path.isdir(SCENARIOS_DIR):
         return []
-    return sorted(f[:-3] for f in os.listdir(SCENARIOS_DIR) if f.endswith(".py") and not f.startswith("_"))
+    return sorted({os.path.splitext(f)[0] for f in os.listdir(SCENARIOS_DIR)
+                   if f.endswith(SCENARIO_SUFFIXES) and not f.startswith("_")})
+
+
+def _scenario_path(name_or_path: str) -> str:
+    if name_or_path.endswith(SCENARIO_SUFFIXES):
+        found = [name_or_path] if os.path.isfile(name_or_path) else []
+    else:
+        found = [p for p in (os.path.join(SCENARIOS_DIR, name_or_path + s) for s in SCENARIO_SUFFIXES)
+                 if os.path.isfile(p)]
+    if not found:
+        raise ScenarioError(f"unknown scenario {name_or_path!r}; known scenarios: {', '.join(known_scenarios())} "
+                            "(or give the path of a scenario .py or a problem .yaml file)")
+    if len(found) > 1:
+        raise ScenarioError(f"scenario {name_or_path!r} is ambiguous: {' and '.join(found)} both exist")
+    return found[0]
+
+
+def problem_scenario(path: str):
+    """A problem file as a scenario: `build_scene(seed)` returns its fixed scene whatever the seed; `GOAL`,
+    `INSTRUCTION` and `problem` (the TampProblem) as it says. ProblemFileError names a bad field."""
+    from tiptop_warp.planning.tamp.problem import load_problem
+
+    problem = load_problem(path)
+    return types.SimpleNamespace(build_scene=lambda seed: problem.scene, GOAL=list(problem.goal),
+                                 INSTRUCTION=problem.instruction, problem=problem, __file__=path)
 
 
 def load_scenario(name_or_path: str):
-    """Import a scenario by name (scenarios/NAME.py) or by file path."""
-    path = name_or_path if name_or_path.endswith(".py") else os.path.join(SCENARIOS_DIR, f"{name_or_path}.py")
-    if not os.path.isfile(path):
-        raise ScenarioError(f"unknown scenario {name_or_path!r}; known scenarios: {', '.join(known_scenarios())}")
+    """A scenario by name (scenarios/NAME.py or NAME.yaml) or by file path: an imported script, or a problem
+    file wrapped by `problem_scenario`."""
+    path = _scenario_path(name_or_path)
+    if not path.endswith(".py"):
+        return problem_scenario(path)
     spec = importlib.util.spec_from_file_location(f"tiptop_scenario_{os.path.basename(path)[:-3]}", path)
     module = importlib.util.module_from_spec(spec)
     try:
