@@ -3,6 +3,7 @@ every bad field is a named error with its field path, the example problems hold 
 
 import copy
 import glob
+import json
 import os
 
 import numpy as np
@@ -320,3 +321,106 @@ def test_check_goal_takes_pairs_and_atoms_and_is_the_pipelines():
     with pytest.raises(pipeline.GoalError, match="names unknown object 'x'") as info:
         check_goal(scene, [("block", "tray"), ("x", "tray")])
     assert info.value.index == 1
+
+
+EXAMPLE_NAMES = ("blocked_grasp", "blocks_5", "infeasible", "occupied_region", "pack_4", "pick_place", "stack_3",
+                 "two_trays")
+
+
+def _example(name: str):
+    path = os.path.join(EXAMPLES, f"{name}.yaml")
+    with open(path) as fh:
+        return load_problem(path), yaml.safe_load(fh)
+
+
+def _aabb(spec) -> tuple[np.ndarray, np.ndarray]:
+    corners = np.concatenate([p.corners() for p in spec.world_parts()])
+    return corners.min(axis=0), corners.max(axis=0)
+
+
+def test_the_examples_are_the_files_contents():
+    """Every example loads to what its file says, read here with plain yaml (counts, names, shapes, sizes,
+    bounding-box centres, movable, goal), and stays in the reach the issue gives (x 0.35..0.7 m, |y| < 0.35 m)."""
+    assert sorted(os.path.basename(p)[:-5] for p in glob.glob(os.path.join(EXAMPLES, "*.yaml"))) == list(EXAMPLE_NAMES)
+    for name in EXAMPLE_NAMES:
+        p, raw = _example(name)
+        assert p.name == raw["name"] == name and p.instruction == raw["instruction"]
+        assert p.scene.names == tuple(o["name"] for o in raw["objects"])
+        assert [[a.obj, a.support] for a in p.goal] == raw["goal"]
+        for spec, o in zip(p.scene.objects, raw["objects"]):
+            assert (spec.shape, spec.size, spec.static) == (o["shape"], tuple(o["size"]), not o.get("movable", True))
+            lo, hi = _aabb(spec)
+            np.testing.assert_allclose(0.5 * (lo + hi)[2], o["position"][2], atol=1e-12)
+            np.testing.assert_allclose(spec.world_from_object[:3, 3], o["position"], atol=1e-12)
+            assert 0.35 <= o["position"][0] <= 0.7 and abs(o["position"][1]) < 0.35, (name, spec.name)
+
+
+def test_the_examples_pose_the_problems_they_claim():
+    """Geometric facts each example is built on, computed from the loaded scene."""
+    finger = 0.01  # [m] a Panda fingertip is about 1 cm thick in its closing direction (robots/*/spheres.json)
+    gripper = 0.08  # [m] the Panda's opening (datasheet)
+    p, _ = _example("infeasible")
+    plank, regions = p.scene.object("plank"), [o for o in p.scene.objects if o.static]
+    assert min(plank.size[:2]) < gripper  # graspable
+    assert all(max(plank.size[:2]) > 2 * np.hypot(*r.support().half_xy) for r in regions)  # fits on none
+    p, _ = _example("pack_4")
+    side = 2 * p.scene.object("square").support().half_xy
+    blocks = [o for o in p.scene.objects if not o.static]
+    assert len(blocks) == 4 and all(b.size == (0.05,) * 3 for b in blocks)
+    assert np.all(2 * 0.05 <= side) and np.all(side < 3 * 0.05)  # 2 x 2 fit; barely: 1 cm of play a side
+    p, _ = _example("occupied_region")
+    pad_top = _aabb(p.scene.object("pad"))[1][2]
+    lo, _ = _aabb(p.scene.object("occupant"))
+    assert lo[2] == pytest.approx(pad_top) and 2 * p.scene.object("pad").support().half_xy[0] < 2 * 0.045
+    p, _ = _example("blocked_grasp")
+    tlo, thi = _aabb(p.scene.object("target"))
+    gaps = {}
+    for name in ("box_far", "box_left", "box_right"):
+        lo, hi = _aabb(p.scene.object(name))
+        assert hi[2] > thi[2]  # taller than the target: no finger reaches past them lower down
+        gaps[name] = max(lo[0] - thi[0], tlo[0] - hi[0], lo[1] - thi[1], tlo[1] - hi[1])
+    assert all(0 < g < finger for g in gaps.values()), gaps
+    p, _ = _example("stack_3")
+    support = {a.obj: a.support for a in p.goal}
+    assert support["b0"] == "b1" and support["b1"] == "b2" and support["b2"] == "table"
+
+
+def test_problem_files_are_scenarios(tmp_path, monkeypatch):
+    from tiptop_warp import scenario
+
+    assert {"box_to_tray", "crackers_on_trays"} <= set(scenario.known_scenarios())
+    module = scenario.load_scenario("crackers_on_trays")
+    problem = load_problem(os.path.join(REPO, "scenarios", "crackers_on_trays.yaml"))
+    assert [tuple(g) for g in module.GOAL] == [(a.obj, a.support) for a in problem.goal]
+    assert module.INSTRUCTION == problem.instruction
+    assert scenario.build_scenario_scene(module, 0) is scenario.build_scenario_scene(module, 7)  # fixed scene
+    _same_problem(module.problem, problem)
+    by_path = scenario.load_scenario(os.path.join(EXAMPLES, "stack_3.yaml"))
+    assert by_path.problem.scene.names == ("b0", "b1", "b2")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("version: 1\nobjects: []\ngoal: []\n")
+    with pytest.raises(ProblemFileError, match="bad.yaml: objects: expected a non-empty list"):
+        scenario.load_scenario(str(bad))
+    (tmp_path / "twice.py").write_text("GOAL = []\ndef build_scene(seed): pass\n")
+    (tmp_path / "twice.yaml").write_text("version: 1\n")
+    monkeypatch.setattr(scenario, "SCENARIOS_DIR", str(tmp_path))
+    with pytest.raises(scenario.ScenarioError, match="scenario 'twice' is ambiguous"):
+        scenario.load_scenario("twice")
+    with pytest.raises(scenario.ScenarioError, match=r"unknown scenario 'nope'; known scenarios: bad, twice"):
+        scenario.load_scenario("nope")
+
+
+def test_run_a_problem_file_end_to_end(tmp_path):
+    """`tiptop-warp run crackers_on_trays` (about 20 s): the scripted planner serves both boxes, and each ends
+    inside its tray's rim in the simulation."""
+    from tiptop_warp.cli import main
+
+    out = tmp_path / "report.json"
+    assert main(["run", "crackers_on_trays", "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    problem = load_problem(os.path.join(REPO, "scenarios", "crackers_on_trays.yaml"))
+    assert rep["success"] and rep["goal"] == {str(a): True for a in problem.goal}
+    for atom in problem.goal:
+        tray = problem.scene.object(atom.support)
+        local = np.linalg.solve(tray.world_from_object, [*rep["final_objects"][atom.obj]["position_m"], 1.0])
+        assert np.all(np.abs(local[:2]) < tray.support().half_xy), atom

@@ -57,7 +57,7 @@ def problem_scenario(path: str):
     from tiptop_warp.planning.tamp.problem import load_problem
 
     problem = load_problem(path)
-    return types.SimpleNamespace(build_scene=lambda seed: problem.scene, GOAL=list(problem.goal),
+    return types.SimpleNamespace(build_scene=lambda seed: problem.scene, GOAL=[(a.obj, a.support) for a in problem.goal],
                                  INSTRUCTION=problem.instruction, problem=problem, __file__=path)
 
 
