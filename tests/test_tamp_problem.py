@@ -424,3 +424,12 @@ def test_run_a_problem_file_end_to_end(tmp_path):
         tray = problem.scene.object(atom.support)
         local = np.linalg.solve(tray.world_from_object, [*rep["final_objects"][atom.obj]["position_m"], 1.0])
         assert np.all(np.abs(local[:2]) < tray.support().half_xy), atom
+
+
+def test_the_readme_example_loads():
+    with open(os.path.join(REPO, "README.md")) as fh:
+        text = fh.read()
+    block = text[text.index("## Problem files"):].split("```yaml\n", 1)[1].split("```", 1)[0]
+    p = problem_from_dict(yaml.safe_load(block), source="README.md")
+    assert p.scene.names == ("block", "tray") and p.goal == (GoalAtom("block", "tray"),)
+    assert p.scene.object("tray").static and not p.scene.object("block").static
