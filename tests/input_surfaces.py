@@ -183,6 +183,33 @@ def feed_world(args, robot):
     PlanningWorld((obstacle,)).collision_world()
 
 
+# ------------------------------------------------------------------------------------------ problem files
+VALID_PROBLEM = {"version": 1, "name": "p", "robot": "franka_panda", "q_start": Q0, "instruction": "stack",
+                 "table": {"size": [0.8, 1.0, 0.04], "centre_xy": [0.6, 0.0], "top_z": 0.0},
+                 "objects": [{"name": "a", "shape": "box", "size": [0.04, 0.04, 0.04], "position": [0.5, 0.0, 0.02],
+                              "yaw": 0.3, "colour": [0.5, 0.1, 0.1], "mass": 0.1},
+                             {"name": "b", "shape": "cylinder", "size": [0.03, 0.1], "position": [0.5, 0.2, 0.05],
+                              "quaternion": [1, 0, 0, 0.2]},
+                             {"name": "t", "shape": "tray", "size": [0.2, 0.15, 0.02], "position": [0.6, -0.2, 0.01],
+                              "movable": False}],
+                 "goal": [["a", "t"], ["b", "table"]]}
+problem_inputs = json_values | mutated(VALID_PROBLEM, max_edits=2)
+problem_texts = st.text(max_size=200) | mutated(VALID_PROBLEM, max_edits=2).map(lambda d: repr(d) + "\n")
+
+
+def feed_problem(data, robot):
+    from tiptop_warp.planning.tamp.problem import problem_from_dict
+
+    problem_from_dict(data, base_dir="/nonexistent", source="fuzz.yaml")
+
+
+def feed_problem_text(text, robot):
+    from tiptop_warp.planning.tamp.problem import problem_from_dict
+    from tiptop_warp.planning.tamp.problem_fields import parse_yaml
+
+    problem_from_dict(parse_yaml(text, "fuzz.yaml"), source="fuzz.yaml")
+
+
 SURFACES = {  # name -> (strategy, feed(input, robot))
     "planning world obstacles": (obstacle_args, feed_world),
     "robot.fk": (robot_arrays, feed_robot_fk),
@@ -191,6 +218,8 @@ SURFACES = {  # name -> (strategy, feed(input, robot))
     "MoveIt planning scene": (scene_inputs, feed_scene),
     "MoveIt motion plan request": (request_inputs, feed_request),
     "scene builder": (builder_calls(), feed_builder),
+    "problem file (problem_from_dict)": (problem_inputs, feed_problem),
+    "problem file text (YAML)": (problem_texts, feed_problem_text),
 }
 
 

@@ -36,3 +36,5 @@ def test_the_valid_seeds_are_valid(robot_cpu):
     surfaces.feed_scene(surfaces.VALID_SCENE, robot_cpu)
     surfaces.feed_request(surfaces.VALID_REQUEST, robot_cpu)
     surfaces.feed_builder(("box", "obj", {"xy": (0.5, 0.0), "size": (0.04, 0.04, 0.04)}), robot_cpu)
+    surfaces.feed_problem(surfaces.VALID_PROBLEM, robot_cpu)
+    surfaces.feed_problem_text(repr(surfaces.VALID_PROBLEM) + "\n", robot_cpu)
