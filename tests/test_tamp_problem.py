@@ -230,6 +230,7 @@ BAD = {  # case: (mutation of _base(), what the message must say, field path fir
     "off the table": (_set((*O0, "position"), [1.5, 0.0, 0.025]), r"objects\[0\]: object 'block' is off the table"),
     "unknown table key": (_set(("table",), {"height": 0.7}), r"^case\.yaml: table: unknown key 'height'; known keys: "
                                                              r"size, centre_xy"),
+    "table as a list": (_set(("table",), []), r"^case\.yaml: table: expected a mapping, got list"),
     "table size length": (_set(("table",), {"size": [1, 1]}), r"table\.size: expected 3 numbers, got 2"),
     "unknown robot": (_set(("robot",), "ur5"), r"^case\.yaml: robot: unknown robot 'ur5'; known robots: "
                                                r"franka_panda"),

@@ -99,7 +99,7 @@ def problem_from_dict(data: dict, *, base_dir: str = ".", source: str = "") -> T
         raise ProblemFileError(f"{where}: version: unsupported version {short(version)}; this reader reads "
                                f"version {VERSION}")
     q_start = _q_start(data, where)
-    table = _table(data.get("table") or {}, f"{where}: table")  # absent or null: the default table
+    table = _table({} if data.get("table") is None else data["table"], f"{where}: table")  # absent/null: default
     objects = data["objects"]
     if not isinstance(objects, list) or not objects:
         raise ProblemFileError(f"{where}: objects: expected a non-empty list of objects, got {short(objects)}")
