@@ -30,14 +30,15 @@ from tiptop_warp.errors import SceneError, short
 from tiptop_warp.planning.tamp import problem_fields as f
 from tiptop_warp.planning.tamp.goal import GoalError, check_goal
 from tiptop_warp.planning.tamp.problem_fields import ProblemFileError
-from tiptop_warp.planning.tamp.rotations import matrix_quaternion, quaternion_matrix, yaw_matrix
+from tiptop_warp.planning.tamp.problem_write import problem_to_dict
+from tiptop_warp.planning.tamp.rotations import quaternion_matrix, yaw_matrix
 from tiptop_warp.scene import ObjectSpec, SceneSpec, TableSpec
 from tiptop_warp.types import GoalAtom
 
 __all__ = ["GoalError", "ProblemFileError", "TampProblem", "check_goal", "load_problem", "problem_from_dict",
            "problem_to_dict"]
 
-VERSION = 1
+VERSION = f.VERSION
 DEFAULT_ROBOT = "franka_panda"
 TOP_REQUIRED, TOP_OPTIONAL = ("version", "objects", "goal"), ("name", "robot", "q_start", "instruction", "table")
 TABLE_KEYS = ("size", "centre_xy", "top_z", "texture", "colour", "friction")
@@ -115,9 +116,13 @@ def problem_from_dict(data: dict, *, base_dir: str = ".", source: str = "") -> T
         goal = check_goal(scene, data["goal"])
     except GoalError as e:
         raise ProblemFileError(f"{where}: goal{'' if e.index is None else f'[{e.index}]'}: {e}") from None
-    text = {k: f.string(data[k], f"{where}: {k}") if data.get(k) not in (None, "") else "" for k in ("name",
-                                                                                                    "instruction")}
-    return TampProblem(scene, goal, q_start, text["instruction"], text["name"], source)
+    name, instruction = (_text(data.get(k), f"{where}: {k}") for k in ("name", "instruction"))
+    return TampProblem(scene, goal, scene.robot_q0, instruction, name, source)
+
+
+def _text(value, where: str) -> str:
+    """An optional string field: absent, null or "" is ""."""
+    return "" if value is None or value == "" else f.string(value, where)
 
 
 def _q_start(data: dict, where: str) -> np.ndarray | None:
@@ -239,36 +244,3 @@ def _objects_named(message: str, specs) -> str:
     """The field paths of the objects a layout error names ("objects[1], objects[3]"), else "objects"."""
     hits = [f"objects[{i}]" for i, s in enumerate(specs) if repr(s.name) in message]
     return ", ".join(hits) or "objects"
-
-
-def problem_to_dict(problem: TampProblem) -> dict:
-    """The problem as a problem-file mapping (plain Python types, ready for yaml.safe_dump); problem_from_dict
-    reads it back to the same scene, goal and start. Mesh paths are written absolute."""
-    scene, t = problem.scene, problem.scene.table
-    q = problem.q_start if problem.q_start is not None else scene.robot_q0
-    out = {"version": VERSION, "name": problem.name, "instruction": problem.instruction}
-    if q is not None:
-        out["q_start"] = [float(v) for v in q]
-    out["table"] = {"size": list(t.size), "centre_xy": list(t.centre_xy), "top_z": t.top_z, "texture": t.texture,
-                    "colour": list(t.colour), "friction": t.friction}
-    out["objects"] = [_object_dict(o) for o in scene.objects]
-    out["goal"] = [[a.obj, a.support] for a in problem.goal]
-    return out
-
-
-def _object_dict(o: ObjectSpec) -> dict:
-    lo, hi = o.local_bounds()
-    T = o.world_from_object
-    d = {"name": o.name, "shape": o.shape}
-    if o.shape == "mesh":
-        d |= {"mesh": os.path.abspath(o.mesh_path), "scale": [float(s) for s in o.mesh_scale]}
-    else:
-        d["size"] = [float(s) for s in o.size]
-    d["position"] = [float(v) for v in T[:3, :3] @ (0.5 * (lo + hi)) + T[:3, 3]]
-    if abs(T[2, 2] - 1.0) < 1e-12:
-        d["yaw"] = float(np.arctan2(T[1, 0], T[0, 0]))
-    else:
-        d["quaternion"] = [float(v) for v in matrix_quaternion(T[:3, :3])]
-    d |= {"movable": not o.static, "colour": list(o.colour), "category": o.category, "mass": o.mass,
-          "friction": o.friction, "texture": o.texture}
-    return d

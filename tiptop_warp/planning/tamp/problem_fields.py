@@ -15,6 +15,8 @@ import yaml
 
 from tiptop_warp.errors import TiptopError, short
 
+VERSION = 1  # the problem-file format version this reader reads and writes
+
 
 class ProblemFileError(TiptopError, ValueError):
     """A problem file (or dict) is malformed: the message names the file and the field path."""
