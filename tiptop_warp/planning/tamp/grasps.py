@@ -1,0 +1,215 @@
+"""Grasp candidates per object from its geometry, filtered by gripper-vs-object overlap and scored.
+
+The particle planner samples a grasp index per Pick from a `GraspSet` and optimizes arm configurations to
+reach world_from_object @ object_from_tcp[g]. Frames: the TCP (`panda_hand_tcp`, 0.1034 m below the hand, between
+the fingertips) has +z the approach direction (out of the palm towards the object) and +y the fingers'
+closing axis; grasps are written in the object frame (centred on its bounding box, +z up for an object
+standing upright, which is how the planner places objects). Candidates (`candidates.py`):
+
+- box: top-down grasps closing across either horizontal axis (both finger orientations) at three offsets
+  along the other axis, and side grasps through each vertical face closing across the other horizontal axis;
+- cylinder: top-down grasps at 12 yaws and side grasps from 8 directions around the axis (both flips);
+- sphere: top-down grasps at 8 yaws; tray: rim grasps, approaching down onto each wall (middle and two
+  offsets along it), closing across the wall thickness;
+- mesh: the box candidates of its bounding box, filtered against that box (to be replaced by grasps on the
+  mesh surface).
+
+A candidate is dropped when the object is wider across the fingers than the opening minus 2 * clearance, when
+a gripper sphere (hand, fingers open at `GripperModel.max_opening`) penetrates the object's solid
+(`solids.object_sdf`) by more than `clearance`, or when one reaches below the object's bottom + clearance
+(it would hit the support). The fingers' sides facing the object may be beside it at any distance.
+
+Score in (0, 1], the product of three factors, sorted best first (ties keep generation order):
+  kind: top 1.0, rim 0.9, side 0.6 (an approach from above keeps the hand clear of neighbours on the table
+      and lets gravity press the object against the table, not out of the pads, until the fingers close);
+  centre: exp(-0.5 (r / 0.05 m)^2), r the horizontal distance from the TCP to the bounding-box centre (near
+      the centre of mass, gravity's torque about the pads' contact is small);
+  width: 0.5 + 0.5 (1 - width / max_opening) (room for the open fingers to pass the object).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from tiptop_warp.errors import InputError, RobotModelError, TiptopError, short
+from tiptop_warp.planning.tamp import candidates
+from tiptop_warp.planning.tamp.solids import object_sdf
+from tiptop_warp.scene import ObjectSpec
+
+KIND_FACTOR = {"top": 1.0, "rim": 0.9, "side": 0.6}
+CENTRE_SCALE = 0.05  # [m] horizontal TCP offset from the centre at which the centre factor is exp(-1/2)
+
+
+class GraspError(TiptopError, ValueError):
+    """No grasp candidate of an object survives the filters; the message says why."""
+
+
+@dataclasses.dataclass(frozen=True)
+class GraspSet:
+    """The grasp candidates of one object, best first.
+
+    Attributes:
+        obj: the object's name; object_from_tcp: TCP pose in the object frame at each grasp, shape [G, 4, 4];
+        score: in (0, 1], higher is better, non-increasing, shape [G]; width: the object's extent across the
+        fingers [m], shape [G]; kind: per grasp "top", "side" or "rim".
+    """
+
+    obj: str
+    object_from_tcp: np.ndarray
+    score: np.ndarray
+    width: np.ndarray
+    kind: tuple[str, ...]
+
+    def __len__(self) -> int:
+        return len(self.score)
+
+
+@dataclasses.dataclass(frozen=True)
+class GripperModel:
+    """The hand and finger collision spheres in the TCP frame, fingers open at `max_opening`.
+
+    Attributes:
+        centres: sphere centres in the TCP frame [m], shape [S, 3]; radii: their radii [m], shape [S].
+        max_opening: the finger opening the spheres are at [m]; finger_depth: how far the fingers reach past
+            the palm along +z [m] (the deepest an object can go between them).
+    """
+
+    centres: np.ndarray
+    radii: np.ndarray
+    max_opening: float
+    finger_depth: float
+
+    @property
+    def tip(self) -> float:
+        """How far the fingertips reach past the TCP along +z [m]."""
+        return float(np.max(self.centres[:, 2] + self.radii))
+
+    @property
+    def palm_depth(self) -> float:
+        """How far the palm (the hand's spheres between the fingers) is behind the TCP along -z [m]."""
+        return self.finger_depth - self.tip
+
+    @property
+    def pad_half_width(self) -> float:
+        """Half the fingers' extent along the TCP x axis (beside the closing axis) past the palm [m]."""
+        past_palm = self.centres[:, 2] + self.radii > -self.palm_depth + 1e-9
+        return float(np.max(np.abs(self.centres[past_palm, 0]) + self.radii[past_palm]))
+
+    @classmethod
+    def from_robot(cls, robot) -> GripperModel:
+        """The hand and finger spheres of `robot.collision` in the TCP frame at `robot.gripper_opening`.
+
+        Args:
+            robot: a tiptop_warp.robot.Robot; its hand and finger links must be rigid with the TCP.
+        """
+        cfg, m = robot.config, robot.collision
+        try:
+            hand = robot.link_names.index(cfg.hand_link)
+            fingers = [robot.link_names.index(name) for name in cfg.finger_links]
+        except ValueError:
+            raise RobotModelError(f"{robot.name}: hand or finger link missing from the URDF") from None
+        if any(link not in m.rigid_with_tcp for link in (hand, *fingers)):
+            raise RobotModelError(f"{robot.name}: the hand and fingers must be rigid with the TCP")
+        link_pose = robot.fk(np.asarray(cfg.q_home))[0]  # any q: the links are rigid with the TCP
+        tcp_from_link = np.linalg.inv(link_pose[robot.tcp_index]) @ link_pose
+        sel = np.flatnonzero(np.isin(m.sphere_link, [hand, *fingers]))
+        T = tcp_from_link[m.sphere_link[sel]]
+        centres = np.einsum("sij,sj->si", T[:, :3, :3], m.sphere_local[sel]) + T[:, :3, 3]
+        radii = np.asarray(m.sphere_radius[sel], float)
+        top = centres[:, 2] + radii
+        palm = float(np.max(top[m.sphere_link[sel] == hand]))
+        return cls(centres=centres, radii=radii, max_opening=float(robot.gripper_opening),
+                   finger_depth=float(np.max(top)) - palm)
+
+
+def grasp_candidates(obj: ObjectSpec, gripper: GripperModel, *, clearance: float = 0.002,
+                     max_grasps: int = 64) -> GraspSet:
+    """The filtered, scored grasp candidates of `obj` (see the module docstring), best first.
+
+    Args:
+        obj: the object; gripper: the gripper's spheres (`GripperModel.from_robot`).
+        clearance: how far a gripper sphere may penetrate the object, and the margin each side between the
+            object and the open fingers [m]; max_grasps: keep at most this many of the best.
+
+    Returns:
+        GraspSet of at most `max_grasps` grasps.
+
+    Raises:
+        GraspError: no candidate survives (the object is too wide, too low or nowhere clear of the gripper).
+        InputError: a bad argument.
+    """
+    _check_arguments(obj, gripper, clearance, max_grasps)
+    cand = candidates.generate(obj, gripper, clearance=clearance)
+    if not cand.kind:
+        lo, hi = obj.local_bounds()
+        raise GraspError(f"object {obj.name!r} is too low ({short(float(hi[2] - lo[2]))} m) for the fingers "
+                         "to grip it above its support")
+    fits = cand.width <= gripper.max_opening - 2.0 * clearance
+    depth = penetration(obj, gripper, cand.object_from_tcp)
+    above = lowest_point(gripper, cand.object_from_tcp) >= obj.local_bounds()[0][2] + clearance
+    keep = fits & (depth <= clearance) & above
+    if not keep.any():
+        raise GraspError(_no_grasp_message(obj, gripper, clearance, cand.width, fits, depth, above))
+    idx = np.flatnonzero(keep)
+    score = grasp_scores(cand.object_from_tcp[idx], cand.width[idx], [cand.kind[i] for i in idx],
+                         centre=0.5 * np.sum(obj.local_bounds(), axis=0), max_opening=gripper.max_opening)
+    order = idx[np.argsort(-score, kind="stable")][:max_grasps]
+    best = np.argsort(-score, kind="stable")[:max_grasps]
+    return GraspSet(obj=obj.name, object_from_tcp=cand.object_from_tcp[order], score=score[best],
+                    width=cand.width[order], kind=tuple(cand.kind[i] for i in order))
+
+
+def penetration(obj: ObjectSpec, gripper: GripperModel, object_from_tcp: np.ndarray) -> np.ndarray:
+    """Per grasp, the deepest a gripper sphere sinks into the object's solid [m] (<= 0: none), shape [G].
+
+    Args:
+        obj: the object; gripper: its spheres; object_from_tcp: grasp poses, shape [G, 4, 4].
+    """
+    c = _sphere_centres(gripper, object_from_tcp)
+    return (gripper.radii - object_sdf(obj, c.reshape(-1, 3)).reshape(c.shape[:2])).max(axis=1)
+
+
+def lowest_point(gripper: GripperModel, object_from_tcp: np.ndarray) -> np.ndarray:
+    """Per grasp, the lowest z of the gripper's spheres in the object frame [m], shape [G]."""
+    return (_sphere_centres(gripper, object_from_tcp)[..., 2] - gripper.radii).min(axis=1)
+
+
+def _sphere_centres(gripper: GripperModel, object_from_tcp: np.ndarray) -> np.ndarray:
+    T = np.asarray(object_from_tcp, float).reshape(-1, 4, 4)
+    return np.einsum("gij,sj->gsi", T[:, :3, :3], gripper.centres) + T[:, None, :3, 3]
+
+
+def grasp_scores(object_from_tcp: np.ndarray, width: np.ndarray, kind, *, centre: np.ndarray,
+                 max_opening: float) -> np.ndarray:
+    """Scores in (0, 1] of grasps (poses [G, 4, 4], widths [m] [G], kinds), the module docstring's formula.
+
+    Args:
+        centre: the bounding-box centre in the object frame [m], shape [3]; max_opening: [m].
+    """
+    r = np.linalg.norm(np.asarray(object_from_tcp)[:, :2, 3] - np.asarray(centre)[:2], axis=1)
+    kind_factor = np.array([KIND_FACTOR[k] for k in kind])
+    width_factor = 0.5 + 0.5 * np.clip(1.0 - np.asarray(width) / max_opening, 0.0, 1.0)
+    return np.maximum(kind_factor * np.exp(-0.5 * (r / CENTRE_SCALE) ** 2) * width_factor, 1e-12)
+
+
+def _check_arguments(obj, gripper, clearance, max_grasps) -> None:
+    if not isinstance(obj, ObjectSpec):
+        raise InputError(f"grasp_candidates needs an ObjectSpec, got {type(obj).__name__}")
+    if not isinstance(gripper, GripperModel):
+        raise InputError(f"grasp_candidates needs a GripperModel, got {type(gripper).__name__}")
+    if isinstance(clearance, bool) or not isinstance(clearance, (int, float)) or not 0.0 <= clearance < 0.02:
+        raise InputError(f"clearance must be a number in [0, 0.02) m, got {short(clearance)}")
+    if isinstance(max_grasps, bool) or not isinstance(max_grasps, (int, np.integer)) or max_grasps < 1:
+        raise InputError(f"max_grasps must be a positive integer, got {short(max_grasps)}")
+
+
+def _no_grasp_message(obj, gripper, clearance, width, fits, depth, above) -> str:
+    if not fits.any():
+        return (f"object {obj.name!r} is {100 * width.min():.1f} cm across its narrowest grasp axis; the gripper "
+                f"opens {100 * gripper.max_opening:.1f} cm, less {1e3 * clearance:.1f} mm clearance a side")
+    if not (fits & above).any():
+        return f"object {obj.name!r}: every grasp that fits the opening reaches below its bottom (the support)"
+    return (f"object {obj.name!r}: all {int((fits & above).sum())} grasps that fit the opening put the gripper "
+            f"{1e3 * depth[fits & above].min():.1f} mm or more into it (allowed: {1e3 * clearance:.1f} mm)")
