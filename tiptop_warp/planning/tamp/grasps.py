@@ -1,10 +1,11 @@
 """Grasp candidates per object from its geometry, filtered by gripper-vs-object overlap and scored.
 
 The particle planner samples a grasp index per Pick from a `GraspSet` and optimizes arm configurations to
-reach world_from_object @ object_from_tcp[g]. Frames: the TCP (`panda_hand_tcp`, 0.1034 m below the hand, between
-the fingertips) has +z the approach direction (out of the palm towards the object) and +y the fingers'
-closing axis; grasps are written in the object frame (centred on its bounding box, +z up for an object
-standing upright, which is how the planner places objects). Candidates (`candidates.py`):
+reach world_from_object @ object_from_tcp[g]. Frames: the TCP (`panda_hand_tcp`, 0.1034 m below the hand,
+between the fingertips) has +z the approach direction (out of the palm towards the object) and +y the
+fingers' closing axis. Grasps are written in the object frame (centred on its bounding box); "top" and
+"bottom" are along the object's +z, the world's up for an object standing upright as the planner places
+objects. Candidates (`candidates.py`):
 
 - box: top-down grasps closing across either horizontal axis (both finger orientations) at three offsets
   along the other axis, and side grasps through each vertical face closing across the other horizontal axis;
@@ -21,7 +22,7 @@ a gripper sphere (hand, fingers open at `GripperModel.max_opening`) penetrates t
 
 Score in (0, 1], the product of three factors, sorted best first (ties keep generation order):
   kind: top 1.0, rim 0.9, side 0.6 (an approach from above keeps the hand clear of neighbours on the table
-      and lets gravity press the object against the table, not out of the pads, until the fingers close);
+      and of the table itself; a side grasp sweeps the wide hand past both);
   centre: exp(-0.5 (r / 0.05 m)^2), r the horizontal distance from the TCP to the bounding-box centre (near
       the centre of mass, gravity's torque about the pads' contact is small);
   width: 0.5 + 0.5 (1 - width / max_opening) (room for the open fingers to pass the object).
@@ -155,10 +156,10 @@ def grasp_candidates(obj: ObjectSpec, gripper: GripperModel, *, clearance: float
     idx = np.flatnonzero(keep)
     score = grasp_scores(cand.object_from_tcp[idx], cand.width[idx], [cand.kind[i] for i in idx],
                          centre=0.5 * np.sum(obj.local_bounds(), axis=0), max_opening=gripper.max_opening)
-    order = idx[np.argsort(-score, kind="stable")][:max_grasps]
-    best = np.argsort(-score, kind="stable")[:max_grasps]
-    return GraspSet(obj=obj.name, object_from_tcp=cand.object_from_tcp[order], score=score[best],
-                    width=cand.width[order], kind=tuple(cand.kind[i] for i in order))
+    rank = np.argsort(-score, kind="stable")[:max_grasps]
+    order = idx[rank]
+    return GraspSet(obj=obj.name, object_from_tcp=_frozen(cand.object_from_tcp[order]), score=_frozen(score[rank]),
+                    width=_frozen(cand.width[order]), kind=tuple(cand.kind[i] for i in order))
 
 
 def penetration(obj: ObjectSpec, gripper: GripperModel, object_from_tcp: np.ndarray) -> np.ndarray:
@@ -192,6 +193,12 @@ def grasp_scores(object_from_tcp: np.ndarray, width: np.ndarray, kind, *, centre
     kind_factor = np.array([KIND_FACTOR[k] for k in kind])
     width_factor = 0.5 + 0.5 * np.clip(1.0 - np.asarray(width) / max_opening, 0.0, 1.0)
     return np.maximum(kind_factor * np.exp(-0.5 * (r / CENTRE_SCALE) ** 2) * width_factor, 1e-12)
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a, dtype=float)
+    a.flags.writeable = False
+    return a
 
 
 def _check_arguments(obj, gripper, clearance, max_grasps) -> None:
