@@ -171,13 +171,20 @@ def test_cylinder_grasps(gripper, size, yaw):
     gs = grasp_candidates(obj, gripper)
     check_grasps(obj, gripper, gs)
     assert "top" in gs.kind and np.allclose(gs.width, 2 * size[0])
+    for g in (g for g in range(len(gs)) if gs.kind[g] == "side"):  # the axis between the pads, not beyond
+        axis_in_tcp = tcp_frame_points(obj, gs, g, np.zeros((1, 3)))[0]
+        assert -gripper.palm_depth <= axis_in_tcp[2] <= gripper.tip and abs(axis_in_tcp[1]) < 1e-12
 
 
-def test_sphere_grasps(gripper):
-    obj = make("sphere", (0.03,), yaw=0.3)
+@pytest.mark.parametrize("radius", [0.03, 0.015, 0.037])
+def test_sphere_grasps(gripper, radius):
+    obj = make("sphere", (radius,), yaw=0.3)
     gs = grasp_candidates(obj, gripper)
     check_grasps(obj, gripper, gs)
     assert set(gs.kind) == {"top"}
+    for g in range(len(gs)):  # the equator between the pads
+        centre_in_tcp = tcp_frame_points(obj, gs, g, np.zeros((1, 3)))[0]
+        assert -gripper.palm_depth <= centre_in_tcp[2] <= gripper.tip
 
 
 @pytest.mark.parametrize("size,yaw", [((0.22, 0.15, 0.04), 0.0), ((0.16, 0.2, 0.06), 0.9)])

@@ -1,11 +1,13 @@
 """Unfiltered grasp candidates of an object's shape, in its frame (grasps.py filters and scores them).
 
 Each candidate is a TCP pose (z the approach, y the closing axis, x = y cross z) and the object's width across
-the fingers. Depths: a downward grasp puts the TCP GRASP_DEPTH below the top, less where the palm would touch
-the top or the fingertips would come within SUPPORT_MARGIN of the floor under them (the support, or a tray's
-base plate), and is dropped when less than MIN_GRIP of finger length is left beside the object. A side
-grasp puts the TCP GRASP_DEPTH inside the face it enters at the object's mid-height, raised until the hand is
-SUPPORT_MARGIN above the object's bottom, and is dropped when that puts the TCP within MIN_GRIP of the top.
+the fingers. Depths: a downward grasp puts the TCP GRASP_DEPTH below a flat top (a sphere: its radius, the
+equator, so the widest section is between the pads), less where the palm would touch the top or the
+fingertips would come within SUPPORT_MARGIN of the floor under them (the support, or a tray's base plate), and
+is dropped when less than MIN_GRIP of finger length is left beside the object. A side grasp puts the TCP
+GRASP_DEPTH inside a flat face (a cylinder: its radius, on the axis) at the object's mid-height, raised until
+the hand is SUPPORT_MARGIN above the object's bottom, and is dropped when that puts the TCP within MIN_GRIP of
+the top.
 """
 
 from __future__ import annotations
@@ -48,10 +50,10 @@ def generate(obj: ObjectSpec, gripper, *, clearance: float) -> Candidates:
     if obj.shape in ("box", "mesh"):
         out += _box_top(gripper, lo, hi, clearance) + _box_side(gripper, lo, hi, clearance)
     elif obj.shape == "cylinder":
-        out += _round_top(gripper, obj.size[0], lo, hi, CYLINDER_TOP_YAWS, clearance)
+        out += _round_top(gripper, obj.size[0], lo, hi, CYLINDER_TOP_YAWS, clearance, GRASP_DEPTH)
         out += _cylinder_side(gripper, obj.size[0], lo, hi, clearance)
     elif obj.shape == "sphere":
-        out += _round_top(gripper, obj.size[0], lo, hi, SPHERE_YAWS, clearance)
+        out += _sphere_top(gripper, obj.size[0], lo, hi, clearance)
     elif obj.shape == "tray":
         out += _tray_rim(gripper, lo, hi, clearance)
     if not out:
@@ -59,9 +61,10 @@ def generate(obj: ObjectSpec, gripper, *, clearance: float) -> Candidates:
     return Candidates(np.stack([o[0] for o in out]), np.array([o[1] for o in out]), tuple(o[2] for o in out))
 
 
-def down_depth(gripper, top: float, floor: float, clearance: float) -> float | None:
-    """Depth [m] of the TCP below `top` for a downward grasp over `floor`, None when too little is left."""
-    d = min(GRASP_DEPTH, gripper.palm_depth - 2.0 * clearance, top - floor - gripper.tip - SUPPORT_MARGIN)
+def down_depth(gripper, top: float, floor: float, clearance: float, target: float = GRASP_DEPTH) -> float | None:
+    """Depth [m] of the TCP below `top` for a downward grasp over `floor` (`target` where there is room), None
+    when too little finger is left beside the object."""
+    d = min(target, gripper.palm_depth - 2.0 * clearance, top - floor - gripper.tip - SUPPORT_MARGIN)
     return d if d + gripper.tip >= MIN_GRIP else None
 
 
@@ -115,8 +118,8 @@ def _box_side(gripper, lo, hi, clearance) -> list:
     return out
 
 
-def _round_top(gripper, radius, lo, hi, n_yaws, clearance) -> list:
-    d = down_depth(gripper, hi[2], lo[2], clearance)
+def _round_top(gripper, radius, lo, hi, n_yaws, clearance, target) -> list:
+    d = down_depth(gripper, hi[2], lo[2], clearance, target)
     if d is None:
         return []
     out = []
@@ -126,8 +129,16 @@ def _round_top(gripper, radius, lo, hi, n_yaws, clearance) -> list:
     return out
 
 
+def _sphere_top(gripper, radius, lo, hi, clearance) -> list:
+    """Down to the equator where there is room; none when the equator stays past the fingertips."""
+    out = _round_top(gripper, radius, lo, hi, SPHERE_YAWS, clearance, radius)
+    return [o for o in out if o[0][2, 3] - gripper.tip <= 0.0]
+
+
 def _cylinder_side(gripper, radius, lo, hi, clearance) -> list:
-    d = min(GRASP_DEPTH, gripper.palm_depth - 2.0 * clearance, 2.0 * radius)
+    d = min(radius, gripper.palm_depth - 2.0 * clearance)  # the axis between the pads where there is room
+    if radius - d > gripper.tip:
+        return []
     out = []
     for phi in 2.0 * np.pi * np.arange(CYLINDER_SIDE_DIRECTIONS) / CYLINDER_SIDE_DIRECTIONS:
         outward = np.array([np.cos(phi), np.sin(phi), 0.0])
