@@ -262,3 +262,10 @@ def test_narrow_tray_keeps_only_the_walls_the_open_fingers_clear(gripper):
     gs = grasp_candidates(obj, gripper)
     check_grasps(obj, gripper, gs)
     assert all(abs(T[1, 1]) > 0.99 for T in gs.object_from_tcp)  # only the long walls, closing across y
+
+
+def test_grasp_set_checks_its_fields():
+    with pytest.raises(InputError, match="agree"):
+        GraspSet("a", np.tile(np.eye(4), (2, 1, 1)), np.ones(2), np.ones(3), ("top", "top"))
+    with pytest.raises(InputError, match="kinds"):
+        GraspSet("a", np.eye(4)[None], np.ones(1), np.ones(1), ("diagonal",))

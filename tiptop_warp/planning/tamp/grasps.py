@@ -63,6 +63,14 @@ class GraspSet:
     width: np.ndarray
     kind: tuple[str, ...]
 
+    def __post_init__(self):
+        T, n = np.asarray(self.object_from_tcp), len(self.kind)
+        if T.shape != (n, 4, 4) or np.shape(self.score) != (n,) or np.shape(self.width) != (n,):
+            raise InputError(f"grasp set of {self.obj!r}: poses [G, 4, 4], scores, widths and kinds must agree on G, "
+                             f"got {T.shape}, {np.shape(self.score)}, {np.shape(self.width)}, {n}")
+        if not set(self.kind) <= set(KIND_FACTOR):
+            raise InputError(f"grasp set of {self.obj!r}: kinds are {', '.join(KIND_FACTOR)}, got {short(self.kind)}")
+
     def __len__(self) -> int:
         return len(self.score)
 
