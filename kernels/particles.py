@@ -27,8 +27,16 @@ import dataclasses
 
 import warp as wp
 
-from .collision import (PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count, sdf_box,
-                        sdf_cylinder, sdf_sphere)
+from .collision import (
+    PRIMITIVE_KINDS,
+    Primitives,
+    RobotSpheres,
+    primitive_clearance,
+    primitive_count,
+    sdf_box,
+    sdf_cylinder,
+    sdf_sphere,
+)
 from .kinematics import LinkTree, fk_link_tree
 from .rollout import SelfGroups, link_bounds_gap
 
@@ -66,9 +74,9 @@ class MovableObjects:
     foot_start: wp.array(dtype=int)        # [J] first footprint point of each object
     foot_count: wp.array(dtype=int)        # [J]
     foot: wp.array(dtype=wp.vec3)          # [F] footprint points (bottom outline), object frame [m]
-    solid_kind: wp.array(dtype=int)        # [J] the exact solid others are checked against: SOLID_BOX / _CYLINDER / _SPHERE
+    solid_kind: wp.array(dtype=int)        # [J] exact solid the others meet: SOLID_BOX / _CYLINDER / _SPHERE
     solid_frame: wp.array(dtype=wp.transform)  # [J] object_from_solid (its centre)
-    solid_size: wp.array(dtype=wp.vec3)    # [J] box half extents; cylinder (radius, -, half height); sphere (radius, -, -) [m]
+    solid_size: wp.array(dtype=wp.vec3)    # [J] box half extents; cylinder (radius, -, half height); sphere (r) [m]
 
 
 @wp.struct

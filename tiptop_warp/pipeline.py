@@ -1,8 +1,10 @@
 """Episodes end to end: scene -> simulated world -> plan -> execution -> goal check.
 
-Until the particle planner and perception land, plans come from `planning.scripted` with object poses read
-from the settled simulation (an oracle). Planning never sees the simulator: this module reads poses out of
-the world and hands plain arrays to the planner.
+Plans come from the particle planner (`planning.tamp.plan_tamp`, planner "tamp") or, as the baseline, from
+`planning.scripted` (one top-down grasp per goal atom, placed at the support's centre; planner "scripted").
+Until perception lands, the planner's scene is the declared one with each object where the settled
+simulation has it (an oracle). Planning never sees the simulator: this module reads poses out of the world
+and hands plain data to the planner.
 """
 
 from __future__ import annotations
@@ -15,9 +17,11 @@ import numpy as np
 
 from tiptop_warp.control import ImpedanceController, execute_plan
 from tiptop_warp.control.tracker import ExecutionReport
-from tiptop_warp.errors import TiptopError
+from tiptop_warp.errors import InputError, TiptopError, short
 from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan, top_down_tcp
-from tiptop_warp.planning.tamp.problem import GoalError, check_goal
+from tiptop_warp.planning.tamp.config import TampConfig
+from tiptop_warp.planning.tamp.planner import plan_tamp
+from tiptop_warp.planning.tamp.problem import GoalError, TampProblem, check_goal
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, box_spheres
 from tiptop_warp.robot import Robot, load_robot
 from tiptop_warp.sim import SceneSpec, SimWorld, displacement, on
@@ -132,14 +136,49 @@ def scripted_plan(robot: Robot, scene: SceneSpec, world: SimWorld, goal: tuple[G
     return Plan(world.q(), tuple(steps))
 
 
-def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
-                         settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None,
-                         progress=None) -> Episode:
+PLANNERS = ("tamp", "scripted")
+
+
+def observed_scene(scene: SceneSpec, world: SimWorld) -> SceneSpec:
+    """The scene with every object where the settled simulation has it, turned about z and moved in x, y only
+    (resting objects keep their declared height and tilt): what perception will report, read as an oracle."""
+    objects = []
+    for spec in scene.objects:
+        T0, T = spec.world_from_object, world.object_pose(spec.name)
+        turn = np.arctan2(T[1, 0], T[0, 0]) - np.arctan2(T0[1, 0], T0[0, 0])
+        c, s = np.cos(turn), np.sin(turn)
+        pose = T0.copy()
+        pose[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ T0[:3, :3]
+        pose[:2, 3] = T[:2, 3]
+        objects.append(dataclasses.replace(spec, world_from_object=pose))
+    return dataclasses.replace(scene, objects=tuple(objects), robot_q0=world.q())
+
+
+def tamp_plan(robot: Robot, scene: SceneSpec, world: SimWorld, atoms: tuple[GoalAtom, ...], *,
+              config: TampConfig | None = None, seed: int = 0) -> Plan:
+    """The particle planner's plan from the world as it is now (observed_scene, the arm's configuration)."""
+    problem = TampProblem(observed_scene(scene, world), atoms, q_start=world.q())
+    return plan_tamp(problem, robot, config=config or TampConfig(), seed=seed).plan
+
+
+def run_scripted_episode(scene: SceneSpec, goal, **options) -> Episode:
+    """`run_episode` with the scripted baseline planner."""
+    return run_episode(scene, goal, planner="scripted", **options)
+
+
+def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: str = "tamp",
+                tamp_config: TampConfig | None = None, seed: int = 0,
+                settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None,
+                progress=None) -> Episode:
     """Build and settle the world, plan (unless `plan` is given), execute, check the goal atoms.
 
     Args:
+        planner: "tamp" (the particle planner, with `tamp_config` and `seed`) or "scripted" (the baseline,
+            with `settings`).
         progress: optional `progress(message: str)` called as each stage starts (the stages take seconds).
     """
+    if planner not in PLANNERS:
+        raise InputError(f"unknown planner {short(planner)}; planners: {', '.join(PLANNERS)}")
     atoms = check_goal(scene, goal) if plan is None or len(goal) else ()  # replaying a plan needs no goal
     robot = robot or load_robot("franka_panda")
     say = progress or (lambda message: None)
@@ -153,8 +192,9 @@ def run_scripted_episode(scene: SceneSpec, goal, *, robot: Robot | None = None,
     try:
         t = time.perf_counter()
         if plan is None:
-            say(f"planning {len(atoms)} pick-and-place(s)")
-        plan = plan or scripted_plan(robot, scene, world, atoms, settings)
+            say(f"planning {len(atoms)} goal atom(s) with the {planner} planner")
+            plan = (tamp_plan(robot, scene, world, atoms, config=tamp_config, seed=seed) if planner == "tamp"
+                    else scripted_plan(robot, scene, world, atoms, settings))
         timings["planning_s"] = time.perf_counter() - t
     except TiptopError as e:
         outcome.failure_stage, outcome.failure_reason = "planning", str(e)

@@ -113,19 +113,25 @@ def check_outputs(**paths: str | None) -> None:
 
 
 def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, json_out: str | None = None,
-                 plan_out: str | None = None) -> dict:
+                 plan_out: str | None = None, planner: str = "tamp", particles: int | None = None) -> dict:
     """Run a scenario end to end; print and return its report (dict, JSON-ready)."""
-    from tiptop_warp.pipeline import run_scripted_episode
+    from tiptop_warp.pipeline import PLANNERS, run_episode
     from tiptop_warp.plan_json import save_plan
+    from tiptop_warp.planning.tamp.config import TampConfig
     from tiptop_warp.robot import load_robot
 
     t0 = time.perf_counter()
     check_seed(seed)
+    if planner not in PLANNERS:
+        raise ScenarioError(f"unknown planner {planner!r}; planners: {', '.join(PLANNERS)}")
+    if particles is not None:
+        TampConfig(particles=particles)  # InputError for a bad count, before any work
     check_outputs(html=html, json=json_out, save_plan=plan_out)
     module = load_scenario(name_or_path)
     scene = build_scenario_scene(module, seed)
     robot = load_robot("franka_panda")
-    episode = run_scripted_episode(scene, module.GOAL, robot=robot, progress=_progress)
+    episode = run_episode(scene, module.GOAL, robot=robot, planner=planner, seed=seed, progress=_progress,
+                          tamp_config=TampConfig() if particles is None else TampConfig(particles=particles))
     report = episode_report(episode, name_or_path, seed)
     if plan_out and episode.plan is not None:
         save_plan(episode.plan, plan_out)
@@ -220,7 +226,8 @@ def main(script_path: str, argv: list[str] | None = None) -> None:
 
     wp.config.log_level = wp.LOG_WARNING
     try:
-        rep = run_scenario(script_path, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan)
+        rep = run_scenario(script_path, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan,
+                           planner=args.planner, particles=args.particles)
     except TiptopError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -232,6 +239,10 @@ def add_run_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--html", default=None, help="write a Meshcat HTML replay here")
     ap.add_argument("--json", default=None, help="write the report as JSON here")
     ap.add_argument("--save-plan", default=None, help="write the executed plan (TiPToP JSON v1.0.0) here")
+    ap.add_argument("--planner", default="tamp", choices=("tamp", "scripted"),
+                    help="tamp: the particle planner (default); scripted: the one-top-down-grasp baseline")
+    ap.add_argument("--particles", type=int, default=None, metavar="N",
+                    help="particles per skeleton of the tamp planner (default 256)")
 
 
 def _ensure_dir(path: str) -> None:

@@ -47,10 +47,11 @@ def execute_in_sim(problem: TampProblem, res: TampResult, robot) -> dict:
             "execution_success": o.success, "execution_failure": o.failure_reason}
 
 
-def run_tamp_bench(folder: str, robot, *, config: TampConfig = TampConfig(), seed: int = 0,
+def run_tamp_bench(folder: str, robot, *, config: TampConfig | None = None, seed: int = 0,
                    execute: bool = False, progress=None) -> dict:
     """Plan (and with `execute`, simulate) every problem file in `folder`; every file is loaded and checked
     before any planning starts."""
+    config = config or TampConfig()
     problems = [load_problem(path) for path in problem_files(folder)]
     records = []
     for k, problem in enumerate(problems):

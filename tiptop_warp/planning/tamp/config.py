@@ -67,11 +67,13 @@ class TampConfig:
     dt: float = 0.02
 
     def __post_init__(self):
-        for name in ("particles", "steps", "check_every", "max_skeletons", "ranked_skeletons", "refine_candidates", "ik_seeds"):
+        for name in ("particles", "steps", "check_every", "max_skeletons", "ranked_skeletons", "refine_candidates",
+                     "ik_seeds"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 1_000_000:
                 raise InputError(f"TampConfig.{name} must be an integer in [1, 1000000], got {short(value)}")
-        for name in ("satisfied_fraction", "lr_q", "lr_place", "lr_decay", "robot_buffer", "object_buffer", "release_gap",
+        for name in ("satisfied_fraction", "lr_q", "lr_place", "lr_decay", "robot_buffer", "object_buffer",
+                     "release_gap",
                      "limit_margin", "time_budget", "approach", "lift", "speed_scale", "dt"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) or value < 0:

@@ -69,9 +69,10 @@ class ParticleOptimizer:
             evaluate(self.model, self.data, self.costs)
         tape.backward(self.data.loss)
         mq, vq, mp, vp = self.moments
-        optim.adam_step(self.q_flat, self.q_grad, mq, vq, self.counters[0], lr=self.config.lr_q, decay=self.config.lr_decay,
+        cfg = self.config
+        optim.adam_step(self.q_flat, self.q_grad, mq, vq, self.counters[0], lr=cfg.lr_q, decay=cfg.lr_decay,
                         lower=self.q_bounds[0], upper=self.q_bounds[1])
-        optim.adam_step(self.place_flat, self.place_grad, mp, vp, self.counters[1], lr=self.config.lr_place, decay=self.config.lr_decay,
+        optim.adam_step(self.place_flat, self.place_grad, mp, vp, self.counters[1], lr=cfg.lr_place, decay=cfg.lr_decay,
                         lower=self.place_bounds[0], upper=self.place_bounds[1])
 
     def step(self) -> None:

@@ -106,7 +106,8 @@ def build_model(robot, scene: TampScene, skeleton: Skeleton, config: TampConfig)
     groups = self_collision_groups(SphereModel.of_robot(robot), len(robot.link_names), robot.collision)
     group_links, group_start, pairs, centre, radius = groups
     self_groups = rollout.self_groups(
-        robot.collision.spheres.radius, wp.array(centre, dtype=wp.vec3, device=d), wp.array(radius, dtype=float, device=d),
+        robot.collision.spheres.radius, wp.array(centre, dtype=wp.vec3, device=d),
+        wp.array(radius, dtype=float, device=d),
         wp.array(group_links, dtype=wp.vec2i, device=d), wp.array(group_start, dtype=int, device=d),
         wp.array(pairs, dtype=wp.vec2i, device=d))
     settings = pk.Settings()

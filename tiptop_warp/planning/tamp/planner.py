@@ -127,7 +127,7 @@ def _try_refine(robot, scene: TampScene, c: _Candidate, ok: np.ndarray, q_start,
     return None
 
 
-def plan_tamp(problem: TampProblem, robot, *, config: TampConfig = TampConfig(), seed: int = 0) -> TampResult:
+def plan_tamp(problem: TampProblem, robot, *, config: TampConfig | None = None, seed: int = 0) -> TampResult:
     """Plan every pick-and-place of the problem's goal with particles; the plan starts at problem.q_start
     (the robot's home when None).
 
@@ -135,6 +135,7 @@ def plan_tamp(problem: TampProblem, robot, *, config: TampConfig = TampConfig(),
         SkeletonError / ProblemFileError: the goal cannot be reached by any skeleton (named at once).
         TampPlanningError: no skeleton produced a refinable satisfying particle within config.time_budget.
     """
+    config = config or TampConfig()
     t0 = time.perf_counter()
     deadline = t0 + config.time_budget
     q_start = robot.config.q_home if problem.q_start is None else problem.q_start
