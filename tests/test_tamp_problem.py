@@ -368,7 +368,9 @@ def test_the_examples_pose_the_problems_they_claim():
     side = 2 * p.scene.object("square").support().half_xy
     blocks = [o for o in p.scene.objects if not o.static]
     assert len(blocks) == 4 and all(b.size == (0.05,) * 3 for b in blocks)
-    assert np.all(2 * 0.05 <= side) and np.all(side < 3 * 0.05)  # 2 x 2 fit; barely: 1 cm of play a side
+    # 2 x 2 fit with 6 cm of play: room for the Panda's fingers between the blocks and no more (the fingers'
+    # collision spheres reach about 2.5 cm past the pads); a third block per row would need 15 cm + fingers
+    assert np.all(2 * 0.05 <= side) and np.all(side <= 2 * 0.05 + 0.06)
     p, _ = _example("occupied_region")
     pad_top = _aabb(p.scene.object("pad"))[1][2]
     lo, _ = _aabb(p.scene.object("occupant"))
