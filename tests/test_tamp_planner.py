@@ -1,0 +1,116 @@
+"""The particle planner end to end on the example problems (CPU, small particle counts).
+
+Every returned plan is checked by `verify_plan`, which knows nothing of particles: forward kinematics and the
+motion checker along every trajectory (the carried object attached), joint limits, and each goal object
+resting inside its support's face at the end, with object poses carried through the plan's own grasps and
+releases. The single pick-and-place and the stack are also executed in Newton, where every goal atom must
+hold at the end.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from tiptop_warp.planning.tamp.config import TampConfig
+from tiptop_warp.planning.tamp.grasps import GripperModel
+from tiptop_warp.planning.tamp.planner import TampPlanningError, plan_tamp
+from tiptop_warp.planning.tamp.problem import GoalError, TampProblem, check_goal, load_problem
+from tiptop_warp.planning.tamp.scene_model import build_scene
+from tiptop_warp.planning.tamp.verify import verify_plan
+from tiptop_warp.types import GoalAtom, GripperStep
+
+EXAMPLES = os.path.join(os.path.dirname(os.path.dirname(__file__)), "benchmarks", "tamp_problems")
+CONFIG = TampConfig(particles=32, steps=300, time_budget=60.0)
+
+
+def _problem(name: str) -> TampProblem:
+    return load_problem(os.path.join(EXAMPLES, f"{name}.yaml"))
+
+
+@pytest.fixture(scope="module")
+def solved(robot_cpu):
+    """Plans of the example problems, planned once for the module (name -> (problem, TampResult))."""
+    cache = {}
+
+    def get(name: str, config: TampConfig = CONFIG):
+        if name not in cache:
+            problem = _problem(name)
+            cache[name] = (problem, plan_tamp(problem, robot_cpu, config=config, seed=0))
+        return cache[name]
+
+    return get
+
+
+def _verified(robot, problem, result):
+    scene = build_scene(problem.scene, GripperModel.from_robot(robot))
+    check = verify_plan(robot, scene, result.plan, problem.goal)
+    assert check.ok, check.problems
+    return check
+
+
+@pytest.mark.parametrize("name, moves", [("pick_place", 1), ("two_trays", 2), ("stack_3", 2)])
+def test_plans_pass_the_independent_check(robot_cpu, solved, name, moves):
+    problem, res = solved(name)
+    _verified(robot_cpu, problem, res)
+    assert len(res.skeleton.moves) == moves
+    grips = [s.action for s in res.plan.steps if isinstance(s, GripperStep)]
+    assert grips == ["close", "open"] * moves
+
+
+def test_stack_places_the_middle_block_first(solved):
+    """On(b0, b1), On(b1, b2) is listed top-down: b1 must go onto b2 before b0 goes onto b1."""
+    _, res = solved("stack_3")
+    assert [(m.obj, m.support) for m in res.skeleton.moves] == [("b1", "b2"), ("b0", "b1")]
+
+
+@pytest.mark.parametrize("name, blocker", [("blocked_grasp", None), ("occupied_region", "occupant")])
+def test_an_object_in_the_way_is_moved_first(robot_cpu, solved, name, blocker):
+    """The direct skeleton cannot reach zero cost; a skeleton that first clears a non-goal object can."""
+    problem, res = solved(name)
+    _verified(robot_cpu, problem, res)
+    first = res.skeleton.moves[0]
+    assert first.purpose == "clear" and first.support == "table"
+    if blocker is not None:
+        assert first.obj == blocker
+    direct = [a for a in res.attempts if not a.skeleton.clear_moves]
+    assert direct and all(a.failure for a in direct)
+
+
+def test_four_blocks_packed_into_a_square(robot_cpu, solved):
+    problem, res = solved("pack_4", TampConfig(particles=64, steps=300, time_budget=120.0))
+    check = _verified(robot_cpu, problem, res)
+    centres = np.array([check.final_poses[f"block{k}"][:2, 3] for k in range(4)])
+    gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2)[np.triu_indices(4, 1)]
+    assert gaps.min() >= 0.05 - 1e-3  # 5 cm blocks upright side by side: centres at least a block apart
+
+
+def test_an_object_larger_than_every_region_fails_by_name_within_the_budget(robot_cpu):
+    config = TampConfig(particles=16, steps=100, time_budget=20.0)
+    with pytest.raises(TampPlanningError, match="support"):
+        plan_tamp(_problem("infeasible"), robot_cpu, config=config)
+
+
+def test_a_goal_naming_a_missing_object_is_refused_at_once():
+    """cuTAMP's search hung on such a goal; here the goal check refuses it before anything is built."""
+    problem = _problem("pick_place")
+    with pytest.raises(GoalError, match="unknown object 'mug'"):
+        check_goal(problem.scene, [GoalAtom("mug", "tray")])
+
+
+def test_same_seed_same_plan(robot_cpu, solved):
+    problem, res = solved("pick_place")
+    again = plan_tamp(problem, robot_cpu, config=CONFIG, seed=0)
+    a, b = res.plan.trajectories, again.plan.trajectories
+    assert len(a) == len(b) and all(np.array_equal(x.positions, y.positions) for x, y in zip(a, b))
+
+
+@pytest.mark.parametrize("name", ["pick_place", "stack_3"])
+def test_plans_execute_in_newton(robot_cpu, solved, name):
+    from tiptop_warp.pipeline import run_episode
+
+    problem, res = solved(name)
+    ep = run_episode(problem.scene, problem.goal, robot=robot_cpu, plan=res.plan)
+    assert ep.outcome.success, (ep.outcome.satisfied, ep.outcome.failure_reason)
