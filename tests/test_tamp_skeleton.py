@@ -1,0 +1,224 @@
+"""Plan skeletons: every returned skeleton is replayed by an independent checker on the abstract state the test
+declares (what rests on what, from the builder's `on=`), which asserts each precondition and the goal at the end.
+"""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from tiptop_warp.planning.tamp.footprints import convex_hull_2d, polygon_gap
+from tiptop_warp.planning.tamp.skeleton import PickPlace, Skeleton, SkeletonError, initial_supports, plan_skeletons
+from tiptop_warp.scene import SceneBuilder
+from tiptop_warp.types import GoalAtom
+
+BLOCK = (0.04, 0.04, 0.04)
+
+
+def check(skeleton: Skeleton, on: dict, static: set, goal, *, twice: bool = False) -> None:
+    """Replay `skeleton` on the abstract state `on` (object -> support) and assert every precondition."""
+    on, moves = dict(on), skeleton.moves
+    assert skeleton.actions() == tuple(a for m in moves for a in (
+        "MoveFree", f"Pick({m.obj})", f"MoveHolding({m.obj})", f"Place({m.obj}, {m.support})"))
+    for k, m in enumerate(moves):
+        assert m.obj not in static, f"{m.obj} is fixed"
+        assert m.obj not in on.values(), f"{m.obj} is picked with something on it"
+        assert m.support != m.obj
+        later = {n.obj for n in moves[k + 1:]}
+        assert m.support not in later, f"{m.obj} goes on {m.support}, which moves later"
+        if m.purpose == "clear":
+            assert m.support == "table"
+        on[m.obj] = m.support
+    counts = {o: sum(m.obj == o for m in moves) for o in on}
+    assert max(counts.values(), default=0) <= (2 if twice else 1)
+    for a in goal:
+        assert on[a.obj] == a.support, f"{a} does not hold at the end"
+    goal_objs = {a.obj for a in goal}
+    assert all((m.purpose == "goal") == (m.obj in goal_objs and m is moves[max(
+        i for i, n in enumerate(moves) if n.obj == m.obj)]) for m in moves)
+
+
+def supports_of(scene) -> dict:
+    return {o.name: "table" for o in scene.objects}
+
+
+def test_the_checker_rejects_a_wrong_order():
+    on = {"a": "table", "b": "table", "c": "table"}
+    goal = (GoalAtom("a", "b"), GoalAtom("b", "c"))
+    check(Skeleton((PickPlace("b", "c"), PickPlace("a", "b"))), on, set(), goal)
+    with pytest.raises(AssertionError):
+        check(Skeleton((PickPlace("a", "b"), PickPlace("b", "c"))), on, set(), goal)
+
+
+def test_single_goal_is_one_move_of_four_actions():
+    scene = (SceneBuilder().add_box("a", size=BLOCK, xy=(0.5, -0.2))
+             .add_tray("tray", xy=(0.6, 0.25)).build())
+    goal = (GoalAtom("a", "tray"),)
+    out = plan_skeletons(scene, goal)
+    assert out == [Skeleton((PickPlace("a", "tray"),))]
+    assert out[0].actions() == ("MoveFree", "Pick(a)", "MoveHolding(a)", "Place(a, tray)")
+    check(out[0], {"a": "table", "tray": "table"}, {"tray"}, goal)
+
+
+def test_two_goals_give_both_orders_file_order_first():
+    scene = (SceneBuilder().add_box("a", size=BLOCK, xy=(0.5, -0.3)).add_box("b", size=BLOCK, xy=(0.5, -0.1))
+             .add_tray("t1", xy=(0.7, 0.2)).add_tray("t2", xy=(0.45, 0.25)).build())
+    goal = (GoalAtom("b", "t1"), GoalAtom("a", "t2"))
+    out = plan_skeletons(scene, goal)
+    assert [tuple(m.obj for m in s.moves) for s in out] == [("b", "a"), ("a", "b")]
+    for s in out:
+        check(s, supports_of(scene), {"t1", "t2"}, goal)
+
+
+def test_stack_goes_bottom_first():
+    scene = (SceneBuilder().add_box("a", size=BLOCK, xy=(0.5, -0.3)).add_box("b", size=BLOCK, xy=(0.5, 0.0))
+             .add_box("c", size=BLOCK, xy=(0.5, 0.3)).build())
+    goal = (GoalAtom("a", "b"), GoalAtom("b", "c"))
+    out = plan_skeletons(scene, goal)
+    assert out[0] == Skeleton((PickPlace("b", "c"), PickPlace("a", "b")))
+    for s in out:
+        check(s, supports_of(scene), set(), goal)
+        assert [m.obj for m in s.moves if m.purpose == "goal"] == ["b", "a"]
+
+
+def test_a_block_with_another_on_top_moves_the_top_one_first():
+    scene = (SceneBuilder().add_box("bottom", size=BLOCK, xy=(0.5, -0.2)).add_box("top", size=BLOCK, xy=(0.5, -0.2),
+                                                                                   on="bottom")
+             .add_tray("tray", xy=(0.6, 0.25)).build())
+    goal = (GoalAtom("bottom", "tray"),)
+    on = {"bottom": "table", "top": "bottom", "tray": "table"}
+    assert initial_supports(scene) == on
+    out = plan_skeletons(scene, goal)
+    assert out[0] == Skeleton((PickPlace("top", "table", "clear"), PickPlace("bottom", "tray")))
+    for s in out:
+        check(s, on, {"tray"}, goal)
+
+
+def test_undoing_a_stack_moves_an_object_twice_only_when_needed():
+    scene = (SceneBuilder().add_box("b", size=BLOCK, xy=(0.5, -0.2)).add_box("a", size=BLOCK, xy=(0.5, -0.2), on="b")
+             .add_box("c", size=BLOCK, xy=(0.5, 0.2)).build())
+    goal = (GoalAtom("a", "b"), GoalAtom("b", "c"))  # On(a, b) holds already, but b must move
+    on = {"b": "table", "a": "b", "c": "table"}
+    out = plan_skeletons(scene, goal)
+    assert out[0] == Skeleton((PickPlace("a", "table", "clear"), PickPlace("b", "c"), PickPlace("a", "b")))
+    for s in out:
+        check(s, on, set(), goal, twice=True)
+
+
+def region_scene(occupant_xy):
+    b = (SceneBuilder().add_box("square", size=(0.3, 0.3, 0.01), xy=(0.6, 0.2), static=True)
+         .add_box("a", size=BLOCK, xy=(0.5, -0.3)))
+    if occupant_xy is not None:
+        b.add_box("occupant", size=BLOCK, xy=occupant_xy, on="square")
+    return b.add_box("far", size=BLOCK, xy=(0.8, -0.35)).build()
+
+
+def test_an_occupied_region_gives_a_cleared_skeleton_after_the_direct_one():
+    scene = region_scene((0.62, 0.18))
+    goal = (GoalAtom("a", "square"),)
+    out = plan_skeletons(scene, goal)
+    assert out[0] == Skeleton((PickPlace("a", "square"),))
+    cleared = [s for s in out if s.clear_moves]
+    assert cleared and {m.obj for s in cleared for m in s.moves if m.purpose == "clear"} == {"occupant"}
+    assert out.index(cleared[0]) > 0 and all(s.clear_moves == 0 for s in out[:out.index(cleared[0])])
+    on = {"square": "table", "a": "table", "occupant": "square", "far": "table"}
+    assert initial_supports(scene) == on
+    for s in out:
+        check(s, on, {"square"}, goal)
+    assert plan_skeletons(region_scene(None), goal) == [out[0]]  # nothing to clear in an empty region
+
+
+def test_a_blocked_grasp_gives_clear_moves_for_the_neighbours_only():
+    scene = (SceneBuilder().add_box("target", size=(0.05, 0.05, 0.1), xy=(0.55, -0.1))
+             .add_cylinder("left", radius=0.03, height=0.12, xy=(0.55, -0.1 - 0.025 - 0.03 - 0.015))
+             .add_box("right", size=BLOCK, xy=(0.55 + 0.025 + 0.02 + 0.02, -0.1), yaw=0.4)
+             .add_box("far", size=BLOCK, xy=(0.55, 0.15)).add_tray("tray", xy=(0.75, 0.3)).build())
+    goal = (GoalAtom("target", "tray"),)
+    out = plan_skeletons(scene, goal)
+    assert out[0] == Skeleton((PickPlace("target", "tray"),))
+    cleared = [tuple(m.obj for m in s.moves if m.purpose == "clear") for s in out]
+    assert cleared == [(), ("left",), ("right",), ("left", "right"), ("right", "left")]
+    for s in out:
+        check(s, supports_of(scene), {"tray"}, goal)
+        assert s.moves[-1] == PickPlace("target", "tray")
+    assert len(plan_skeletons(scene, goal, max_clear_moves=1)) == 3
+
+
+def test_a_satisfied_goal_is_the_empty_skeleton():
+    scene = SceneBuilder().add_box("a", size=BLOCK, xy=(0.5, 0.0)).add_tray("tray", xy=(0.6, 0.3)).build()
+    out = plan_skeletons(scene, (GoalAtom("a", "table"),))
+    assert out == [Skeleton()] and out[0].actions() == ()
+
+
+def four_blocks():
+    b = SceneBuilder().add_box("square", size=(0.3, 0.3, 0.01), xy=(0.65, 0.25), static=True)
+    for k in range(4):
+        b.add_box(f"b{k}", size=BLOCK, xy=(0.45 + 0.12 * k, -0.3))
+    return b.build()
+
+
+def test_cap_respected_and_results_deterministic():
+    scene = four_blocks()
+    goal = tuple(GoalAtom(f"b{k}", "square") for k in range(4))
+    full = plan_skeletons(scene, goal, max_skeletons=100)
+    assert [tuple(m.obj for m in s.moves) for s in full] == list(itertools.permutations(["b0", "b1", "b2", "b3"]))
+    capped = plan_skeletons(scene, goal, max_skeletons=5)
+    assert capped == full[:5] == plan_skeletons(scene, goal, max_skeletons=5)
+    for s in full:
+        check(s, supports_of(scene), {"square"}, goal)
+
+
+def test_named_errors():
+    scene = (SceneBuilder().add_box("a", size=BLOCK, xy=(0.5, -0.2)).add_box("b", size=BLOCK, xy=(0.5, 0.2))
+             .add_box("wall", size=(0.05, 0.2, 0.1), xy=(0.8, 0.0), static=True).add_sphere("ball", radius=0.02,
+                                                                                            xy=(0.7, -0.3)).build())
+    for goal, words in [((GoalAtom("ghost", "table"),), "ghost"), ((GoalAtom("a", "ghost"),), "ghost"),
+                        ((GoalAtom("a", "b"), GoalAtom("b", "a")), "cycle"), ((GoalAtom("wall", "a"),), "fixed"),
+                        ((GoalAtom("a", "a"),), "no pick-and-place"), ((GoalAtom("a", "ball"),), "sphere"),
+                        ((GoalAtom("a", "b"), GoalAtom("a", "table")), "also rest")]:
+        with pytest.raises(SkeletonError, match=words):
+            plan_skeletons(scene, goal)
+    with pytest.raises(SkeletonError, match="max_skeletons"):
+        plan_skeletons(scene, (GoalAtom("a", "b"),), max_skeletons=0)
+    with pytest.raises(ValueError, match="purpose"):
+        PickPlace("a", "b", "tidy")
+
+
+def test_no_skeleton_within_the_clear_budget_is_a_named_error():
+    scene = (SceneBuilder().add_box("bottom", size=BLOCK, xy=(0.5, -0.2))
+             .add_box("mid", size=BLOCK, xy=(0.5, -0.2), on="bottom")
+             .add_box("top", size=BLOCK, xy=(0.5, -0.2), on="mid")
+             .add_tray("tray", xy=(0.6, 0.25)).build())
+    goal = (GoalAtom("bottom", "tray"),)
+    with pytest.raises(SkeletonError, match="at most 1 clear"):
+        plan_skeletons(scene, goal, max_clear_moves=1)
+    out = plan_skeletons(scene, goal)
+    assert out[0].moves == (PickPlace("top", "table", "clear"), PickPlace("mid", "table", "clear"),
+                            PickPlace("bottom", "tray"))
+
+
+def test_polygon_gap_matches_dense_boundary_samples():
+    rng = np.random.default_rng(3)
+    gaps = []
+    for _ in range(30):
+        P = convex_hull_2d(rng.normal(size=(7, 2)) * 0.05)
+        Q = convex_hull_2d(rng.normal(size=(7, 2)) * 0.05 + rng.uniform(-0.12, 0.12, 2))
+
+        def boundary(poly):
+            t = np.linspace(0, 1, 120)[:, None]
+            return np.concatenate([poly[i] + t * (poly[(i + 1) % len(poly)] - poly[i]) for i in range(len(poly))])
+
+        bp, bq = boundary(P), boundary(Q)
+        sampled = np.linalg.norm(bp[:, None] - bq[None], axis=2).min()
+        gap = polygon_gap(P, Q)
+        gaps.append(gap)
+        if gap > 0:
+            assert gap <= sampled + 1e-12 and sampled - gap < 1e-3
+        else:  # overlapping convex polygons: their boundaries cross, or one holds a vertex of the other
+            assert sampled < 1e-3 or inside(P[0], Q) or inside(Q[0], P)
+    assert 5 < sum(g > 0 for g in gaps) < 28  # both branches are exercised
+
+
+def inside(p, poly):
+    edges = np.roll(poly, -1, axis=0) - poly
+    return bool(np.all(edges[:, 0] * (p[1] - poly[:, 1]) - edges[:, 1] * (p[0] - poly[:, 0]) >= 0))
