@@ -1,0 +1,194 @@
+"""Objects as sets of spheres that hug the solid, for the particle planner's placed- and held-object collisions.
+
+The union U of an object's spheres lies between two offsets of its solid S: every sphere is within
+`max_excess` of S (its farthest point at most that far outside), and every point of S at least `depth` deep
+(its distance to S's boundary) is inside U. A collision the spheres miss is therefore at most `depth` deep in
+each object, and a false one at most `max_excess` away from it. The layouts (sphere_layouts.py) guarantee both
+by construction for exact solids: boxes, cylinders, spheres, trays (ObjectSpec.parts(): base plate and four
+walls; depth is then measured inside the part a point lies in, which only underestimates it) and meshes, which
+are their convex hull, as MuJoCo collides them (a flat hull Qhull cannot build falls back to the mesh's bounding
+box, exactly covered). Among layouts within `max_spheres`, the fewest spheres that reach TARGET_DEPTH are chosen,
+or the smallest depth reachable. A solid too thin and wide for the budget (a 1 cm plate 30 cm across with 64
+spheres of 4 mm excess) has no covering layout: it gets a best-effort one, `complete` False and `depth` equal
+to the deepest point of its solid (nothing is promised).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from tiptop_warp.errors import TiptopError, short
+from tiptop_warp.planning.tamp import sphere_layouts as lay
+from tiptop_warp.scene import ObjectSpec
+from tiptop_warp.scene import geometry as geo
+
+# [m] The scene validator lets objects overlap by geometry.OVERLAP_TOLERANCE (1 mm) and sink into the table by
+# specs.PLACEMENT_TOLERANCE (1 mm); a collision missed by 2 mm, at most, in each object stays within both
+# together. Below 2 mm the count grows fast: a 5 cm cube at 4 mm excess needs 27 spheres for 1.7 mm, 64 for 0.5.
+TARGET_DEPTH = 2e-3
+
+
+class SphereFitError(TiptopError, ValueError):
+    """object_spheres was given something that is not an ObjectSpec, or a bad excess or sphere budget."""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class ObjectSpheres:
+    """Spheres of one object in its own frame.
+
+    Attributes:
+        centres: [K, 3] [m]; radii: [K] [m]; depth: every point of the solid this deep [m] is covered;
+        complete: False when no layout within the budget covers the solid (depth is then its deepest point).
+    """
+
+    centres: np.ndarray
+    radii: np.ndarray
+    depth: float
+    complete: bool
+
+
+def _fit_box(half: np.ndarray, e: float, K: int, target: float) -> ObjectSpheres:
+    n = lay.box_triples(K)
+    d = lay.box_min_depth(half, n, e)
+    if np.all(np.isnan(d)):
+        i = int(np.argmin(lay.box_gap(half, n, np.zeros(len(n)), e)))
+        return ObjectSpheres(*lay.box_layout(half, n[i], 0.0, e), float(half.min()), False)
+    i = _choose(d, n.prod(axis=1), target)
+    return ObjectSpheres(*lay.box_layout(half, n[i], float(d[i]), e), float(d[i]), True)
+
+
+def _choose(depths: np.ndarray, counts: np.ndarray, target: float) -> int:
+    """The fewest spheres among layouts reaching max(target, the best depth); ties: the smaller depth."""
+    ok = ~np.isnan(depths)
+    goal = max(target, float(np.nanmin(depths)))
+    candidates = np.flatnonzero(ok & (np.where(ok, depths, np.inf) <= goal))
+    return int(min(candidates, key=lambda k: (counts[k], depths[k])))
+
+
+def _fit_tray(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+    parts = obj.parts()
+    if K < len(parts):
+        raise SphereFitError(f"object {obj.name!r}: a tray needs max_spheres >= {len(parts)}, got {K}")
+    volumes = np.array([np.prod(p.half) for p in parts])
+    budget = np.maximum(1, np.floor((K - len(parts)) * volumes / volumes.sum()).astype(int) + 1)
+    fits = [_fit_box(np.asarray(p.half), e, int(k), target) for p, k in zip(parts, budget)]
+    return ObjectSpheres(np.concatenate([f.centres + p.centre for f, p in zip(fits, parts)]),
+                         np.concatenate([f.radii for f in fits]), max(f.depth for f in fits),
+                         all(f.complete for f in fits))
+
+
+def _bisect_depth(fits, top: float) -> float:
+    """Smallest depth D in [0, top] with fits(D) (bisection, 30 halvings; the D returned fits), nan if none."""
+    if fits(0.0):
+        return 0.0
+    if not fits(top):
+        return np.nan
+    lo, hi = 0.0, top
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if fits(mid) else (mid, hi)
+    return hi
+
+
+def _fit_cylinder(R: float, H: float, e: float, K: int, target: float) -> ObjectSpheres:
+    def fits(D: float) -> bool:
+        return lay.cylinder_layers(R, H, D, e, K) is not None
+
+    depth = _bisect_depth(fits, min(R, H) * (1 - 1e-6))
+    if np.isnan(depth):  # one mid layer of rings about as wide as their sector arcs
+        nr = max(k for k in range(1, 9) if 1 + sum(round(np.pi * (2 * j + 1)) for j in range(1, k)) <= K)
+        layer = (0.0, H, R / nr, [1] + [round(np.pi * (2 * j + 1)) for j in range(1, nr)])
+        return ObjectSpheres(*lay.cylinder_layout(R, H, e, [layer]), min(R, H), False)
+    if depth < target and fits(target):  # fewer spheres
+        depth = target
+    return ObjectSpheres(*lay.cylinder_layout(R, H, e, lay.cylinder_layers(R, H, depth, e, K)), depth, True)
+
+
+def _inscribed_radius(planes: np.ndarray) -> float:
+    """Radius [m] of the largest ball inside {x: n.x + d <= 0} (Chebyshev centre, a linear program)."""
+    from scipy.optimize import linprog
+
+    A = np.hstack([planes[:, :3], np.ones((len(planes), 1))])
+    out = linprog([0, 0, 0, -1], A_ub=A, b_ub=-planes[:, 3], bounds=[(None, None)] * 3 + [(0, None)])
+    return float(out.x[3]) if out.success else 0.0
+
+
+def _fit_mesh(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+    from scipy.spatial import ConvexHull, QhullError
+
+    vertices = np.asarray(geo.load_mesh(obj.mesh_path, obj.name).vertices) * np.asarray(obj.mesh_scale)
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    try:
+        planes = ConvexHull(vertices).equations  # unit outward normals n, offsets d: n.x + d <= 0 inside
+    except QhullError:  # flat or degenerate: its bounding box instead
+        fit = _fit_box(0.5 * (hi - lo), e, K, target)
+        return dataclasses.replace(fit, centres=fit.centres + 0.5 * (lo + hi))
+
+    def layout(D: float):
+        return lay.hull_layout(planes, lo, hi, D, e, K)
+
+    deepest = _inscribed_radius(planes)
+    depth = _bisect_depth(lambda D: layout(D) is not None, deepest * (1.0 - 1e-6))
+    if np.isnan(depth):
+        fit = _fit_box(0.5 * (hi - lo), e, K, target)
+        return dataclasses.replace(fit, centres=fit.centres + 0.5 * (lo + hi), depth=deepest, complete=False)
+    if depth < target and layout(target) is not None:  # fewer, larger cells
+        depth = target
+    return ObjectSpheres(*layout(depth), depth, True)
+
+
+_CACHE: dict = {}
+
+
+def _fit_cached(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+    key = (obj.shape, obj.size, obj.mesh_path, obj.mesh_scale, e, K, target)
+    if key not in _CACHE:
+        if len(_CACHE) > 256:
+            _CACHE.clear()
+        _CACHE[key] = _fit_uncached(obj, e, K, target)
+    return _CACHE[key]
+
+
+def _fit_uncached(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+    if obj.shape == "sphere":
+        return ObjectSpheres(np.zeros((1, 3)), np.array([obj.size[0]]), 0.0, True)
+    if obj.shape == "tray":
+        return _fit_tray(obj, e, K, target)
+    if obj.shape == "cylinder":
+        return _fit_cylinder(obj.size[0], 0.5 * obj.size[1], e, K, target)
+    if obj.shape == "mesh":
+        return _fit_mesh(obj, e, K, target)
+    return _fit_box(0.5 * np.asarray(obj.size), e, K, target)
+
+
+def fit_object_spheres(obj: ObjectSpec, *, max_excess: float = 0.004, max_spheres: int = 64,
+                       target_depth: float = TARGET_DEPTH) -> ObjectSpheres:
+    """Spheres hugging `obj`'s solid, with the depth they cover (see the module docstring).
+
+    Args:
+        obj: the object (its shape and size; the pose is not used).
+        max_excess: how far [m] a sphere may reach outside the solid, > 0.
+        max_spheres: at most this many spheres (a tray needs at least 5).
+        target_depth: depth [m] at which more spheres stop being worth it.
+
+    Raises:
+        SphereFitError: obj is not an ObjectSpec, or max_excess / max_spheres / target_depth is out of range.
+    """
+    if not isinstance(obj, ObjectSpec):
+        raise SphereFitError(f"object_spheres takes an ObjectSpec, got {type(obj).__name__}")
+    if isinstance(max_spheres, bool) or not isinstance(max_spheres, (int, np.integer)) or max_spheres < 1:
+        raise SphereFitError(f"max_spheres must be an int >= 1, got {short(max_spheres)}")
+    for name, value in (("max_excess", max_excess), ("target_depth", target_depth)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not (np.isfinite(value) and value > 0):
+            raise SphereFitError(f"{name} must be a positive number of metres, got {short(value)}")
+    fit = _fit_cached(obj, float(max_excess), int(max_spheres), float(target_depth))
+    return dataclasses.replace(fit, centres=fit.centres.copy(), radii=fit.radii.copy())
+
+
+def object_spheres(obj: ObjectSpec, *, max_excess: float = 0.004, max_spheres: int = 64
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Sphere centres [K, 3] in the object frame [m] and radii [K] [m] hugging `obj` (fit_object_spheres)."""
+    fit = fit_object_spheres(obj, max_excess=max_excess, max_spheres=max_spheres)
+    return fit.centres, fit.radii

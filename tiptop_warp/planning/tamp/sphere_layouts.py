@@ -1,0 +1,144 @@
+"""Sphere layouts that hug a solid, one per solid kind, each with the coverage depth it guarantees by construction.
+
+Every layout puts a sphere at the centre c of each cell of a partition of the solid eroded by a depth D and gives
+it radius r = depth(c) + e, where depth(c) is c's exact distance to the solid's boundary: the sphere then sticks
+out of the solid by at most e (a point p of it lies within |p - c| - depth(c) <= e of the ball of radius depth(c)
+about c, which is inside the solid). Each cell's farthest point is within r of its centre, so every point at
+depth >= D (inside the eroded solid, hence inside some cell) is covered. Layouts return (centres [K, 3] [m],
+radii [K] [m]) or None when a cell cannot be covered at depth D.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+SHRINK = 1.0 - 1e-9  # radii just inside the bound, so that rounding never puts a sphere past max_excess
+
+
+def box_triples(max_spheres: int) -> np.ndarray:
+    """Grid counts (nx, ny, nz) with nx * ny * nz <= max_spheres, shape [M, 3]."""
+    K = max_spheres
+    return np.array([(x, y, z) for x in range(1, K + 1) for y in range(1, K // x + 1)
+                     for z in range(1, K // (x * y) + 1)], float)
+
+
+def box_gap(half: np.ndarray, n: np.ndarray, D, e: float) -> np.ndarray:
+    """How far the worst cell of the grid `n` [M, 3] on the box `half` [3] eroded by D [M] is from covered [m]:
+    <= 0 when covered. The corner cell is the worst: its centre is D + min(a) deep, a = (half - D) / n."""
+    a = (half - np.asarray(D, float)[..., None]) / n
+    return np.linalg.norm(a, axis=-1) - a.min(axis=-1) - D - e
+
+
+def box_min_depth(half: np.ndarray, n: np.ndarray, e: float) -> np.ndarray:
+    """Smallest D at which grid `n` [M, 3] covers the box `half` [3] (bisection), shape [M]; nan if none does."""
+    lo, hi = np.zeros(len(n)), np.full(len(n), half.min() * (1.0 - 1e-6))
+    ok0 = box_gap(half, n, lo, e) <= 0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        good = box_gap(half, n, mid, e) <= 0
+        hi, lo = np.where(good, mid, hi), np.where(good, lo, mid)
+    return np.where(ok0, 0.0, np.where(box_gap(half, n, hi, e) <= 0, hi, np.nan))
+
+
+def box_layout(half: np.ndarray, n, D: float, e: float) -> tuple[np.ndarray, np.ndarray]:
+    """Grid `n` (3,) of cells over the box `half` [3] eroded by D, centred on the origin; radii depth + e."""
+    axes = [(-(h - D) + (h - D) / k * (2 * np.arange(k) + 1)) for h, k in zip(half, np.asarray(n, int))]
+    centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    return centres, (np.min(half - np.abs(centres), axis=1) + e) * SHRINK
+
+
+def _ring_sectors(r0: float, r1: float, reach: float) -> int | None:
+    """Fewest sectors m of the annulus r0..r1 (r0 > 0) whose farthest corner is within `reach` of the sector's
+    centre (mid-radius, mid-angle); None if even thin sectors are not. The farthest point of an annular sector
+    from that centre is a corner: the squared distance is convex along each radial edge and grows with the
+    angle along each arc."""
+    rm = 0.5 * (r0 + r1)
+    if reach < 0.5 * (r1 - r0):
+        return None
+    cos_half = max((r * r + rm * rm - reach * reach) / (2 * r * rm) for r in (r0, r1))
+    return 1 if cos_half <= -1 else int(np.ceil(np.pi / np.arccos(min(cos_half, 1.0)) - 1e-12))
+
+
+def _layer_rings(R: float, D: float, e: float, depth_z: float, az: float) -> tuple[float, list[int]] | None:
+    """Rings of a layer of half thickness az whose mid-plane is depth_z below the cap, over the disc of radius
+    R - D: (ring width, sectors per ring; ring 0 is a disc) with the fewest spheres, None if none covers."""
+    best = None
+    for nr in range(1, 7):
+        w, ms = (R - D) / nr, []
+        for k in range(nr):
+            r = min(R - (k + 0.5) * w if k else R, depth_z) + e
+            reach = np.sqrt(max(r * r - az * az, 0.0)) if r > az else -1.0
+            m = (1 if reach >= w else None) if k == 0 else _ring_sectors(k * w, (k + 1) * w, reach)
+            if m is None:
+                break
+            ms.append(m)
+        else:
+            if best is None or sum(ms) < sum(best[1]):
+                best = (w, ms)
+    return best
+
+
+def cylinder_layers(R: float, H: float, D: float, e: float, max_spheres: int) -> list | None:
+    """Layers (z, az, ring width, sectors) over the cylinder of radius R, half height H [m] eroded by D, chosen
+    greedily from the cap down: of eight thicknesses (and one layer through the middle), the one that covers the
+    most height per sphere. Layers of the upper half are mirrored; None if over max_spheres or uncoverable."""
+    top, layers, total = H - D, [], 0
+    while top > 1e-12:
+        options = []  # (height covered per sphere, half thickness, centre z, ring width, sectors)
+        for a in (top * j / 16 for j in range(1, 9)):
+            rings = _layer_rings(R, D, e, H - (top - a), a)
+            if rings:
+                options.append((2 * a / sum(rings[1]), a, top - a, *rings))
+        mid = _layer_rings(R, D, e, H, top)
+        if mid:
+            options.append((2 * top / sum(mid[1]), top, 0.0, *mid))
+        if not options:
+            return None
+        _, a, z, w, ms = max(options, key=lambda o: (o[0], o[1]))
+        layers.append((z, a, w, ms))
+        total += sum(ms) * (2 if z else 1)
+        if total > max_spheres:
+            return None
+        top = 0.0 if z == 0 else top - 2 * a
+    return layers
+
+
+def cylinder_layout(R: float, H: float, e: float, layers: list) -> tuple[np.ndarray, np.ndarray]:
+    """Spheres of `cylinder_layers` (radii depth + e at each centre)."""
+    centres = []
+    for z, _, w, ms in layers:
+        for zz in ((z, -z) if z else (0.0,)):
+            for k, m in enumerate(ms):
+                t = 2 * np.pi * (np.arange(m) + 0.5) / m
+                rm = (k + 0.5) * w if k else 0.0
+                centres.append(np.stack([rm * np.cos(t), rm * np.sin(t), np.full(m, zz)], axis=1))
+    c = np.concatenate(centres)
+    return c, (np.minimum(R - np.hypot(c[:, 0], c[:, 1]), H - np.abs(c[:, 2])) + e) * SHRINK
+
+
+def hull_layout(planes: np.ndarray, lo: np.ndarray, hi: np.ndarray, D: float, e: float, max_spheres: int,
+                max_level: int = 5):
+    """Adaptive octree over the bounds lo..hi [3] of the convex solid {x: n.x + d <= 0} of `planes` [F, 4]
+    (unit n): a cell with centre c, half diagonal s is covered by the sphere at c when c is inside and s <= e
+    - h(c), h = max(n.x + d), which is -depth inside; it is skipped when h(c) > s - D (h is 1-Lipschitz, so
+    no point of it is D deep); otherwise it is split in 8. None past max_level or max_spheres."""
+    stack = [(0.5 * (lo + hi), 0.5 * (hi - lo), 0)]
+    centres, radii = [], []
+    while stack:
+        c, a, level = stack.pop()
+        h, s = float(np.max(planes[:, :3] @ c + planes[:, 3])), float(np.linalg.norm(a))
+        if h > s - D:
+            continue
+        if h < 0 and s <= e - h:
+            centres.append(c)
+            radii.append((e - h) * SHRINK)
+            if len(centres) > max_spheres:
+                return None
+            continue
+        if level == max_level:
+            return None
+        for signs in itertools.product((-0.5, 0.5), repeat=3):
+            stack.append((c + np.array(signs) * a, 0.5 * a, level + 1))
+    return (np.array(centres), np.array(radii)) if centres else None
