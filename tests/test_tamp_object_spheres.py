@@ -102,12 +102,13 @@ def test_random_sizes_seeded():
         shape = ("box", "cylinder")[k % 2]
         size = tuple(rng.uniform(0.01, 0.25, 3 if shape == "box" else 2))
         obj = spec(shape, size)
-        fit = fit_object_spheres(obj, max_spheres=int(rng.integers(4, 65)))
+        budget = int(rng.integers(4, 65))
+        fit = fit_object_spheres(obj, max_spheres=budget)
+        assert len(fit.radii) <= budget
         lo, hi = obj.local_bounds()
         check(fit.centres, fit.radii, fit.depth, *sdf_of(obj), lo, hi, 0.004, seed=k)
-        assert fit_object_spheres(obj, max_spheres=len(fit.radii) + 0).depth >= 0  # same budget, same answer
-        again = fit_object_spheres(spec(shape, size), max_spheres=64)
-        assert np.array_equal(again.radii, fit_object_spheres(obj).radii)
+        again = fit_object_spheres(spec(shape, size), max_spheres=budget)  # another object of the same geometry
+        assert np.array_equal(again.radii, fit.radii) and np.array_equal(again.centres, fit.centres)
 
 
 def test_the_checks_fail_on_bad_spheres():
@@ -143,6 +144,11 @@ def test_mesh_is_its_convex_hull(tmp_path):
     f = functools.partial(sdf_cylinder, R=inner, H=0.5 * height)
     lo, hi = can.local_bounds()
     assert check(fit.centres, fit.radii, fit.depth, f, f, lo, hi, 0.005 + radius - inner) > 100
+    flat = mesh_object(tmp_path, trimesh.creation.box(extents=(0.1, 0.08, 1e-9)), "flat")  # no 3-d hull
+    fit = fit_object_spheres(flat)
+    f = functools.partial(sdf_box, half=np.array([0.05, 0.04, 0.0]))
+    check(fit.centres, fit.radii, fit.depth, f, f, *flat.local_bounds(), 0.004)
+    assert not fit.complete and len(fit.radii) <= 64
 
 
 def test_named_errors():

@@ -121,22 +121,42 @@ def _fit_mesh(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres
     vertices = np.asarray(geo.load_mesh(obj.mesh_path, obj.name).vertices) * np.asarray(obj.mesh_scale)
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
     try:
-        planes = ConvexHull(vertices).equations  # unit outward normals n, offsets d: n.x + d <= 0 inside
+        hull = ConvexHull(vertices)
     except QhullError:  # flat or degenerate: its bounding box instead
         fit = _fit_box(0.5 * (hi - lo), e, K, target)
         return dataclasses.replace(fit, centres=fit.centres + 0.5 * (lo + hi))
+    # Cells aligned with the hull's principal axes (a rotated box's own axes): a frame R, x = R y.
+    points = vertices[hull.vertices]
+    R = np.linalg.svd(points - points.mean(axis=0), full_matrices=False)[2].T
+    y = points @ R
+    lo, hi = y.min(axis=0), y.max(axis=0)
+    planes = np.hstack([hull.equations[:, :3] @ R, hull.equations[:, 3:]])  # unit n, n.y + d <= 0 inside
+    planes = planes[np.unique(np.round(planes, 9), axis=0, return_index=True)[1]]  # coplanar triangles: one plane
 
-    def layout(D: float):
-        return lay.hull_layout(planes, lo, hi, D, e, K)
+    ext = hi - lo
+    triples = {tuple(np.maximum(1, np.round(ext / (ext.max() / k))).astype(int)) for k in np.geomspace(1, 24, 48)}
+    depths, counts, layouts = [], [], []
+    for n in sorted(t for t in triples if np.prod(t) <= 8 * K):  # finer grids would keep more than K cells
+        def fits(D: float, n=n) -> bool:
+            out = lay.hull_grid(planes, lo, hi, n, D, e)
+            return out is not None and len(out[1]) <= K
 
-    deepest = _inscribed_radius(planes)
-    depth = _bisect_depth(lambda D: layout(D) is not None, deepest * (1.0 - 1e-6))
-    if np.isnan(depth):
-        fit = _fit_box(0.5 * (hi - lo), e, K, target)
-        return dataclasses.replace(fit, centres=fit.centres + 0.5 * (lo + hi), depth=deepest, complete=False)
-    if depth < target and layout(target) is not None:  # fewer, larger cells
-        depth = target
-    return ObjectSpheres(*layout(depth), depth, True)
+        d = _bisect_depth(fits, _inscribed_radius(planes) * (1.0 - 1e-6))
+        out = None if np.isnan(d) else lay.hull_grid(planes, lo, hi, n, d, e)
+        depths.append(d)
+        counts.append(len(out[1]) if out else K + 1)
+        layouts.append(out)
+    depths = np.array(depths)
+    if np.all(np.isnan(depths)):  # no grid covers the hull: the cell centres inside the finest grid of <= K cells
+        n = max((t for t in triples if np.prod(t) <= K), key=lambda t: (np.prod(t), t))
+        a = 0.5 * ext / np.asarray(n)
+        c = np.stack(np.meshgrid(*[l + a_i * (2 * np.arange(k) + 1) for l, a_i, k in zip(lo, a, n)],
+                                 indexing="ij"), axis=-1).reshape(-1, 3)
+        depth = -(c @ planes[:, :3].T + planes[:, 3]).max(axis=1)
+        c, depth = c[depth > 0], depth[depth > 0]
+        return ObjectSpheres(c @ R.T, (depth + e) * lay.SHRINK, _inscribed_radius(planes), False)
+    i = _choose(depths, np.array(counts), target)
+    return ObjectSpheres(layouts[i][0] @ R.T, layouts[i][1], float(depths[i]), True)
 
 
 _CACHE: dict = {}

@@ -10,8 +10,6 @@ radii [K] [m]) or None when a cell cannot be covered at depth D.
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 
 SHRINK = 1.0 - 1e-9  # radii just inside the bound, so that rounding never puts a sphere past max_excess
@@ -118,27 +116,32 @@ def cylinder_layout(R: float, H: float, e: float, layers: list) -> tuple[np.ndar
     return c, (np.minimum(R - np.hypot(c[:, 0], c[:, 1]), H - np.abs(c[:, 2])) + e) * SHRINK
 
 
-def hull_layout(planes: np.ndarray, lo: np.ndarray, hi: np.ndarray, D: float, e: float, max_spheres: int,
-                max_level: int = 5):
-    """Adaptive octree over the bounds lo..hi [3] of the convex solid {x: n.x + d <= 0} of `planes` [F, 4]
-    (unit n): a cell with centre c, half diagonal s is covered by the sphere at c when c is inside and s <= e
-    - h(c), h = max(n.x + d), which is -depth inside; it is skipped when h(c) > s - D (h is 1-Lipschitz, so
-    no point of it is D deep); otherwise it is split in 8. None past max_level or max_spheres."""
-    stack = [(0.5 * (lo + hi), 0.5 * (hi - lo), 0)]
+OCTANTS = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)])
+
+
+def hull_grid(planes: np.ndarray, lo: np.ndarray, hi: np.ndarray, n, D: float, e: float, *, levels: int = 2):
+    """Grid `n` (3,) of cells over lo + D .. hi - D, which holds the convex solid {y: n.y + d <= 0} of `planes`
+    [F, 4] (unit n, bounds lo..hi [3]) eroded by D. A cell with no point D deep is dropped: the largest over the
+    planes of the plane's least value on the cell, n.c + d - |n|.a, exceeds -D. Any other cell is covered by
+    the sphere at its centre c when c is inside and its half diagonal is <= depth(c) + e, depth(c) = -max(n.c
+    + d); if not, it is split in 8, `levels` times at most. None if a cell is left uncovered."""
+    n = np.asarray(n, int)
+    a = np.maximum(0.5 * (hi - lo) - D, 0.0) / n
+    axes = [l + D + a_i * (2 * np.arange(k) + 1) for l, a_i, k in zip(lo, a, n)]
+    c = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     centres, radii = [], []
-    while stack:
-        c, a, level = stack.pop()
-        h, s = float(np.max(planes[:, :3] @ c + planes[:, 3])), float(np.linalg.norm(a))
-        if h > s - D:
-            continue
-        if h < 0 and s <= e - h:
-            centres.append(c)
-            radii.append((e - h) * SHRINK)
-            if len(centres) > max_spheres:
-                return None
-            continue
-        if level == max_level:
+    for level in range(levels + 1):
+        values = c @ planes[:, :3].T + planes[:, 3]
+        deep = (values - np.abs(planes[:, :3]) @ a).max(axis=1) <= -D
+        c, depth = c[deep], -values[deep].max(axis=1)
+        ok = (depth > 0) & (np.linalg.norm(a) <= depth + e)
+        centres.append(c[ok])
+        radii.append((depth[ok] + e) * SHRINK)
+        if ok.all():
+            break
+        if level == levels:
             return None
-        for signs in itertools.product((-0.5, 0.5), repeat=3):
-            stack.append((c + np.array(signs) * a, 0.5 * a, level + 1))
-    return (np.array(centres), np.array(radii)) if centres else None
+        a = 0.5 * a
+        c = (c[~ok][:, None] + OCTANTS[None] * 2 * a).reshape(-1, 3)
+    centres, radii = np.concatenate(centres), np.concatenate(radii)
+    return (centres, radii) if len(radii) else None
