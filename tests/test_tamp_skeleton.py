@@ -222,3 +222,15 @@ def test_polygon_gap_matches_dense_boundary_samples():
 def inside(p, poly):
     edges = np.roll(poly, -1, axis=0) - poly
     return bool(np.all(edges[:, 0] * (p[1] - poly[:, 1]) - edges[:, 1] * (p[0] - poly[:, 0]) >= 0))
+
+
+def test_a_neighbour_is_cleared_only_before_the_move_it_blocks():
+    scene = (SceneBuilder().add_box("g0", size=BLOCK, xy=(0.5, -0.3)).add_box("n", size=BLOCK, xy=(0.5, -0.24))
+             .add_box("g1", size=BLOCK, xy=(0.8, -0.3)).add_tray("tray", xy=(0.6, 0.25)).build())
+    goal = (GoalAtom("g0", "tray"), GoalAtom("g1", "tray"))
+    out = plan_skeletons(scene, goal)
+    assert [s.clear_moves for s in out] == [0, 0, 1, 1, 1]
+    for s in out:
+        check(s, supports_of(scene), {"tray"}, goal)
+        objs = [m.obj for m in s.moves]
+        assert "n" not in objs or objs.index("n") < objs.index("g0")

@@ -146,23 +146,27 @@ def grasp_neighbours(scene: SceneSpec, obj: str, *, near: float = NEAR) -> list[
 
 
 def clear_candidates(scene: SceneSpec, goal_support: dict[str, str], supports: dict[str, str], *,
-                     near: float = NEAR) -> tuple[str, ...]:
-    """Non-goal movable objects a skeleton may move to the table first, in scene order.
+                     near: float = NEAR) -> dict[str, frozenset[str]]:
+    """Non-goal movable objects a skeleton may move to the table first, each with the goal objects whose moves
+    it may be in the way of, in scene order.
 
     Those near a goal object (`grasp_neighbours`), the occupants of a goal support's face (`region_occupants`;
-    the table is no region), anything resting on a goal object, and, so that these can be picked, anything
-    resting on a candidate.
+    the table is no region; in the way of every object that goes there), anything resting on a goal object,
+    and, so that these can be picked, anything resting on a candidate (in the way of what that one is).
     """
-    found: set[str] = set()
+    reasons: dict[str, set[str]] = {}
     for obj, support in goal_support.items():
-        found.update(grasp_neighbours(scene, obj, near=near))
-        found.update(n for n, s in supports.items() if s == obj)
+        blockers = grasp_neighbours(scene, obj, near=near) + [n for n, s in supports.items() if s == obj]
         if support != TABLE:
-            found.update(region_occupants(scene, support, supports))
+            blockers += region_occupants(scene, support, supports)
+        for n in blockers:
+            reasons.setdefault(n, set()).add(obj)
     grew = True
     while grew:
-        above = {n for n, s in supports.items() if s in found} - found
-        found |= above
-        grew = bool(above)
+        grew = False
+        for n, s in supports.items():
+            if s in reasons and not reasons[s] <= reasons.get(n, set()):
+                reasons.setdefault(n, set()).update(reasons[s])
+                grew = True
     movable = {o.name for o in scene.objects if not o.static}
-    return tuple(n for n in scene.names if n in found and n in movable and n not in goal_support)
+    return {n: frozenset(reasons[n]) for n in scene.names if n in reasons and n in movable and n not in goal_support}

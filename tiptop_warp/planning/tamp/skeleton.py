@@ -94,18 +94,21 @@ def _check_goal(scene: SceneSpec, goal, supports: dict[str, str]) -> tuple[GoalA
     return atoms
 
 
-def _applicable(move: PickPlace, on: dict[str, str], goal: dict[str, str], moved: set, under: set) -> bool:
+def _applicable(move: PickPlace, on: dict[str, str], goal: dict[str, str], moved: set, under: set,
+                serves: dict[str, frozenset[str]]) -> bool:
     """Preconditions of `move` in the abstract state `on` (obj -> support), given the objects `moved` so far
-    ((obj, purpose) pairs) and those `under` something placed earlier in this skeleton."""
+    ((obj, purpose) pairs), those `under` something placed earlier in this skeleton, and for each clear
+    candidate the goal objects it `serves` (a clear move after all of their goal moves is no use)."""
     x, s = move.obj, move.support
     if (x, move.purpose) in moved or (x, "goal") in moved or x in under or x in on.values():
         return False  # moved already for this purpose, or done; a placement on it would be undone; not clear
     if move.purpose == "goal":
         return on[x] != s and (s == TABLE or s not in goal or on[s] == goal[s])
-    return True
+    return x not in serves or any((g, "goal") not in moved for g in serves[x])
 
 
-def _search(moves: list[PickPlace], on0: dict[str, str], goal: dict[str, str], clears: int, want: int) -> list:
+def _search(moves: list[PickPlace], on0: dict[str, str], goal: dict[str, str], serves: dict, clears: int,
+            want: int) -> list:
     """Breadth first over sequences of `moves` with exactly `clears` clear moves, until `want` reach the goal."""
     found: list[Skeleton] = []
     queue = collections.deque([((), dict(on0), frozenset(), frozenset())])
@@ -117,7 +120,7 @@ def _search(moves: list[PickPlace], on0: dict[str, str], goal: dict[str, str], c
             continue
         used = sum(m.purpose == "clear" for m in seq)
         for m in moves:
-            if (m.purpose == "clear" and used == clears) or not _applicable(m, on, goal, moved, under):
+            if (m.purpose == "clear" and used == clears) or not _applicable(m, on, goal, moved, under, serves):
                 continue
             after = dict(on)
             after[m.obj] = m.support
@@ -158,7 +161,7 @@ def plan_skeletons(scene: SceneSpec, goal: tuple[GoalAtom, ...], *, max_skeleton
         moves = [PickPlace(o, TABLE, "clear") for o in clearing] + goal_moves
         found: list[Skeleton] = []
         for clears in range(max_clear_moves + 1):
-            found += _search(moves, on, target, clears, max_skeletons - len(found))
+            found += _search(moves, on, target, candidates, clears, max_skeletons - len(found))
         if found:
             return found
     raise SkeletonError(f"no plan skeleton with at most {max_clear_moves} clear moves reaches "
