@@ -178,6 +178,9 @@ def test_named_errors():
                         ((GoalAtom("a", "b"), GoalAtom("a", "table")), "also rest")]:
         with pytest.raises(SkeletonError, match=words):
             plan_skeletons(scene, goal)
+    for bad in ["a", [("a",)], [["a", 3]], ["ab"]]:
+        with pytest.raises(SkeletonError, match="goal"):
+            plan_skeletons(scene, bad)
     with pytest.raises(SkeletonError, match="max_skeletons"):
         plan_skeletons(scene, (GoalAtom("a", "b"),), max_skeletons=0)
     with pytest.raises(ValueError, match="purpose"):

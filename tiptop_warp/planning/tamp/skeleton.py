@@ -70,6 +70,12 @@ class Skeleton:
 
 
 def _check_goal(scene: SceneSpec, goal, supports: dict[str, str]) -> tuple[GoalAtom, ...]:
+    if isinstance(goal, (str, bytes)) or not isinstance(goal, (list, tuple)):
+        raise SkeletonError(f"the goal must be a list of On(object, support) atoms, got {short(goal)}")
+    for g in goal:
+        if not isinstance(g, GoalAtom) and not (isinstance(g, (list, tuple)) and len(g) == 2
+                                                and all(isinstance(n, str) for n in g)):
+            raise SkeletonError(f"a goal atom must be a GoalAtom or an (object, support) pair of names, got {short(g)}")
     atoms = tuple(g if isinstance(g, GoalAtom) else GoalAtom(*g) for g in goal)
     names, support_of = set(scene.names), {}
     for a in atoms:
