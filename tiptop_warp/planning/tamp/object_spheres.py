@@ -16,6 +16,7 @@ to the deepest point of its solid (nothing is promised).
 from __future__ import annotations
 
 import dataclasses
+import os
 
 import numpy as np
 
@@ -24,9 +25,10 @@ from tiptop_warp.planning.tamp import sphere_layouts as lay
 from tiptop_warp.scene import ObjectSpec
 from tiptop_warp.scene import geometry as geo
 
-# [m] The scene validator lets objects overlap by geometry.OVERLAP_TOLERANCE (1 mm) and sink into the table by
-# specs.PLACEMENT_TOLERANCE (1 mm); a collision missed by 2 mm, at most, in each object stays within both
-# together. Below 2 mm the count grows fast: a 5 cm cube at 4 mm excess needs 27 spheres for 1.7 mm, 64 for 0.5.
+# [m] The depth fits aim for. The scene validator accepts 1 mm of overlap between objects
+# (geometry.OVERLAP_TOLERANCE) and 1 mm into the table (specs.PLACEMENT_TOLERANCE): a 2 mm uncovered skin keeps
+# the collisions the spheres miss of that order. Less costs fast: a 5 cm cube at 4 mm excess needs 27 spheres for
+# 1.7 mm, 64 for 0.5 mm.
 TARGET_DEPTH = 2e-3
 
 
@@ -115,47 +117,49 @@ def _inscribed_radius(planes: np.ndarray) -> float:
     return float(out.x[3]) if out.success else 0.0
 
 
-def _fit_mesh(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+def _hull_frame(vertices: np.ndarray):
+    """The convex hull in a frame R of its principal axes (x = R y; a rotated box's own axes): R [3, 3], bounds
+    lo, hi [3] and planes [F, 4] (unit n, n.y + d <= 0 inside, coplanar triangles merged), or None if flat."""
     from scipy.spatial import ConvexHull, QhullError
 
-    vertices = np.asarray(geo.load_mesh(obj.mesh_path, obj.name).vertices) * np.asarray(obj.mesh_scale)
-    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
     try:
         hull = ConvexHull(vertices)
-    except QhullError:  # flat or degenerate: its bounding box instead
-        fit = _fit_box(0.5 * (hi - lo), e, K, target)
-        return dataclasses.replace(fit, centres=fit.centres + 0.5 * (lo + hi))
-    # Cells aligned with the hull's principal axes (a rotated box's own axes): a frame R, x = R y.
+    except QhullError:
+        return None
     points = vertices[hull.vertices]
     R = np.linalg.svd(points - points.mean(axis=0), full_matrices=False)[2].T
     y = points @ R
-    lo, hi = y.min(axis=0), y.max(axis=0)
-    planes = np.hstack([hull.equations[:, :3] @ R, hull.equations[:, 3:]])  # unit n, n.y + d <= 0 inside
-    planes = planes[np.unique(np.round(planes, 9), axis=0, return_index=True)[1]]  # coplanar triangles: one plane
+    planes = np.hstack([hull.equations[:, :3] @ R, hull.equations[:, 3:]])
+    planes = planes[np.unique(np.round(planes, 9), axis=0, return_index=True)[1]]
+    return R, y.min(axis=0), y.max(axis=0), planes
 
-    ext = hi - lo
+
+def _fit_mesh(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+    vertices = np.asarray(geo.load_mesh(obj.mesh_path, obj.name).vertices) * np.asarray(obj.mesh_scale)
+    frame = _hull_frame(vertices)
+    if frame is None:  # flat or degenerate: its bounding box instead
+        lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+        fit = _fit_box(0.5 * (hi - lo), e, K, target)
+        return dataclasses.replace(fit, centres=fit.centres + 0.5 * (lo + hi))
+    R, lo, hi, planes = frame
+    ext, deepest = hi - lo, _inscribed_radius(planes)
     triples = {tuple(np.maximum(1, np.round(ext / (ext.max() / k))).astype(int)) for k in np.geomspace(1, 24, 48)}
-    depths, counts, layouts = [], [], []
+    depths, layouts = [], []
     for n in sorted(t for t in triples if np.prod(t) <= 8 * K):  # finer grids would keep more than K cells
         def fits(D: float, n=n) -> bool:
             out = lay.hull_grid(planes, lo, hi, n, D, e)
             return out is not None and len(out[1]) <= K
 
-        d = _bisect_depth(fits, _inscribed_radius(planes) * (1.0 - 1e-6))
-        out = None if np.isnan(d) else lay.hull_grid(planes, lo, hi, n, d, e)
-        depths.append(d)
-        counts.append(len(out[1]) if out else K + 1)
-        layouts.append(out)
-    depths = np.array(depths)
-    if np.all(np.isnan(depths)):  # no grid covers the hull: the cell centres inside the finest grid of <= K cells
+        depths.append(_bisect_depth(fits, deepest * (1.0 - 1e-6)))
+        layouts.append(None if np.isnan(depths[-1]) else lay.hull_grid(planes, lo, hi, n, depths[-1], e))
+    if all(x is None for x in layouts):  # no grid covers the hull: the cell centres inside the finest of <= K cells
         n = max((t for t in triples if np.prod(t) <= K), key=lambda t: (np.prod(t), t))
         a = 0.5 * ext / np.asarray(n)
         c = np.stack(np.meshgrid(*[l + a_i * (2 * np.arange(k) + 1) for l, a_i, k in zip(lo, a, n)],
                                  indexing="ij"), axis=-1).reshape(-1, 3)
         depth = -(c @ planes[:, :3].T + planes[:, 3]).max(axis=1)
-        c, depth = c[depth > 0], depth[depth > 0]
-        return ObjectSpheres(c @ R.T, (depth + e) * lay.SHRINK, _inscribed_radius(planes), False)
-    i = _choose(depths, np.array(counts), target)
+        return ObjectSpheres(c[depth > 0] @ R.T, (depth[depth > 0] + e) * lay.SHRINK, deepest, False)
+    i = _choose(np.array(depths), np.array([len(x[1]) if x else K + 1 for x in layouts]), target)
     return ObjectSpheres(layouts[i][0] @ R.T, layouts[i][1], float(depths[i]), True)
 
 
@@ -163,7 +167,8 @@ _CACHE: dict = {}
 
 
 def _fit_cached(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
-    key = (obj.shape, obj.size, obj.mesh_path, obj.mesh_scale, e, K, target)
+    mtime = os.path.getmtime(obj.mesh_path) if obj.shape == "mesh" else None  # an edited file is fitted again
+    key = (obj.shape, obj.size, obj.mesh_path, mtime, obj.mesh_scale, e, K, target)
     if key not in _CACHE:
         if len(_CACHE) > 256:
             _CACHE.clear()
