@@ -237,3 +237,75 @@ def test_a_neighbour_is_cleared_only_before_the_move_it_blocks():
         check(s, supports_of(scene), {"tray"}, goal)
         objs = [m.obj for m in s.moves]
         assert "n" not in objs or objs.index("n") < objs.index("g0")
+
+
+def shortest_by_brute_force(on: dict, static: set, goal: dict, max_clears: int):
+    """(fewest clear moves, then fewest moves) over every valid move sequence, by breadth-first search over
+    abstract states, any movable object going to its goal support or to the table; None if none reaches the goal.
+    An object moves once, or twice where no sequence with single moves exists."""
+    movable = sorted(o for o in on if o not in static)
+    for limit in (1, 2):
+        for clears in range(max_clears + 1):
+            start = (tuple(sorted(on.items())), tuple(0 for _ in movable), frozenset(), 0)
+            frontier, seen, depth = [start], {start}, 0
+            while frontier:
+                for state, *_ in frontier:
+                    now = dict(state)
+                    if all(now[o] == s for o, s in goal.items()):
+                        return clears, depth
+                nxt = []
+                for state, counts, under, used in frontier:
+                    now = dict(state)
+                    for i, x in enumerate(movable):
+                        if counts[i] == limit or x in now.values() or x in under:
+                            continue
+                        for s in {goal.get(x, "table"), "table"}:
+                            is_clear = s == "table" and goal.get(x) != "table"
+                            if s == x or (is_clear and used == clears):
+                                continue
+                            after = dict(now, **{x: s})
+                            key = (tuple(sorted(after.items())), counts[:i] + (counts[i] + 1,) + counts[i + 1:],
+                                   under | {s}, used + is_clear)
+                            if key not in seen:
+                                seen.add(key)
+                                nxt.append(key)
+                frontier, depth = nxt, depth + 1
+    return None
+
+
+def test_random_towers_agree_with_brute_force():
+    rng = np.random.default_rng(11)
+    tried = 0
+    for _ in range(40):
+        names = [f"b{k}" for k in range(int(rng.integers(2, 5)))]
+        b, on, spots = SceneBuilder().add_tray("tray", xy=(0.45, 0.3), size=(0.25, 0.2, 0.02)), {"tray": "table"}, []
+        for k, name in enumerate(names):
+            below = [n for n in names[:k] if n not in on.values()] if rng.random() < 0.5 else []
+            if below:
+                under = below[int(rng.integers(len(below)))]
+                b.add_box(name, size=BLOCK, xy=spots[names.index(under)], on=under)
+                spots.append(spots[names.index(under)])
+                on[name] = under
+            else:
+                spots.append((0.4 + 0.15 * (k % 3), -0.35 + 0.15 * (k // 3)))
+                b.add_box(name, size=BLOCK, xy=spots[-1])
+                on[name] = "table"
+        scene = b.build()
+        goal = {}
+        for name in rng.permutation(names)[: int(rng.integers(1, len(names) + 1))]:
+            goal[str(name)] = str(rng.choice(["table", "tray", *[n for n in names if n != name]]))
+        atoms = tuple(GoalAtom(o, s) for o, s in goal.items())
+        assert initial_supports(scene) == on
+        try:
+            out = plan_skeletons(scene, atoms, max_skeletons=8)
+        except SkeletonError as err:
+            if "cycle" in str(err):
+                continue
+            assert shortest_by_brute_force(on, {"tray"}, goal, 2) is None, (on, goal)
+            continue
+        tried += 1
+        twice = any(sum(m.obj == o for m in s.moves) > 1 for s in out for o in names)
+        for s in out:
+            check(s, on, {"tray"}, atoms, twice=twice)
+        assert (out[0].clear_moves, len(out[0].moves)) == shortest_by_brute_force(on, {"tray"}, goal, 2), (on, goal)
+    assert tried >= 20
