@@ -90,6 +90,7 @@ def test_a_block_with_another_on_top_moves_the_top_one_first():
     assert initial_supports(scene) == on
     out = plan_skeletons(scene, goal)
     assert out[0] == Skeleton((PickPlace("top", "table", "clear"), PickPlace("bottom", "tray")))
+    assert str(out[0]) == "clear(top, table); Place(bottom, tray)" and str(Skeleton()) == "nothing to do"
     for s in out:
         check(s, on, {"tray"}, goal)
 

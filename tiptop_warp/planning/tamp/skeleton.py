@@ -63,6 +63,11 @@ class Skeleton:
         """MoveFree, Pick(a), MoveHolding(a), Place(a, s) for each move, in order."""
         return tuple(a for m in self.moves for a in m.actions())
 
+    def __str__(self) -> str:
+        """One line for reports: "clear(c, table); Place(a, tray)", or "nothing to do"."""
+        return "; ".join(f"{'clear' if m.purpose == 'clear' else 'Place'}({m.obj}, {m.support})" for m in self.moves
+                         ) or "nothing to do"
+
     @property
     def clear_moves(self) -> int:
         """How many moves only clear the way."""
