@@ -144,6 +144,10 @@ def test_mesh_is_its_convex_hull(tmp_path):
     f = functools.partial(sdf_cylinder, R=inner, H=0.5 * height)
     lo, hi = can.local_bounds()
     assert check(fit.centres, fit.radii, fit.depth, f, f, lo, hi, 0.005 + radius - inner) > 100
+    assert fit.complete and fit.depth < 4e-3  # rings about the round axis (a square grid needs 7.5 mm here)
+    cone = mesh_object(tmp_path, trimesh.creation.cone(radius=0.04, height=0.1, sections=32), "cone")
+    fit = fit_object_spheres(cone, max_spheres=40)
+    assert fit.complete and len(fit.radii) <= 40
     flat = mesh_object(tmp_path, trimesh.creation.box(extents=(0.1, 0.08, 1e-9)), "flat")  # no 3-d hull
     fit = fit_object_spheres(flat)
     f = functools.partial(sdf_box, half=np.array([0.05, 0.04, 0.0]))

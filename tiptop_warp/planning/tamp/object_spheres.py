@@ -6,9 +6,10 @@ The union U of an object's spheres lies between two offsets of its solid S: ever
 each object, and a false one at most `max_excess` away from it. The layouts (sphere_layouts.py) guarantee both
 by construction for exact solids: boxes, cylinders, spheres, trays (ObjectSpec.parts(): base plate and four
 walls; depth is then measured inside the part a point lies in, which only underestimates it) and meshes, which
-are their convex hull, as MuJoCo collides them (a flat hull Qhull cannot build falls back to the mesh's bounding
-box, exactly covered). Among layouts within `max_spheres`, the fewest spheres that reach TARGET_DEPTH are chosen,
-or the smallest depth reachable. A solid too thin and wide for the budget (a 1 cm plate 30 cm across with 64
+are their convex hull, as MuJoCo collides them, on grids aligned with the hull's principal axes and on rings
+about its roundest one (a flat hull Qhull cannot build falls back to the mesh's bounding box, exactly
+covered). Among layouts within `max_spheres`, the fewest spheres that reach TARGET_DEPTH are chosen, or the
+smallest depth reachable. A solid too thin and wide for the budget (a 1 cm plate 30 cm across with 64
 spheres of 4 mm excess) has no covering layout: it gets a best-effort one, `complete` False and `depth` equal
 to the deepest point of its solid (nothing is promised).
 """
@@ -82,13 +83,13 @@ def _fit_tray(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres
 
 
 def _bisect_depth(fits, top: float) -> float:
-    """Smallest depth D in [0, top] with fits(D) (bisection, 30 halvings; the D returned fits), nan if none."""
+    """Smallest depth D in [0, top] with fits(D) (bisection to top / 2^20; the D returned fits), nan if none."""
     if fits(0.0):
         return 0.0
     if not fits(top):
         return np.nan
     lo, hi = 0.0, top
-    for _ in range(30):
+    for _ in range(20):
         mid = 0.5 * (lo + hi)
         lo, hi = (lo, mid) if fits(mid) else (mid, hi)
     return hi
@@ -134,6 +135,17 @@ def _hull_frame(vertices: np.ndarray):
     return R, y.min(axis=0), y.max(axis=0), planes
 
 
+def _ring_options(R, lo, hi, planes, y):
+    """Ring layouts about the principal axis whose cross-section is roundest (a can's, a bowl's): (layers, rings,
+    frame [4, 4] of the axis in the hull's frame, axis bounds, radius holding the hull)."""
+    k = max(range(3), key=lambda i: min(np.delete(hi - lo, i)) / max(np.delete(hi - lo, i)))
+    u, v = [i for i in range(3) if i != k]
+    frame = np.eye(4)[:, [u, v, k, 3]]
+    frame[[u, v], 3] = 0.5 * (lo + hi)[[u, v]]
+    rho = float(np.hypot(y[:, u] - frame[u, 3], y[:, v] - frame[v, 3]).max())
+    return [(nz, nr, frame, float(lo[k]), float(hi[k]), rho) for nz in range(1, 7) for nr in range(1, 4)]
+
+
 def _fit_mesh(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
     vertices = np.asarray(geo.load_mesh(obj.mesh_path, obj.name).vertices) * np.asarray(obj.mesh_scale)
     frame = _hull_frame(vertices)
@@ -152,6 +164,14 @@ def _fit_mesh(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres
 
         depths.append(_bisect_depth(fits, deepest * (1.0 - 1e-6)))
         layouts.append(None if np.isnan(depths[-1]) else lay.hull_grid(planes, lo, hi, n, depths[-1], e))
+    for nz, nr, ring_frame, zlo, zhi, rho in _ring_options(R, lo, hi, planes, vertices @ R):
+        def fits(D: float, p=(ring_frame, zlo, zhi, rho, nz, nr)) -> bool:
+            out = lay.hull_rings(planes, p[0], *p[1:4], *p[4:], D, e)
+            return out is not None and len(out[1]) <= K
+
+        depths.append(_bisect_depth(fits, deepest * (1.0 - 1e-6)))
+        layouts.append(None if np.isnan(depths[-1]) else
+                       lay.hull_rings(planes, ring_frame, zlo, zhi, rho, nz, nr, depths[-1], e))
     if all(x is None for x in layouts):  # no grid covers the hull: the cell centres inside the finest of <= K cells
         n = max((t for t in triples if np.prod(t) <= K), key=lambda t: (np.prod(t), t))
         a = 0.5 * ext / np.asarray(n)

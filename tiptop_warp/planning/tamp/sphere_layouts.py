@@ -145,3 +145,67 @@ def hull_grid(planes: np.ndarray, lo: np.ndarray, hi: np.ndarray, n, D: float, e
         c = (c[~ok][:, None] + OCTANTS[None] * 2 * a).reshape(-1, 3)
     centres, radii = np.concatenate(centres), np.concatenate(radii)
     return (centres, radii) if len(radii) else None
+
+
+def _sector_reach(r0, r1, half_angle, disc):
+    """Farthest distance in the plane from a cell's centre to its points: a disc's radius r1, or an annular
+    sector's farthest corner from its mid-radius, mid-angle centre (_ring_sectors says why a corner)."""
+    rm = 0.5 * (r0 + r1)
+    far = np.maximum(r0 * r0 + rm * rm - 2 * r0 * rm * np.cos(half_angle),
+                     r1 * r1 + rm * rm - 2 * r1 * rm * np.cos(half_angle))
+    return np.where(disc, r1, np.sqrt(np.maximum(far, 0.0)))
+
+
+def hull_rings(planes: np.ndarray, frame: np.ndarray, zlo: float, zhi: float, rho: float, nz: int, nr: int,
+               D: float, e: float, *, levels: int = 2):
+    """Layers `nz` x rings `nr` (ring 0 a disc) about the axis of `frame` [4, 4] (cylinder coordinates in the
+    solid's frame), over z in zlo + D .. zhi - D and radius up to rho - D, which hold the convex solid of
+    `planes` [F, 4] eroded by D when it lies within radius rho of the axis. Cells are covered and split as in
+    hull_grid (a disc splits into a disc of half the radius and 3 sectors, a sector in 2 x 2 x 2), dropped
+    when depth(c) + reach < D by the 1-Lipschitz depth. None if a cell is left uncovered."""
+    az, w = (zhi - zlo - 2 * D) / (2 * nz), (rho - D) / nr
+    if az <= 0 or w <= 0:
+        return None
+    cells = []  # r0, r1, theta centre, half angle, z, half height, disc
+    for j in range(nz):
+        z = zlo + D + az * (2 * j + 1)
+        cells.append((0.0, w, 0.0, np.pi, z, az, True))
+        for k in range(1, nr):
+            m = max(3, round(np.pi * (2 * k + 1)))
+            cells += [(k * w, (k + 1) * w, 2 * np.pi * (i + 0.5) / m, np.pi / m, z, az, False) for i in range(m)]
+    cell = np.array(cells, float)
+    centres, radii = [], []
+    for level in range(levels + 1):
+        r0, r1, th, ha, z, hz, disc = cell.T
+        disc = disc > 0.5
+        rm = np.where(disc, 0.0, 0.5 * (r0 + r1))
+        local = np.stack([rm * np.cos(th), rm * np.sin(th), z, np.ones_like(z)], axis=1)
+        c = (local @ frame.T)[:, :3]
+        reach = np.hypot(_sector_reach(r0, r1, ha, disc), hz)
+        depth = -(c @ planes[:, :3].T + planes[:, 3]).max(axis=1)
+        keep = depth + reach >= D
+        ok = keep & (depth > 0) & (reach <= depth + e)
+        centres.append(c[ok])
+        radii.append((depth[ok] + e) * SHRINK)
+        split = cell[keep & ~ok]
+        if not len(split):
+            break
+        if level == levels:
+            return None
+        cell = np.concatenate([_split_rings(row) for row in split])
+    centres, radii = np.concatenate(centres), np.concatenate(radii)
+    return (centres, radii) if len(radii) else None
+
+
+def _split_rings(row: np.ndarray) -> np.ndarray:
+    r0, r1, th, ha, z, hz, disc = row
+    out = []
+    for dz in (-0.5 * hz, 0.5 * hz):
+        if disc > 0.5:
+            out.append((0.0, 0.5 * r1, 0.0, np.pi, z + dz, 0.5 * hz, 1.0))
+            out += [(0.5 * r1, r1, 2 * np.pi * (i + 0.5) / 3, np.pi / 3, z + dz, 0.5 * hz, 0.0) for i in range(3)]
+        else:
+            rm = 0.5 * (r0 + r1)
+            out += [(a, b, th + s * 0.5 * ha, 0.5 * ha, z + dz, 0.5 * hz, 0.0) for a, b in ((r0, rm), (rm, r1))
+                    for s in (-1, 1)]
+    return np.array(out)
