@@ -50,8 +50,42 @@ def unit_directions(n, rng):
     return d / np.linalg.norm(d, axis=1, keepdims=True)
 
 
-def check(centres, radii, depth, sdf, depth_sdf, lo, hi, max_excess, *, seed=0, n=20000):
-    """The two guarantees, sampled: returns how many solid points at `depth` were checked."""
+def box_surface(half, rng, n=3000):
+    """Points on the surface of the box `half` [3] (uniform per face), its 8 corners and points on its 12 edges."""
+    axis, sign = rng.integers(3, size=n), rng.choice([-1.0, 1.0], size=n)
+    p = rng.uniform(-half, half, size=(n, 3))
+    p[np.arange(n), axis] = sign * half[axis]
+    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+    t = rng.uniform(-1, 1, size=(50, 1))
+    edges = [np.where(np.arange(3) == i, t, s) * half for i in range(3) for s in signs]
+    return np.concatenate([p, signs * half, *edges])
+
+
+def cylinder_surface(R, H, rng, n=3000):
+    """Points on the side, the caps and the two rims of the cylinder of radius R, half height H."""
+    t = rng.uniform(0, 2 * np.pi, size=(3, n))
+    side = np.stack([R * np.cos(t[0]), R * np.sin(t[0]), rng.uniform(-H, H, n)], 1)
+    r = R * np.sqrt(rng.uniform(size=n))
+    caps = np.stack([r * np.cos(t[1]), r * np.sin(t[1]), rng.choice([-H, H], n)], 1)
+    rims = np.stack([R * np.cos(t[2]), R * np.sin(t[2]), rng.choice([-H, H], n)], 1)
+    return np.concatenate([side, caps, rims])
+
+
+def eroded_surface(obj, depth, rng):
+    """Points exactly `depth` deep (in their own part, for a tray): the boundary of the eroded solid, where a
+    covering is tightest."""
+    if obj.shape == "box":
+        return box_surface(0.5 * np.asarray(obj.size) - depth, rng)
+    if obj.shape == "cylinder":
+        return cylinder_surface(obj.size[0] - depth, 0.5 * obj.size[1] - depth, rng)
+    if obj.shape == "sphere":
+        return (obj.size[0] - depth) * unit_directions(3000, rng)
+    return np.concatenate([b.centre + box_surface(b.half - depth, rng) for b in obj.parts() if min(b.half) > depth])
+
+
+def check(centres, radii, depth, sdf, depth_sdf, lo, hi, max_excess, *, seed=0, n=20000, hard=None):
+    """The two guarantees, sampled (uniformly in the bounds, and at the `hard` points [M, 3], which are exactly
+    `depth` deep, where given): returns how many solid points at `depth` were checked."""
     rng = np.random.default_rng(seed)
     assert centres.shape == (len(radii), 3) and np.all(radii > 0)
     surface = (centres[:, None] + radii[:, None, None] * unit_directions(300, rng)[None]).reshape(-1, 3)
@@ -59,6 +93,9 @@ def check(centres, radii, depth, sdf, depth_sdf, lo, hi, max_excess, *, seed=0, 
     assert sdf(centres + 0 * centres).max() <= max_excess
     p = rng.uniform(lo, hi, size=(n, 3))
     deep = p[depth_sdf(p) <= -depth - TOL]
+    if hard is not None:
+        assert np.abs(depth_sdf(hard) + depth).max() < 1e-9  # the points are at the depth
+        deep = np.concatenate([deep, hard])
     d = np.linalg.norm(deep[:, None] - centres[None], axis=2) - radii[None]
     assert d.min(axis=1).max() <= TOL if len(deep) else True, "a point at the documented depth is not covered"
     return len(deep)
@@ -77,7 +114,8 @@ def test_spheres_hug_the_solid(shape, size, max_excess, max_spheres):
     fit = fit_object_spheres(obj, max_excess=max_excess, max_spheres=max_spheres)
     assert len(fit.radii) <= max_spheres
     lo, hi = obj.local_bounds()
-    checked = check(fit.centres, fit.radii, fit.depth, *sdf_of(obj), lo, hi, max_excess)
+    hard = eroded_surface(obj, fit.depth, np.random.default_rng(1)) if fit.complete else None
+    checked = check(fit.centres, fit.radii, fit.depth, *sdf_of(obj), lo, hi, max_excess, hard=hard)
     deepest = min(0.5 * np.asarray(size)) if shape == "box" else None
     if fit.complete and deepest is not None and fit.depth < 0.8 * deepest:
         assert checked > 100  # the coverage check saw points
@@ -106,7 +144,8 @@ def test_random_sizes_seeded():
         fit = fit_object_spheres(obj, max_spheres=budget)
         assert len(fit.radii) <= budget
         lo, hi = obj.local_bounds()
-        check(fit.centres, fit.radii, fit.depth, *sdf_of(obj), lo, hi, 0.004, seed=k)
+        hard = eroded_surface(obj, fit.depth, rng) if fit.complete else None
+        check(fit.centres, fit.radii, fit.depth, *sdf_of(obj), lo, hi, 0.004, seed=k, hard=hard)
         again = fit_object_spheres(spec(shape, size), max_spheres=budget)  # another object of the same geometry
         assert np.array_equal(again.radii, fit.radii) and np.array_equal(again.centres, fit.centres)
 
