@@ -1,11 +1,13 @@
 """Sphere layouts that hug a solid, one per solid kind, each with the coverage depth it guarantees by construction.
 
-Every layout puts a sphere at the centre c of each cell of a partition of the solid eroded by a depth D and gives
-it radius r = depth(c) + e, where depth(c) is c's exact distance to the solid's boundary: the sphere then sticks
-out of the solid by at most e (a point p of it lies within |p - c| - depth(c) <= e of the ball of radius depth(c)
-about c, which is inside the solid). Each cell's farthest point is within r of its centre, so every point at
-depth >= D (inside the eroded solid, hence inside some cell) is covered. Layouts return (centres [K, 3] [m],
-radii [K] [m]) or None when a cell cannot be covered at depth D.
+Every layout partitions a region holding the solid eroded by a depth D into cells and puts a sphere at the
+centre c of each cell that may hold a point D deep, with radius r = depth(c) + e, where depth(c) is c's exact
+distance to the solid's boundary: the sphere then sticks out of the solid by at most e (a point p of it lies
+within |p - c| - depth(c) <= e of the ball of radius depth(c) about c, which is inside the solid). Each such
+cell's farthest point is within r of its centre, so every point at depth >= D is covered. Boxes and cylinders
+use their exact depth (box_layout, cylinder_layers); convex hulls the depth -max(n.x + d) of their facet planes,
+exact inside, on grids and rings whose uncovered cells are split (hull_grid, hull_rings). Layouts return
+(centres [K, 3] [m], radii [K] [m]) or None when a cell cannot be covered at depth D.
 """
 
 from __future__ import annotations
