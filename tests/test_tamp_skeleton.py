@@ -7,7 +7,7 @@ import itertools
 import numpy as np
 import pytest
 
-from tiptop_warp.planning.tamp.footprints import convex_hull_2d, polygon_gap
+from tiptop_warp.planning.tamp.footprints import convex_hull_2d, grasp_neighbours, polygon_gap
 from tiptop_warp.planning.tamp.skeleton import PickPlace, Skeleton, SkeletonError, initial_supports, plan_skeletons
 from tiptop_warp.scene import SceneBuilder
 from tiptop_warp.types import GoalAtom
@@ -310,3 +310,16 @@ def test_random_towers_agree_with_brute_force():
             check(s, on, {"tray"}, atoms, twice=twice)
         assert (out[0].clear_moves, len(out[0].moves)) == shortest_by_brute_force(on, {"tray"}, goal, 2), (on, goal)
     assert tried >= 20
+
+
+@pytest.mark.parametrize("gap,near", [(0.029, True), (0.031, False)])
+def test_grasp_neighbours_by_exact_gap(gap, near):
+    # a 4 cm block turned 45 degrees beside a 5 cm one: its corner is half a diagonal from its centre
+    half_diagonal = 0.02 * np.sqrt(2)
+    scene = (SceneBuilder().add_box("t", size=(0.05, 0.05, 0.08), xy=(0.5, 0.0))
+             .add_box("turned", size=BLOCK, xy=(0.5 + 0.025 + gap + half_diagonal, 0.0), yaw=np.pi / 4)
+             .add_box("square_on", size=BLOCK, xy=(0.5, -0.025 - gap - 0.02))
+             .add_box("shelf", size=(0.1, 0.1, 0.01), xy=(0.5, 0.1), z=0.3, static=True).build())
+    assert sorted(grasp_neighbours(scene, "t")) == (["square_on", "turned"] if near else [])
+    assert "shelf" not in grasp_neighbours(scene, "t", near=1.0)  # above it, not beside it
+    assert initial_supports(scene)["shelf"] == ""
