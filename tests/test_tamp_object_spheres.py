@@ -204,3 +204,13 @@ def test_named_errors():
         object_spheres("box")
     with pytest.raises(SphereFitError, match="tray needs"):
         object_spheres(spec("tray", (0.2, 0.15, 0.02)), max_spheres=3)
+
+
+@pytest.mark.parametrize("size,budget", [((0.1, 0.1, 0.05), 256), ((0.2, 0.15, 0.02), 512)])
+def test_a_tray_is_covered_when_its_budget_allows(size, budget):
+    tray = spec("tray", size)
+    fit = fit_object_spheres(tray, max_spheres=budget)
+    assert fit.complete and fit.depth < 2.1e-3 and len(fit.radii) <= budget  # one depth for the plate and walls
+    hard = eroded_surface(tray, fit.depth, np.random.default_rng(2))
+    assert check(fit.centres, fit.radii, fit.depth, *sdf_of(tray), *tray.local_bounds(), 0.004, hard=hard) > 50
+    assert not fit_object_spheres(tray, max_spheres=budget // 4).complete  # a 6 mm plate needs that many

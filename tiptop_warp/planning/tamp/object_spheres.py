@@ -71,12 +71,37 @@ def _choose(depths: np.ndarray, counts: np.ndarray, target: float) -> int:
 
 
 def _fit_tray(obj: ObjectSpec, e: float, K: int, target: float) -> ObjectSpheres:
+    """Box grids on the base plate and the walls at one common depth, the smallest that fits K spheres in all;
+    a best effort sharing K by volume when none does."""
     parts = obj.parts()
     if K < len(parts):
         raise SphereFitError(f"object {obj.name!r}: a tray needs max_spheres >= {len(parts)}, got {K}")
-    volumes = np.array([np.prod(p.half) for p in parts])
-    budget = np.maximum(1, np.floor((K - len(parts)) * volumes / volumes.sum()).astype(int) + 1)
-    fits = [_fit_box(np.asarray(p.half), e, int(k), target) for p, k in zip(parts, budget)]
+    n = lay.box_triples(K)
+    counts = n.prod(axis=1)
+    depths = [lay.box_min_depth(np.asarray(p.half), n, e) for p in parts]
+
+    def fewest(d: np.ndarray, D: float) -> int | None:  # the grid of fewest spheres reaching D
+        ok = np.flatnonzero(np.nan_to_num(d, nan=np.inf) <= D)
+        return int(ok[np.lexsort((d[ok], counts[ok]))[0]]) if len(ok) else None
+
+    def total(D: float) -> float:
+        picks = [fewest(d, D) for d in depths]
+        return np.inf if None in picks else sum(counts[k] for k in picks)
+
+    reachable = np.unique(np.concatenate([d[~np.isnan(d)] for d in depths] + [[target]]))
+    lo, hi = 0, len(reachable)  # total() does not grow with D: bisect for the first reachable depth that fits
+    while lo < hi:
+        mid = (lo + hi) // 2
+        lo, hi = (lo, mid) if total(reachable[mid]) <= K else (mid + 1, hi)
+    D = float(reachable[lo]) if lo < len(reachable) else None
+    if D is None:
+        volumes = np.array([np.prod(p.half) for p in parts])
+        budget = np.floor((K - len(parts)) * volumes / volumes.sum()).astype(int) + 1
+        fits = [_fit_box(np.asarray(p.half), e, int(k), target) for p, k in zip(parts, budget)]
+    else:
+        picks = [fewest(d, max(D, target)) for d in depths]
+        fits = [ObjectSpheres(*lay.box_layout(np.asarray(p.half), n[k], float(d[k]), e), float(d[k]), True)
+                for p, d, k in zip(parts, depths, picks)]
     return ObjectSpheres(np.concatenate([f.centres + p.centre for f, p in zip(fits, parts)]),
                          np.concatenate([f.radii for f in fits]), max(f.depth for f in fits),
                          all(f.complete for f in fits))

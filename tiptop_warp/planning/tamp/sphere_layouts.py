@@ -35,7 +35,7 @@ def box_min_depth(half: np.ndarray, n: np.ndarray, e: float) -> np.ndarray:
     """Smallest D at which grid `n` [M, 3] covers the box `half` [3] (bisection), shape [M]; nan if none does."""
     lo, hi = np.zeros(len(n)), np.full(len(n), half.min() * (1.0 - 1e-6))
     ok0 = box_gap(half, n, lo, e) <= 0
-    for _ in range(60):
+    for _ in range(40):  # to half.min() / 2^40
         mid = 0.5 * (lo + hi)
         good = box_gap(half, n, mid, e) <= 0
         hi, lo = np.where(good, mid, hi), np.where(good, lo, mid)
