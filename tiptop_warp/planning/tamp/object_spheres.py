@@ -9,9 +9,9 @@ walls; depth is then measured inside the part a point lies in, which only undere
 are their convex hull, as MuJoCo collides them, on grids aligned with the hull's principal axes and on rings
 about its roundest one (a flat hull Qhull cannot build falls back to the mesh's bounding box, exactly
 covered). Among layouts within `max_spheres`, the fewest spheres that reach TARGET_DEPTH are chosen, or the
-smallest depth reachable. A solid too thin and wide for the budget (a 1 cm plate 30 cm across with 64
-spheres of 4 mm excess) has no covering layout: it gets a best-effort one, `complete` False and `depth` equal
-to the deepest point of its solid (nothing is promised).
+smallest depth reachable. A solid too thin and wide for the budget has no covering layout (at 4 mm excess: a
+1 cm plate 30 cm across with 64 spheres; a tray's 6 mm base plate, 20 x 15 cm, below about 370): it gets a
+best-effort one, `complete` False and `depth` equal to the deepest point of its solid (nothing is promised).
 """
 
 from __future__ import annotations
