@@ -7,7 +7,7 @@ import itertools
 import numpy as np
 import pytest
 
-from tiptop_warp.planning.tamp.footprints import convex_hull_2d, grasp_neighbours, polygon_gap
+from tiptop_warp.planning.tamp.footprints import convex_hull_2d, grasp_neighbours, polygon_gap, support_region
 from tiptop_warp.planning.tamp.skeleton import PickPlace, Skeleton, SkeletonError, initial_supports, plan_skeletons
 from tiptop_warp.scene import SceneBuilder
 from tiptop_warp.types import GoalAtom
@@ -323,3 +323,19 @@ def test_grasp_neighbours_by_exact_gap(gap, near):
     assert sorted(grasp_neighbours(scene, "t")) == (["square_on", "turned"] if near else [])
     assert "shelf" not in grasp_neighbours(scene, "t", near=1.0)  # above it, not beside it
     assert initial_supports(scene)["shelf"] == ""
+
+
+def test_support_region_of_a_turned_tray_and_a_cylinder():
+    yaw, size = 0.3, (0.2, 0.15, 0.02)
+    scene = (SceneBuilder().add_tray("tray", xy=(0.5, 0.1), size=size, yaw=yaw)
+             .add_cylinder("can", radius=0.03, height=0.1, xy=(0.5, -0.25)).build())
+    region, z = support_region(scene.object("tray"))
+    half = 0.5 * np.asarray(size[:2]) - 0.006  # inside the 6 mm rim
+    c, s = np.cos(yaw), np.sin(yaw)
+    corners = np.array([[sx * half[0], sy * half[1]] for sx in (-1, 1) for sy in (-1, 1)]) @ [[c, s], [-s, c]]
+    assert len(region) == 4 and z == pytest.approx(0.006)
+    assert np.abs(np.sort(region, axis=0) - np.sort(corners + (0.5, 0.1), axis=0)).max() < 1e-12
+    disc, top = support_region(scene.object("can"))
+    assert top == pytest.approx(0.1) and len(disc) == 24
+    mids = 0.5 * (disc + np.roll(disc, -1, axis=0))  # the 24-gon holds the disc: its edges touch the circle
+    assert np.linalg.norm(mids - (0.5, -0.25), axis=1) == pytest.approx(np.full(24, 0.03))

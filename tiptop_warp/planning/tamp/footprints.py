@@ -115,18 +115,24 @@ def initial_supports(scene: SceneSpec, *, tolerance: float = 2e-3) -> dict[str, 
     return out
 
 
-def region_occupants(scene: SceneSpec, support: str, supports: dict[str, str]) -> list[str]:
-    """Objects resting on `support`'s top face, or standing on its level with their outline over that face."""
-    s = scene.object(support)
-    face = s.support()
+def support_region(obj: ObjectSpec) -> tuple[np.ndarray, float]:
+    """The support face of `obj` in the world: its outline seen from above [m], shape [V, 2] (CCW; a round face as
+    the 24-gon around it), and its height [m]. Only meaningful for an upright object (the face's normal is +z)."""
+    face = obj.support()
     if face.round:
         t = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
         local = face.half_xy[0] / np.cos(np.pi / 24) * np.stack([np.cos(t), np.sin(t)], axis=1)
     else:
         local = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * face.half_xy
-    T = s.world_from_object
-    region = convex_hull_2d(local @ T[:2, :2].T + T[:2, 3])
-    face_z = float((T @ [0.0, 0.0, face.z, 1.0])[2])
+    T = obj.world_from_object
+    local3 = np.hstack([local, np.full((len(local), 1), face.z)])
+    return convex_hull_2d(local3 @ T[:2, :3].T + T[:2, 3]), float((T @ [0.0, 0.0, face.z, 1.0])[2])
+
+
+def region_occupants(scene: SceneSpec, support: str, supports: dict[str, str]) -> list[str]:
+    """Objects resting on `support`'s top face, or standing on its level with their outline over that face."""
+    s = scene.object(support)
+    region, face_z = support_region(s)
     return [o.name for o in scene.objects if o is not s and (supports[o.name] == support or (
         abs(_bottom(o) - face_z) <= PLACEMENT_TOLERANCE and polygon_gap(footprint(o), region) == 0.0))]
 
