@@ -158,7 +158,7 @@ def load_planning_scene(source) -> PlanningWorld:
     for i, obj in enumerate(objects):
         where = f"world.collision_objects[{i}]"
         oid = str(_get(obj, "id", where, default=f"object_{i}"))
-        where = f"{where} ({oid})"
+        where = f"{where} ({oid if len(oid) <= 40 else short(oid)})"
         for unsupported in ("meshes", "planes"):
             if _get(obj, unsupported, where, list, default=[]):
                 raise MoveItFormatError(f"{where}: {unsupported} are not supported (only box, sphere, cylinder)")
