@@ -70,7 +70,7 @@ def _run(args) -> int:
     chk.check_seed(args.seed)
     _check_outputs(args, "html", "json", "save-plan")
     rep = run_scenario(args.scenario, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan,
-                       planner=args.planner, particles=args.particles)
+                       planner=args.task_planner, particles=args.particles)
     return OK if rep["success"] else FAILED
 
 

@@ -227,7 +227,7 @@ def main(script_path: str, argv: list[str] | None = None) -> None:
     wp.config.log_level = wp.LOG_WARNING
     try:
         rep = run_scenario(script_path, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan,
-                           planner=args.planner, particles=args.particles)
+                           planner=args.task_planner, particles=args.particles)
     except TiptopError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -239,7 +239,7 @@ def add_run_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--html", default=None, help="write a Meshcat HTML replay here")
     ap.add_argument("--json", default=None, help="write the report as JSON here")
     ap.add_argument("--save-plan", default=None, help="write the executed plan (TiPToP JSON v1.0.0) here")
-    ap.add_argument("--planner", default="tamp", choices=("tamp", "scripted"),
+    ap.add_argument("--task-planner", default="tamp", choices=("tamp", "scripted"),
                     help="tamp: the particle planner (default); scripted: the one-top-down-grasp baseline")
     ap.add_argument("--particles", type=int, default=None, metavar="N",
                     help="particles per skeleton of the tamp planner (default 256)")
