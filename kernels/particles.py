@@ -74,9 +74,11 @@ class MovableObjects:
     foot_start: wp.array(dtype=int)        # [J] first footprint point of each object
     foot_count: wp.array(dtype=int)        # [J]
     foot: wp.array(dtype=wp.vec3)          # [F] footprint points (bottom outline), object frame [m]
-    solid_kind: wp.array(dtype=int)        # [J] exact solid the others meet: SOLID_BOX / _CYLINDER / _SPHERE
-    solid_frame: wp.array(dtype=wp.transform)  # [J] object_from_solid (its centre)
-    solid_size: wp.array(dtype=wp.vec3)    # [J] box half extents; cylinder (radius, -, half height); sphere (r) [m]
+    solid_start: wp.array(dtype=int)       # [J] first part of each object's exact solid (what the others meet)
+    solid_count: wp.array(dtype=int)       # [J] its parts (a tray: base and four walls)
+    solid_kind: wp.array(dtype=int)        # [P] SOLID_BOX / SOLID_CYLINDER / SOLID_SPHERE
+    solid_frame: wp.array(dtype=wp.transform)  # [P] object_from_part (its centre)
+    solid_size: wp.array(dtype=wp.vec3)    # [P] box half extents; cylinder (radius, -, half height); sphere (r) [m]
 
 
 @wp.struct
@@ -119,11 +121,11 @@ def soft_norm(square: float):
 
 
 @wp.func
-def solid_clearance(c: wp.vec3, r: float, objects: MovableObjects, j: int, world_from_object: wp.transform):
-    """Clearance [m] of sphere (c, r) to movable object j's exact solid (bounding box, cylinder or sphere)."""
-    X = world_from_object * objects.solid_frame[j]
-    size = objects.solid_size[j]
-    kind = objects.solid_kind[j]
+def part_clearance(c: wp.vec3, r: float, objects: MovableObjects, p: int, world_from_object: wp.transform):
+    """Clearance [m] of sphere (c, r) to part p of a movable object's exact solid (box, cylinder or sphere)."""
+    X = world_from_object * objects.solid_frame[p]
+    size = objects.solid_size[p]
+    kind = objects.solid_kind[p]
     d = float(0.0)
     if kind == SOLID_BOX:
         d = sdf_box(c, X, size)
@@ -324,8 +326,10 @@ def robot_movable_kernel(
         return
     s0 = spheres.link_start[l]
     total = float(0.0)
+    p0 = objects.solid_start[j]
     for s in range(s0, s0 + n_s):
-        total += wp.max(buffer - solid_clearance(centres[row, s], spheres.radius[s], objects, j, T), 0.0)
+        for p in range(p0, p0 + objects.solid_count[j]):
+            total += wp.max(buffer - part_clearance(centres[row, s], spheres.radius[s], objects, p, T), 0.0)
     wp.atomic_add(terms, TERM_ROBOT_MOVABLE, i, total)
 
 
@@ -385,9 +389,11 @@ def object_object_kernel(
     if gap - objects.bound_radius[a] - objects.bound_radius[b] >= buffer:
         return
     total = float(0.0)
+    p0 = objects.solid_start[b]
     for ka in range(objects.sphere_start[a], objects.sphere_start[a] + objects.sphere_count[a]):
         ca = wp.transform_point(Ta, objects.local[ka])
-        total += wp.max(buffer - solid_clearance(ca, objects.radius[ka], objects, b, Tb), 0.0)
+        for p in range(p0, p0 + objects.solid_count[b]):
+            total += wp.max(buffer - part_clearance(ca, objects.radius[ka], objects, p, Tb), 0.0)
     wp.atomic_add(terms, TERM_OBJECT_OBJECT, i, total)
 
 

@@ -60,6 +60,19 @@ def test_plans_pass_the_independent_check(robot_cpu, solved, name, moves):
     assert grips == ["close", "open"] * moves
 
 
+def test_round_objects_into_a_movable_tray(robot_cpu):
+    """A cylinder and a sphere into a tray that may itself move: the tray's walls (not its bounding box) are
+    what the fingers and the released objects must clear, and a ball's outline (its equator), not its lowest
+    point, must stay inside the tray's face."""
+    problem = load_problem(os.path.join(os.path.dirname(__file__), "data", "tamp_can_ball_tray.yaml"))
+    res = plan_tamp(problem, robot_cpu, config=TampConfig(particles=64, steps=300), seed=0)
+    check = _verified(robot_cpu, problem, res)
+    tray = check.final_poses["tray"]
+    for name, radius in (("can", 0.03), ("ball", 0.025)):
+        local = np.linalg.solve(tray, check.final_poses[name])[:3, 3]
+        assert np.all(np.abs(local[:2]) + radius <= np.array([0.11, 0.09]) - 0.006 + 2e-3), name  # inside the rim
+
+
 def test_stack_places_the_middle_block_first(solved):
     """On(b0, b1), On(b1, b2) is listed top-down: b1 must go onto b2 before b0 goes onto b1."""
     _, res = solved("stack_3")

@@ -41,22 +41,26 @@ def _objects(scene: TampScene, device: str) -> pk.MovableObjects:
     o.below = wp.array([m.below for m in scene.movable], dtype=float, device=device)
     o.foot_start, o.foot_count = ints(np.r_[0, np.cumsum(feet)[:-1]]), ints(feet)
     o.foot = vec3(np.concatenate([m.foot for m in scene.movable]))
-    kinds, frames, sizes = zip(*(_solid(m.spec) for m in scene.movable))
+    parts = [_solid(m.spec) for m in scene.movable]
+    o.solid_start = ints(np.r_[0, np.cumsum([len(p) for p in parts])[:-1]])
+    o.solid_count = ints([len(p) for p in parts])
+    kinds, frames, sizes = zip(*(part for p in parts for part in p))
     o.solid_kind, o.solid_frame, o.solid_size = ints(kinds), _transforms(frames, device), vec3(sizes)
     return o
 
 
-def _solid(spec) -> tuple[int, np.ndarray, np.ndarray]:
-    """The exact solid of an object for the others' checks: kind, object_from_solid [4, 4], size (see
-    kernels.particles.MovableObjects); boxes, trays and meshes as their bounding box."""
-    lo, hi = spec.local_bounds()
-    frame = np.eye(4)
-    frame[:3, 3] = 0.5 * (lo + hi)
-    if spec.shape == "cylinder":
-        return int(pk.SOLID_CYLINDER), frame, np.array([spec.size[0], spec.size[0], 0.5 * spec.size[1]])
-    if spec.shape == "sphere":
-        return int(pk.SOLID_SPHERE), frame, np.full(3, spec.size[0])
-    return int(pk.SOLID_BOX), frame, 0.5 * (hi - lo)
+def _solid(spec) -> list[tuple[int, np.ndarray, np.ndarray]]:
+    """The exact solid of an object for the others' checks, as parts: (kind, object_from_part [4, 4], size)
+    (see kernels.particles.MovableObjects); a tray as its base and walls, boxes and meshes as their bounding
+    box."""
+    if spec.shape in ("cylinder", "sphere"):
+        lo, hi = spec.local_bounds()
+        frame = np.eye(4)
+        frame[:3, 3] = 0.5 * (lo + hi)
+        if spec.shape == "cylinder":
+            return [(int(pk.SOLID_CYLINDER), frame, np.array([spec.size[0], spec.size[0], 0.5 * spec.size[1]]))]
+        return [(int(pk.SOLID_SPHERE), frame, np.full(3, spec.size[0]))]
+    return [(int(pk.SOLID_BOX), part.pose(), part.half) for part in spec.parts()]
 
 
 def pose_sources(scene: TampScene, skeleton: Skeleton) -> np.ndarray:

@@ -115,17 +115,18 @@ def held_sphere_set(model: MovableModel, tcp_from_object: np.ndarray) -> SphereS
 
 
 def footprint(spec: ObjectSpec) -> tuple[np.ndarray, float]:
-    """Points of the object's bottom outline in its frame [F, 3] and the height [m] of its frame origin above
-    its lowest point, at its scene orientation (placements only turn it about world z, which keeps both)."""
+    """Points of the object's outline seen from above, in its frame [F, 3] (the bottom corners of a box or tray,
+    the bottom circle of a cylinder, a sphere's equator), and the height [m] of its frame origin above its
+    lowest point, at its scene orientation (placements only turn it about world z, which keeps both)."""
     lo, hi = spec.local_bounds()
     R = spec.world_from_object[:3, :3]
     if spec.shape == "cylinder":
         a = np.linspace(0.0, 2 * np.pi, FOOT_POINTS, endpoint=False)
         ring = np.stack([spec.size[0] * np.cos(a), spec.size[0] * np.sin(a)], 1)
         pts = np.concatenate([np.c_[ring, np.full(FOOT_POINTS, z)] for z in (lo[2], hi[2])])
-    elif spec.shape == "sphere":
-        pts = np.array([[0.0, 0.0, 0.0]])
-        return pts, float(spec.size[0])
+    elif spec.shape == "sphere":  # its outline from above: the equator
+        a = np.linspace(0.0, 2 * np.pi, FOOT_POINTS, endpoint=False)
+        return spec.size[0] * np.stack([np.cos(a), np.sin(a), np.zeros(FOOT_POINTS)], 1), float(spec.size[0])
     else:
         pts = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
     z = pts @ R[2]
