@@ -127,3 +127,53 @@ def test_plans_execute_in_newton(robot_cpu, solved, name):
     problem, res = solved(name)
     ep = run_episode(problem.scene, problem.goal, robot=robot_cpu, plan=res.plan)
     assert ep.outcome.success, (ep.outcome.satisfied, ep.outcome.failure_reason)
+
+
+def test_block_over_wall_episode_plans_with_the_particle_planner(robot_cpu):
+    """The scenario episode's default planner is the particle planner, and its plan works in Newton."""
+    from tiptop_warp.pipeline import run_episode
+    from tiptop_warp.scenario import load_scenario
+
+    module = load_scenario("block_over_wall")
+    ep = run_episode(module.build_scene(0), module.GOAL, robot=robot_cpu, tamp_config=TampConfig(particles=32))
+    assert ep.outcome.success, (ep.outcome.satisfied, ep.outcome.failure_reason)
+    assert [s.label for s in ep.plan.steps][:2] == ["transit to block", "approach block"]  # not the scripted plan
+
+
+def test_tamp_bench_command_reports_and_executes(tmp_path):
+    """tamp-bench over a folder of one problem, --execute: exit 0, the JSON has the per-problem figures and the
+    goal checked in simulation."""
+    import json
+    import shutil
+
+    from tiptop_warp.cli import main
+
+    folder = tmp_path / "problems"
+    folder.mkdir()
+    shutil.copy(os.path.join(EXAMPLES, "pick_place.yaml"), folder)
+    out = tmp_path / "bench.json"
+    assert main(["tamp-bench", str(folder), "--particles", "32", "--execute", "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    rec = rep["records"][0]
+    assert rep["solved"] == rep["problems"] == 1 and rec["success"] and rec["execution_success"]
+    assert rec["goal_holds"] == {"On(block, tray)": True}
+    assert 0 < rec["first_satisfied_s"] <= rec["total_s"] and rec["skeletons_tried"] == 1
+
+
+def test_plan_command_writes_a_plan_file_that_loads(tmp_path):
+    from tiptop_warp.cli import main
+    from tiptop_warp.plan_json import load_plan
+
+    plan_file = tmp_path / "plan.json"
+    assert main(["plan", os.path.join(EXAMPLES, "stack_3.yaml"), "--particles", "32", "--plan-out",
+                 str(plan_file)]) == 0
+    plan = load_plan(str(plan_file))
+    assert [s.action for s in plan.steps if isinstance(s, GripperStep)] == ["close", "open"] * 2
+
+
+def test_plan_command_refuses_bad_input_before_work(tmp_path, capsys):
+    from tiptop_warp.cli import main
+
+    assert main(["plan", str(tmp_path / "missing.yaml")]) == 2
+    assert main(["plan", os.path.join(EXAMPLES, "pick_place.yaml"), "--budget", "0"]) == 2
+    assert "--budget" in capsys.readouterr().err
