@@ -177,3 +177,22 @@ def test_plan_command_refuses_bad_input_before_work(tmp_path, capsys):
     assert main(["plan", str(tmp_path / "missing.yaml")]) == 2
     assert main(["plan", os.path.join(EXAMPLES, "pick_place.yaml"), "--budget", "0"]) == 2
     assert "--budget" in capsys.readouterr().err
+
+
+def test_plan_replay_carries_the_object_with_the_tcp(robot_cpu, solved, tmp_path):
+    """plan --html's frames: while held, the block keeps its pose relative to the TCP (from FK); at the end
+    every object is where the independent check says the plan leaves it."""
+    from tiptop_warp.viz.plan_replay import plan_recording, write_plan_html
+
+    problem, res = solved("pick_place")
+    scene = build_scene(problem.scene, GripperModel.from_robot(robot_cpu))
+    rec = plan_recording(robot_cpu, scene, res.plan)
+    tcp = np.array(rec.links["panda_hand_tcp"])
+    block = np.array(rec.objects["block"])
+    rel = np.linalg.solve(tcp, block)  # tcp_from_block per frame
+    moving = np.linalg.norm(np.diff(block[:, :3, 3], axis=0), axis=1) > 1e-6
+    held = np.flatnonzero(moving)
+    assert held.size > 10 and np.abs(rel[held] - rel[held[0]]).max() < 1e-6
+    assert np.allclose(block[-1], verify_plan(robot_cpu, scene, res.plan, problem.goal).final_poses["block"])
+    assert len(rec.time) == pytest.approx(res.plan.duration * 30, rel=0.05, abs=len(res.plan.trajectories) + 1)
+    assert write_plan_html(robot_cpu, scene, res.plan, str(tmp_path / "plan.html")) > 10_000

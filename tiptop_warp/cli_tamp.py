@@ -79,14 +79,13 @@ def _plan(args) -> int:
 
 
 def _write_html(robot, problem, res, path: str) -> None:
-    import numpy as np
+    from tiptop_warp.planning.tamp.grasps import GripperModel
+    from tiptop_warp.planning.tamp.scene_model import build_scene
+    from tiptop_warp.viz.plan_replay import write_plan_html
 
-    from tiptop_warp.planning.tamp.scene_model import obstacles
-    from tiptop_warp.viz.motion import write_motion_html
-
-    positions = np.concatenate([t.positions for t in res.plan.trajectories])
-    size = write_motion_html(robot, obstacles(problem.scene, {}), positions, res.plan.trajectories[0].dt, path)
-    print(f"wrote {path} ({size / 1e6:.1f} MB; the arm's motion over the initial scene)")
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    size = write_plan_html(robot, build_scene(problem.scene, GripperModel.from_robot(robot)), res.plan, path)
+    print(f"wrote {path} ({size / 1e6:.1f} MB: the plan replayed by forward kinematics, objects carried)")
 
 
 def _tamp_bench(args) -> int:

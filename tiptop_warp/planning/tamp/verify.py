@@ -62,17 +62,10 @@ def _on(scene: TampScene, poses: dict, atom: GoalAtom, tol: float) -> str:
     return ""
 
 
-def verify_plan(robot, scene: TampScene, plan: Plan, goal, *, margin: float = 0.0,
-                rest_tolerance: float = 2e-3) -> PlanCheck:
-    """Check `plan` (see the module docstring); robot: the planning model."""
-    from tiptop_warp.errors import TiptopError
-    from tiptop_warp.plan_json import check_plan_limits
-
-    problems = []
-    try:
-        check_plan_limits(plan, robot.joint_limits)
-    except TiptopError as e:
-        problems.append(f"limits: {e}")
+def walk(robot, scene: TampScene, plan: Plan):
+    """The plan's trajectories with the world as the plan leaves it: yields (step, poses, held, tcp_from_held)
+    per TrajectoryStep (poses: name -> world_from_object at the step's start; held: the carried object's name
+    or None, rigid with the TCP at tcp_from_held [4, 4]); the last item is (None, final poses, None, None)."""
     poses = {m.spec.name: m.spec.world_from_object.copy() for m in scene.movable}
     held, tcp_from_obj, q = None, None, plan.q_init
     for step in plan.steps:
@@ -85,17 +78,33 @@ def verify_plan(robot, scene: TampScene, plan: Plan, goal, *, margin: float = 0.
                 poses[held] = tcp @ tcp_from_obj
                 held = None
             continue
+        yield step, dict(poses), held, tcp_from_obj
+        q = step.positions[-1]
+    yield None, poses, None, None
+
+
+def verify_plan(robot, scene: TampScene, plan: Plan, goal, *, margin: float = 0.0,
+                rest_tolerance: float = 2e-3) -> PlanCheck:
+    """Check `plan` (see the module docstring); robot: the planning model."""
+    from tiptop_warp.errors import TiptopError
+    from tiptop_warp.plan_json import check_plan_limits
+
+    problems = []
+    try:
+        check_plan_limits(plan, robot.joint_limits)
+    except TiptopError as e:
+        problems.append(f"limits: {e}")
+    for step, poses, held, tcp_from_obj in walk(robot, scene, plan):
+        if step is None:
+            break
         near = next((n for n in poses if n in step.label.split()), None)
         skip = (near,) if near and step.label.split()[0] in ("approach", "lift", "lower", "retreat") else ()
         world = scene.world_at(poses, without=tuple({*skip, *(() if held is None else (held,))}))
-        if held is not None:
-            model = scene.movable[scene.index(held)]
-            attached = held_sphere_set(model, tcp_from_obj)
-            world = world.with_attached(attached) if step.label.split()[0] != "lift" else world
+        if held is not None and step.label.split()[0] != "lift":
+            world = world.with_attached(held_sphere_set(scene.movable[scene.index(held)], tcp_from_obj))
         check = CollisionChecker(robot, world, margin=margin).check_paths([step.positions], exact=True)
         if not check.valid[0]:
             problems.append(f"{step.label!r}: in collision (clearance {check.clearance[0] * 1e3:.1f} mm)")
-        q = step.positions[-1]
     for atom in goal:
         why = _on(scene, poses, atom, rest_tolerance)
         if why:
