@@ -274,6 +274,7 @@ def self_collision_kernel(
 def robot_world_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),          # [N * C, S]
+    link_pose: wp.array2d(dtype=wp.transform),   # [N * C, L]
     spheres: RobotSpheres,
     world: Primitives,
     C: int,
@@ -281,14 +282,23 @@ def robot_world_kernel(
     # Out:
     terms: wp.array2d(dtype=float),
 ):
-    """Robot spheres against the fixed world; dim (N * C, S)."""
-    row, s = wp.tid()
-    c = centres[row, s]
-    r = spheres.radius[s]
+    """Robot link l's spheres against the fixed world, each primitive visited only where the link's bounding
+    sphere comes within the buffer of it (no sphere of the link can cost anything otherwise); dim (N * C, L)."""
+    row, l = wp.tid()
+    n_s = spheres.link_count[l]
+    if n_s == 0:
+        return
+    buffer = settings.robot_buffer
+    cb = wp.transform_point(link_pose[row, l], spheres.bound_local[l])
+    rb = spheres.bound_radius[l]
+    s0 = spheres.link_start[l]
     total = float(0.0)
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
-            total += wp.max(settings.robot_buffer - primitive_clearance(c, r, world, kind, k), 0.0)
+            if primitive_clearance(cb, rb, world, kind, k) < buffer:
+                for s in range(s0, s0 + n_s):
+                    d = primitive_clearance(centres[row, s], spheres.radius[s], world, kind, k)
+                    total += wp.max(buffer - d, 0.0)
     wp.atomic_add(terms, TERM_ROBOT_WORLD, row / C, total)
 
 
@@ -548,8 +558,8 @@ def self_collision(model: ParticleModel, data: ParticleData) -> None:
 
 def robot_world(model: ParticleModel, data: ParticleData) -> None:
     """Term ROBOT_WORLD."""
-    wp.launch(robot_world_kernel, dim=(data.count * 2 * model.moves, model.sphere_link.shape[0]),
-              inputs=[data.centres, model.spheres, model.world, 2 * model.moves, model.settings],
+    wp.launch(robot_world_kernel, dim=(data.count * 2 * model.moves, model.link_count),
+              inputs=[data.centres, data.link_pose, model.spheres, model.world, 2 * model.moves, model.settings],
               outputs=[data.terms], device=model.device)
 
 
