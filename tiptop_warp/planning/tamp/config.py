@@ -23,7 +23,8 @@ class TampConfig:
     Attributes:
         particles: particles per skeleton; steps: Adam steps per skeleton at most; check_every: steps between
             satisfaction checks (a host copy); satisfied_fraction: a skeleton stops once this share of its
-            particles satisfies every term.
+            particles satisfies every term; stall_steps: with none satisfied, a skeleton also stops when its best
+            particle's worst violation shrank by less than 5 % over this many steps.
         lr_q [rad], lr_place [m or rad]: Adam learning rates of configurations and placements; lr_decay: their
             factor per step (Adam's steps are about lr long whatever the gradient: the decay lets them settle
             within the 5 mm tolerance). ik_seeds: IK restarts per target when initializing configurations.
@@ -46,6 +47,7 @@ class TampConfig:
     particles: int = 256
     steps: int = 500
     check_every: int = 25
+    stall_steps: int = 150
     satisfied_fraction: float = 0.1
     lr_q: float = 2.226e-2
     lr_place: float = 7e-3
@@ -67,8 +69,8 @@ class TampConfig:
     dt: float = 0.02
 
     def __post_init__(self):
-        for name in ("particles", "steps", "check_every", "max_skeletons", "ranked_skeletons", "refine_candidates",
-                     "ik_seeds"):
+        for name in ("particles", "steps", "check_every", "stall_steps", "max_skeletons", "ranked_skeletons",
+                     "refine_candidates", "ik_seeds"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 1_000_000:
                 raise InputError(f"TampConfig.{name} must be an integer in [1, 1000000], got {short(value)}")

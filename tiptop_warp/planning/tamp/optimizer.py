@@ -15,6 +15,7 @@ from tiptop_warp.kernels import particles as pk
 from tiptop_warp.planning.tamp.config import TampConfig
 from tiptop_warp.planning.tamp.costs import COSTS, evaluate
 
+STALL_GAIN = 0.05  # a skeleton whose best particle improves less than this over stall_steps stops
 PLACE_RANGE = 2.0  # [m] placements stay within this box around the robot base (yaw within +-4 pi)
 
 
@@ -92,18 +93,31 @@ class ParticleOptimizer:
         return measured(self.data.terms.numpy(), self.data.worst.numpy())
 
     def run(self, *, deadline: float = float("inf")) -> OptimizeResult:
-        """Steps until `satisfied_fraction` of the particles satisfy every term, the step budget runs out or
-        time.perf_counter() passes `deadline`."""
-        t0, cfg, steps = time.perf_counter(), self.config, 0
+        """Steps until `satisfied_fraction` of the particles satisfy every term, the step budget runs out,
+        time.perf_counter() passes `deadline`, or nothing is satisfied and the best particle's worst violation
+        (`worst_violation`) has not shrunk by STALL_GAIN over the last `stall_steps` steps (a skeleton that
+        cannot reach zero cost gives way to the next)."""
+        t0, cfg, steps, history = time.perf_counter(), self.config, 0, []
         while steps < cfg.steps:
             for _ in range(min(cfg.check_every, cfg.steps - steps)):
                 self.step()
                 steps += 1
             terms = self.terms()
             ok = satisfied(terms, cfg)
-            if ok.mean() >= cfg.satisfied_fraction or time.perf_counter() > deadline:
+            history.append((steps, worst_violation(terms, cfg).min()))
+            if ok.mean() >= cfg.satisfied_fraction or time.perf_counter() > deadline or (
+                    not ok.any() and _stalled(history, cfg.stall_steps)):
                 break
-        else:
-            terms = self.terms()
-            ok = satisfied(terms, cfg)
         return OptimizeResult(terms, ok, steps, time.perf_counter() - t0)
+
+
+def worst_violation(values: np.ndarray, config: TampConfig) -> np.ndarray:
+    """Per particle, the largest measured value relative to its tolerance (<= 1: satisfied), [N]."""
+    return (values / np.maximum(config.tolerance_array(), 1e-12)).max(axis=0)
+
+
+def _stalled(history: list, window: int) -> bool:
+    """The best worst-violation now is not STALL_GAIN below its value `window` steps ago."""
+    steps, now = history[-1]
+    before = [v for s, v in history if s <= steps - window]
+    return bool(before) and now > (1.0 - STALL_GAIN) * before[-1]
