@@ -15,11 +15,11 @@ import time
 
 import numpy as np
 
-from tiptop_warp.errors import MotionPlanningError, TiptopError
+from tiptop_warp.errors import MotionPlanningError
 from tiptop_warp.kernels.particles import TERM_NAMES
 from tiptop_warp.planning.tamp.config import TampConfig
 from tiptop_warp.planning.tamp.grasps import GripperModel
-from tiptop_warp.planning.tamp.optimizer import ParticleOptimizer, satisfied
+from tiptop_warp.planning.tamp.optimizer import ParticleOptimizer
 from tiptop_warp.planning.tamp.particles import build_model, initialize
 from tiptop_warp.planning.tamp.problem import TampProblem
 from tiptop_warp.planning.tamp.refine import RefinementError, refine
@@ -173,5 +173,3 @@ def plan_tamp(problem: TampProblem, robot, *, config: TampConfig | None = None, 
     raise TampPlanningError(f"no plan for {', '.join(map(str, problem.goal))} within {config.time_budget:g} s "
                             f"({len(attempts)} skeleton(s) tried): {lines[:1500]}")
 
-
-__all__ = ["SkeletonAttempt", "TampPlanningError", "TampResult", "plan_tamp", "satisfied", "TiptopError"]
