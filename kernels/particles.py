@@ -230,8 +230,10 @@ def grasp_limit_kernel(
     dp = wp.transform_get_translation(tcp) - wp.transform_get_translation(target)
     qa = wp.transform_get_rotation(tcp)
     qb = wp.transform_get_rotation(target)
-    d = qa[0] * qb[0] + qa[1] * qb[1] + qa[2] * qb[2] + qa[3] * qb[3]
-    sin2 = wp.max(1.0 - d * d, 0.0)
+    rel = wp.quat_inverse(qa) * qb  # sin^2(angle / 2) from its vector part: 1 - <qa, qb>^2 rounds to noise
+    v = wp.vec3(rel[0], rel[1], rel[2])  # in float32 below a sine of ~3e-4, far above SOFT
+    vv = wp.dot(v, v)
+    sin2 = vv / (vv + rel[3] * rel[3])
     wp.atomic_add(terms, TERM_POSITION, i, soft_norm(wp.dot(dp, dp)))
     wp.atomic_add(terms, TERM_ROTATION, i, soft_norm(sin2))
     wp.atomic_max(worst, TERM_POSITION, i, wp.length(dp))
