@@ -24,12 +24,10 @@ def _transforms(mats, device) -> wp.array:
 
 
 def _objects(scene: TampScene, device: str) -> pk.MovableObjects:
-    from tiptop_warp.robot.collision_model import bounding_sphere
-
     o = pk.MovableObjects()
     counts = np.array([len(m.radii) for m in scene.movable], np.int32)
     feet = np.array([len(m.foot) for m in scene.movable], np.int32)
-    bounds = [bounding_sphere(m.centres, m.radii) for m in scene.movable]
+    bounds = [_bound(m) for m in scene.movable]
     ints = lambda x: wp.array(np.asarray(x, np.int32), dtype=int, device=device)  # noqa: E731
     vec3 = lambda x: wp.array(np.asarray(x, np.float32).reshape(-1, 3), dtype=wp.vec3, device=device)  # noqa: E731
     o.sphere_start, o.sphere_count = ints(np.r_[0, np.cumsum(counts)[:-1]]), ints(counts)
@@ -44,6 +42,22 @@ def _objects(scene: TampScene, device: str) -> pk.MovableObjects:
     kinds, frames, sizes = zip(*(_solid(m.spec) for m in scene.movable))
     o.solid_kind, o.solid_frame, o.solid_size = ints(kinds), _transforms(frames, device), vec3(sizes)
     return o
+
+
+def _bound(m) -> tuple[np.ndarray, float]:
+    """A sphere (object frame) enclosing both the object's spheres and its exact solid (`_solid`): the
+    robot-vs-movable and object-vs-object broadphases skip a pair whose bounds are a buffer apart, and a box's
+    corners stick out of its spheres' bound (by 2-4 mm for the example blocks), so a bound of the spheres alone
+    would miss corner penetrations of that depth."""
+    from tiptop_warp.robot.collision_model import bounding_sphere
+
+    kind, frame, size = _solid(m.spec)
+    if kind == int(pk.SOLID_SPHERE):
+        extra, extra_r = frame[None, :3, 3], size[:1]
+    else:  # the box, or the cylinder's bounding box: its 8 corners
+        signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+        extra, extra_r = frame[:3, 3] + signs * size, np.zeros(8)
+    return bounding_sphere(np.r_[m.centres, extra], np.r_[m.radii, extra_r])
 
 
 def _solid(spec) -> tuple[int, np.ndarray, np.ndarray]:
