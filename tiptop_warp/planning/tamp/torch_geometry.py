@@ -35,19 +35,25 @@ def half_angle_sin2(R: torch.Tensor) -> torch.Tensor:
 
 def apply(R: torch.Tensor, p: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
     """R x + p over matching leading dimensions: R [..., 3, 3], p [..., 3], x [..., 3]."""
-    return (R @ x.unsqueeze(-1)).squeeze(-1) + p
+    return (R * x.unsqueeze(-2)).sum(-1) + p
+
+
+def to_local(R: torch.Tensor, p: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
+    """R^T (x - p), broadcasting: R [..., 3, 3], p [..., 3], x [..., 3] (element-wise products, not batched
+    3x3 matmuls, which are slow in torch)."""
+    return ((x - p).unsqueeze(-1) * R).sum(-2)
 
 
 def sdf_box(x, R, p, half):
     """Signed distance [m] of points x [..., 3] to boxes (R [K, 3, 3], centre p [K, 3], half extents [K, 3]),
     shape [..., K]."""
-    d = ((x.unsqueeze(-2) - p).unsqueeze(-2) @ R).squeeze(-2).abs() - half
+    d = to_local(R, p, x.unsqueeze(-2)).abs() - half
     return torch.linalg.vector_norm(d.clamp(min=0.0), dim=-1) + d.max(dim=-1).values.clamp(max=0.0)
 
 
 def sdf_cylinder(x, R, p, radius, half_height):
     """Signed distance [m] of points x [..., 3] to solid cylinders along their local z, shape [..., K]."""
-    local = ((x.unsqueeze(-2) - p).unsqueeze(-2) @ R).squeeze(-2)
+    local = to_local(R, p, x.unsqueeze(-2))
     radial = torch.sqrt(local[..., 0] ** 2 + local[..., 1] ** 2) - radius
     axial = local[..., 2].abs() - half_height
     outside = torch.sqrt(radial.clamp(min=0.0) ** 2 + axial.clamp(min=0.0) ** 2)

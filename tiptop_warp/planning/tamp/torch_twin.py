@@ -30,6 +30,7 @@ from tiptop_warp.planning.tamp.torch_geometry import (
     sdf_capsule,
     sdf_cylinder,
     soft_norm,
+    to_local,
 )
 
 
@@ -141,7 +142,7 @@ class TorchTwin:
         out = []
         for j, kind in enumerate(self.solid_kind):  # J objects, a handful
             Rj, pj, size = Rs[..., j, :, :], ps[..., j, :], self.solid_size[j]
-            d = ((x - pj.unsqueeze(-2)).unsqueeze(-2) @ Rj.unsqueeze(-3)).squeeze(-2)  # local [..., Q, 3]
+            d = to_local(Rj.unsqueeze(-3), pj.unsqueeze(-2), x)  # [..., Q, 3]
             if kind == int(pk.SOLID_BOX):
                 e = d.abs() - size
                 out.append(torch.linalg.vector_norm(e.clamp(min=0.0), dim=-1) + e.max(-1).values.clamp(max=0.0))
@@ -196,7 +197,7 @@ class TorchTwin:
         centres = apply(Rs, ps, self.sphere_local)
         width = self.grasp_width[g] * (torch.arange(C, device=self.device) % 2)  # zero at picks, unused there
         shift = torch.where(torch.arange(C, device=self.device) % 2 == 1, 0.5 * (width - self.opening), 0.0 * width)
-        centres = centres + shift[..., None, None] * (Rs @ self.finger_axis.unsqueeze(-1)).squeeze(-1)
+        centres = centres + shift[..., None, None] * (Rs * self.finger_axis.unsqueeze(-2)).sum(-1)
         gap = torch.linalg.vector_norm(centres[:, :, self.pair_a] - centres[:, :, self.pair_b], dim=-1) - self.pair_r
         out[pk.TERM_SELF] = (-gap).clamp(min=0.0).sum((1, 2))
         hinge = lambda clr, buf: (buf - clr).clamp(min=0.0)  # noqa: E731
@@ -230,7 +231,7 @@ class TorchTwin:
                          self.face_p.expand(op.shape[0], M, 3))  # world_from_face [N, M]
         after_R, after_p = oR[:, 1:], op[:, 1:]
         xf = apply(after_R[:, :, self.foot_obj], after_p[:, :, self.foot_obj], self.foot)  # [N, M, F, 3]
-        local = ((xf - Fp.unsqueeze(-2)).unsqueeze(-2) @ FR.unsqueeze(-3)).squeeze(-2)
+        local = to_local(FR.unsqueeze(-3), Fp.unsqueeze(-2), xf)
         half = self.face_half[:, None, :]  # [M, 1, 2]
         disc = (torch.sqrt(local[..., 0] ** 2 + local[..., 1] ** 2 + 1.0e-12) - half[..., 0]).clamp(min=0.0)
         rect = (local[..., :2].abs() - half).clamp(min=0.0).sum(-1)
