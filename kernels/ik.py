@@ -12,6 +12,7 @@ one answer per target.
 
 import dataclasses
 import functools
+import typing
 
 import numpy as np
 import warp as wp
@@ -19,6 +20,7 @@ import warp as wp
 from .kinematics import JOINT_REVOLUTE, FoldedChain, KinematicArrays, joint_motion
 from .poses import matrix_to_transform
 
+STOP_ITERATIONS, STOP_CONVERGED, STOP_EARLY, STOP_STALLED = 0, 1, 2, 3  # why a restart stopped
 mat66 = wp.types.matrix(shape=(6, 6), dtype=float)
 vec6 = wp.types.vector(length=6, dtype=float)
 
@@ -145,7 +147,13 @@ def ik_kernels(dof: int):
     def lm_kernel(
         # In:
         targets: wp.array(dtype=wp.transform),        # [T] world_from_tcp
-        q_start: wp.array2d(dtype=float),              # [T * K, dof] restart configurations
+        rows: wp.array(dtype=int),                     # [M] the targets this round works on
+        k0: int,                                       # first restart index of this round
+        k_round: int,                                  # restarts per target in this round
+        num_seeds: int,                                # K, restarts per target over all rounds
+        seed: int,
+        q_init: wp.array2d(dtype=float),               # [T, dof] restart 0 when use_q_init == 1
+        use_q_init: int,
         base_pose: wp.transform,
         joint_from_previous: wp.array(dtype=wp.transform),  # [dof] JointChain
         joint_axis: wp.array(dtype=wp.vec3),
@@ -153,37 +161,67 @@ def ik_kernels(dof: int):
         tip: wp.transform,
         lower: vecD,                                   # [rad]
         upper: vecD,
-        num_seeds: int,
         max_iters: int,
         pos_tol: float,                                # [m]
         rot_tol: float,                                # [rad]
         early_stop: int,                               # 1: stop every restart of a target once one converged
+        stall_window: int,                             # W > 0: stop when W iterations cut the cost by < 1 - ratio
+        stall_ratio: float,
+        trace_on: int,                                 # 1: write the best cost of every iteration to trace
         # Out:
         solved: wp.array(dtype=wp.int32),              # [T] set to 1 when a restart of the target converged
         q_out: wp.array2d(dtype=float),                # [T * K, dof]
         pos_err: wp.array(dtype=float),                # [T * K] [m]
         rot_err: wp.array(dtype=float),                # [T * K] [rad]
+        iterations: wp.array(dtype=wp.int32),          # [T * K] LM iterations run
+        stop: wp.array(dtype=wp.int32),                # [T * K] STOP_* reason
+        trace: wp.array2d(dtype=float),                # [T * K, max_iters] |e|^2 before each iteration
     ):
         tid = wp.tid()
-        t = tid // num_seeds
+        t = rows[tid // k_round]
+        k = k0 + tid % k_round
+        slot = t * num_seeds + k
         target = targets[t]
         q = vecD()
-        for j in range(dof):
-            q[j] = q_start[tid, j]
+        if use_q_init == 1 and k == 0:
+            for j in range(dof):
+                q[j] = q_init[t, j]
+        else:
+            state = wp.rand_init(seed, slot)
+            for j in range(dof):
+                q[j] = lower[j] + (upper[j] - lower[j]) * wp.randf(state)
         e, J = chain_fk(q, base_pose, joint_from_previous, joint_axis, joint_type, tip, target)
         best_q, best_e, best_J = q, e, J
         best_cost = wp.dot(e, e)
+        checkpoint = best_cost
         lam = float(1e-3)
-        for _ in range(max_iters):
+        it = int(0)
+        reason = int(STOP_ITERATIONS)
+        while it < max_iters:
+            if trace_on == 1:
+                trace[slot, it] = best_cost
             ep = wp.vec3(best_e[0], best_e[1], best_e[2])
             er = wp.vec3(best_e[3], best_e[4], best_e[5])
             if wp.length(ep) < 0.1 * pos_tol and wp.length(er) < 0.1 * rot_tol:
                 solved[t] = 1  # benign race: every writer writes 1
+                reason = STOP_CONVERGED
                 break
             if early_stop == 1 and solved[t] == 1:
+                reason = STOP_EARLY
                 break
-            A = best_J * wp.transpose(best_J)
+            if stall_window > 0 and it > 0 and it % stall_window == 0:
+                if best_cost > stall_ratio * checkpoint:
+                    reason = STOP_STALLED
+                    break
+                checkpoint = best_cost
+            A = mat66()  # J J^T + lambda I, lower triangle computed, mirrored
             for r in range(6):
+                for c in range(r + 1):
+                    s = float(0.0)
+                    for j in range(dof):
+                        s += best_J[r, j] * best_J[c, j]
+                    A[r, c] = s
+                    A[c, r] = s
                 A[r, r] += lam
             dq = wp.transpose(best_J) * cholesky_solve6(A, best_e)
             q = wp.min(wp.max(best_q + dq, lower), upper)
@@ -194,10 +232,13 @@ def ik_kernels(dof: int):
                 lam = wp.max(lam * 0.3, 1e-6)
             else:
                 lam = wp.min(lam * 10.0, 1e3)
+            it += 1
         for j in range(dof):
-            q_out[tid, j] = best_q[j]
-        pos_err[tid] = wp.length(wp.vec3(best_e[0], best_e[1], best_e[2]))
-        rot_err[tid] = wp.length(wp.vec3(best_e[3], best_e[4], best_e[5]))
+            q_out[slot, j] = best_q[j]
+        pos_err[slot] = wp.length(wp.vec3(best_e[0], best_e[1], best_e[2]))
+        rot_err[slot] = wp.length(wp.vec3(best_e[3], best_e[4], best_e[5]))
+        iterations[slot] = it
+        stop[slot] = reason
 
     @wp.kernel(enable_backward=False, module="unique")
     def select_kernel(
@@ -242,39 +283,94 @@ def ik_kernels(dof: int):
     return vecD, lm_kernel, select_kernel
 
 
-def restart_configurations(lower: np.ndarray, upper: np.ndarray, n_targets: int, num_seeds: int, seed: int,
-                           q_init: np.ndarray | None) -> np.ndarray:
-    """Restart configurations [T * K, dof]: uniform within limits; restart 0 of each target is q_init."""
-    rng = np.random.default_rng(seed)
-    q0 = rng.uniform(lower, upper, size=(n_targets, num_seeds, len(lower)))
-    if q_init is not None:
-        q0[:, 0] = q_init
-    return q0.reshape(n_targets * num_seeds, len(lower)).astype(np.float32)
+NOT_RUN = -1  # `IKSolve.iterations` of a restart that no round ran (its target was solved before)
+
+
+class IKSolve(typing.NamedTuple):
+    """What `solve` returns (NumPy); unpacks as (q, success, pos_err, rot_err, iterations, stop).
+
+    Attributes:
+        q: chosen configuration per target [rad], shape [T, dof].
+        success: whether it meets both tolerances, shape [T].
+        pos_err: its TCP position error [m], shape [T]; rot_err: its rotation error [rad], shape [T].
+        iterations: LM iterations each restart ran, NOT_RUN if no round ran it, shape [T, K].
+        stop: why each restart stopped (STOP_*), shape [T, K], meaningless where iterations is NOT_RUN.
+    """
+
+    q: np.ndarray
+    success: np.ndarray
+    pos_err: np.ndarray
+    rot_err: np.ndarray
+    iterations: np.ndarray
+    stop: np.ndarray
+
+
+def restart_rounds(num_seeds: int, first: int = 4) -> tuple[int, ...]:
+    """Restarts per round: `first`, then doubling, the last one cut to make `num_seeds` in all."""
+    rounds, k = [], min(first, num_seeds)
+    while sum(rounds) < num_seeds:
+        rounds.append(min(k, num_seeds - sum(rounds)))
+        k *= 2
+    return tuple(rounds)
 
 
 def solve(arrays: KinematicArrays, chain: JointChain, targets: wp.array, *, lower, upper, q_init,
-          seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float, early_stop: bool = True):
-    """Run batched IK. Returns NumPy (q [T, dof], success [T] bool, pos_err [T] m, rot_err [T] rad).
+          seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float, early_stop: bool = True,
+          rounds: tuple[int, ...] | None = None, stall_window: int = 5, stall_ratio: float = 0.9,
+          trace: wp.array | None = None) -> IKSolve:
+    """Run batched IK on `targets` [T] (world_from_tcp) with `num_seeds` restarts each.
 
-    With `early_stop`, all restarts of a target stop once one of them converged (most of the work is in
-    restarts that never converge); without it every restart runs to its own end, which is what choosing
-    the solution closest to `q_init` needs."""
+    Restart k of target t starts at q_init[t] when k == 0 and q_init is given, else at a configuration
+    uniform within [lower, upper] drawn from Warp's PCG stream (seed, t * num_seeds + k): the same restart
+    whatever round runs it. With `early_stop`, the restarts run in `rounds`: each round runs the next restarts
+    of only the targets no earlier round solved, and a target's restarts stop once one of them converged.
+    By default a CPU (one thread, restarts in order: total work is its time) uses `restart_rounds`, and the
+    answers are the same as with one round; a GPU runs all restarts in one round (they run side by side,
+    a target's 32 in one warp, and every extra round adds its own slowest restart to the latency). Without it (choosing the solution closest to `q_init` needs every restart),
+    one round runs them all to their own end. A restart also stops when `stall_window` iterations lowered its
+    squared error |e|^2 [m^2 + rad^2] by less than a factor `stall_ratio` (0 disables this).
+
+    Args:
+        lower, upper: joint limits [rad], shape [dof]. q_init: restart 0 per target, shape [T, dof], or None.
+        trace: optional [T * K, max_iters] float array, given |e|^2 before each iteration (profiling).
+
+    Raises:
+        ValueError: `rounds` does not add up to `num_seeds` or has a round below 1.
+    """
     dof, device, n = len(lower), arrays.device, targets.shape[0]
     vecD, lm_kernel, select_kernel = ik_kernels(dof)
-    q_start = wp.array(restart_configurations(lower, upper, n, num_seeds, seed, q_init), dtype=float, device=device)
-    q_all = wp.empty_like(q_start)
-    pe, re = (wp.empty(n * num_seeds, dtype=float, device=device) for _ in range(2))
+    if not early_stop or (rounds is None and wp.get_device(device).is_cuda):
+        rounds = (num_seeds,)  # a GPU runs a target's restarts side by side: one round has the shortest tail
+    rounds = tuple(rounds or restart_rounds(num_seeds))
+    if sum(rounds) != num_seeds or min(rounds) < 1:
+        raise ValueError(f"restart rounds {rounds} must be >= 1 each and add up to num_seeds = {num_seeds}")
     lo, hi = vecD(*lower.astype(np.float32)), vecD(*upper.astype(np.float32))
+    q_init_wp = wp.array(q_init if q_init is not None else np.zeros((1, dof)), dtype=float, device=device)
+    q_all = wp.zeros((n * num_seeds, dof), dtype=float, device=device)
+    pe, re = (wp.full(n * num_seeds, 1e30, dtype=float, device=device) for _ in range(2))
+    iterations = wp.full(n * num_seeds, NOT_RUN, dtype=wp.int32, device=device)
+    stop = wp.zeros(n * num_seeds, dtype=wp.int32, device=device)
+    trace_out = trace if trace is not None else wp.empty((1, 1), dtype=float, device=device)
     solved = wp.zeros(n, dtype=wp.int32, device=device)
-    wp.launch(lm_kernel, dim=n * num_seeds, device=device,
-              inputs=[targets, q_start, arrays.base_pose, chain.joint_from_previous, chain.joint_axis,
-                      chain.joint_type, chain.tip, lo, hi, num_seeds, max_iters, pos_tol, rot_tol, int(early_stop)],
-              outputs=[solved, q_all, pe, re])
-    q_ref = wp.array(q_init if q_init is not None else np.zeros((1, dof)), dtype=float, device=device)
+    rows, k0 = np.arange(n, dtype=np.int32), 0
+    seed32 = int(np.uint32(seed).view(np.int32))
+    for k_round in rounds:
+        if k0 > 0:
+            rows = rows[solved.numpy()[rows] == 0]
+            if rows.size == 0:
+                break
+        wp.launch(lm_kernel, dim=rows.size * k_round, device=device,
+                  inputs=[targets, wp.array(rows, dtype=int, device=device), k0, k_round, num_seeds, seed32,
+                          q_init_wp, int(q_init is not None), arrays.base_pose, chain.joint_from_previous,
+                          chain.joint_axis, chain.joint_type, chain.tip, lo, hi, max_iters, pos_tol, rot_tol,
+                          int(early_stop), stall_window, stall_ratio, int(trace is not None)],
+                  outputs=[solved, q_all, pe, re, iterations, stop, trace_out])
+        k0 += k_round
     q_best = wp.empty((n, dof), dtype=float, device=device)
     success = wp.empty(n, dtype=wp.int32, device=device)
     pb, rb = (wp.empty(n, dtype=float, device=device) for _ in range(2))
     wp.launch(select_kernel, dim=n, device=device,
-              inputs=[q_all, pe, re, q_ref, int(q_init is not None), num_seeds, pos_tol, rot_tol],
+              inputs=[q_all, pe, re, q_init_wp, int(q_init is not None), num_seeds, pos_tol, rot_tol],
               outputs=[q_best, success, pb, rb])
-    return q_best.numpy(), success.numpy().astype(bool), pb.numpy(), rb.numpy()
+    return IKSolve(q_best.numpy(), success.numpy().astype(bool), pb.numpy(), rb.numpy(),
+                   iterations.numpy().reshape(n, num_seeds), stop.numpy().reshape(n, num_seeds))

@@ -250,7 +250,7 @@ class Robot:
                 raise InputError(f"q_init must have 1 or {n} rows, got {q_init.shape[0]}")
             q_init = np.broadcast_to(q_init, (n, self.dof))
         targets = wp.array([poses.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
-        q, success, pos_err, rot_err = ik_kernels.solve(
+        q, success, pos_err, rot_err, _, _ = ik_kernels.solve(
             self.arrays, self._ik_chain, targets,
             lower=lower, upper=upper, q_init=None if q_init is None else np.clip(q_init, lower, upper),
             seed=seed, num_seeds=num_seeds, max_iters=max_iters, pos_tol=pos_tol, rot_tol=rot_tol,
