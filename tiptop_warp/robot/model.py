@@ -249,7 +249,7 @@ class Robot:
             if q_init.shape[0] not in (1, n):
                 raise InputError(f"q_init must have 1 or {n} rows, got {q_init.shape[0]}")
             q_init = np.broadcast_to(q_init, (n, self.dof))
-        targets = wp.array([poses.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
+        targets = wp.array(poses.matrix_to_pose7(T).astype(np.float32), dtype=wp.transform, device=self.device)
         q, success, pos_err, rot_err, _, _ = ik_kernels.solve(
             self.arrays, self._ik_chain, targets,
             lower=lower, upper=upper, q_init=None if q_init is None else np.clip(q_init, lower, upper),
