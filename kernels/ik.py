@@ -326,8 +326,9 @@ def solve(arrays: KinematicArrays, chain: JointChain, targets: wp.array, *, lowe
     of only the targets no earlier round solved, and a target's restarts stop once one of them converged.
     By default a CPU (one thread, restarts in order: total work is its time) uses `restart_rounds`, and the
     answers are the same as with one round; a GPU runs all restarts in one round (they run side by side,
-    a target's 32 in one warp, and every extra round adds its own slowest restart to the latency). Without it (choosing the solution closest to `q_init` needs every restart),
-    one round runs them all to their own end. A restart also stops when `stall_window` iterations lowered its
+    a target's 32 in one warp, and every extra round adds its own slowest restart to the latency).
+    Without it (choosing the solution closest to `q_init` needs every restart), one round runs them all to
+    their own end. A restart also stops when `stall_window` iterations lowered its
     squared error |e|^2 [m^2 + rad^2] by less than a factor `stall_ratio` (0 disables this).
 
     Args:
