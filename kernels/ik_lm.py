@@ -127,6 +127,7 @@ def ik_kernels(dof: int):
         early_stop: int,                               # 1: stop every restart of a target once one converged
         stall_window: int,                             # W > 0: stop when W iterations cut the cost by < 1 - ratio
         stall_ratio: float,
+        damping: float,                                # initial LM damping lambda [m^2 + rad^2]
         trace_on: int,                                 # 1: write the best cost of every iteration to trace
         # Out:
         solved: wp.array(dtype=wp.int32),              # [T] set to 1 when a restart of the target converged
@@ -154,7 +155,7 @@ def ik_kernels(dof: int):
         best_q, best_e, best_J = q, e, J
         best_cost = wp.dot(e, e)
         checkpoint = best_cost
-        lam = float(1e-1)  # from 1e-3: 18 % fewer iterations per target (2 x 2048 random targets), same success
+        lam = damping
         it = int(0)
         reason = int(STOP_ITERATIONS)
         while it < max_iters:
