@@ -1,13 +1,13 @@
-"""Batched IK before and after the restart rounds, stall stop, damping and vectorized target conversion, on the
+"""Batched IK before and after the restart rounds, the stall stop and the vectorized target conversion, on the
 same targets with the same seed, in one run.
 
     python benchmarks/ik.py [--device cpu|cuda] [--batches 1024 4096] [--seeds 32] [--iters 100]
 
 Targets are FK of uniform random in-limit configurations (all reachable). Rows per batch:
 - "old": the previous `Robot.ik`: targets converted one by one in Python, one round of all restarts, no stall
-  stop, initial damping 1e-3 (the same kernel with `rounds=(K,)`, `stall_window=0`, `damping=1e-3`; the old
-  host-side restart RNG is not counted).
-- "new": `Robot.ik` as it is now (CPU: rounds 4, 8, 16, 4; GPU: one round; both: stall stop, damping 0.1).
+  stop (the same kernel with `rounds=(K,)`, `stall_window=0`; the old host-side restart RNG is not
+  counted).
+- "new": `Robot.ik` as it is now (CPU: rounds 4, 8, 16, 4; GPU: one round; both: stall stop).
 - "kernel old/new": `ik.solve` alone on device-resident targets, the IK kernels' own time.
 Each row gives solves/s (a solve = one target with all its restarts), the success rate, and the LM
 iterations run per target (all restarts), the work a one-thread CPU pays.
@@ -37,7 +37,7 @@ def timed(fn) -> tuple[float, object]:
 def old_ik(robot, T: np.ndarray, seeds: int, iters: int, seed: int) -> ik.IKSolve:
     """The previous Robot.ik path: per-target conversion loop, one round, no stall stop."""
     targets = wp.array([poses.matrix_to_transform(t) for t in T], dtype=wp.transform, device=robot.device)
-    return solve(robot, targets, seeds, iters, seed, rounds=(seeds,), stall_window=0, damping=1e-3)
+    return solve(robot, targets, seeds, iters, seed, rounds=(seeds,), stall_window=0)
 
 
 def solve(robot, targets: wp.array, seeds: int, iters: int, seed: int, **kw) -> ik.IKSolve:
@@ -58,7 +58,7 @@ def bench_batch(robot, T: np.ndarray, args) -> None:
     rows = [("old", lambda: old_ik(robot, T, args.seeds, args.iters, args.seed), True),
             ("new", lambda: robot.ik(T, seed=args.seed, num_seeds=args.seeds, max_iters=args.iters), False),
             ("kernel old", lambda: solve(robot, targets, args.seeds, args.iters, args.seed,
-                                         rounds=(args.seeds,), stall_window=0, damping=1e-3), True),
+                                         rounds=(args.seeds,), stall_window=0), True),
             ("kernel new", lambda: solve(robot, targets, args.seeds, args.iters, args.seed), True)]
     for label, fn, has_work in rows:
         dt, res = timed(fn)

@@ -91,7 +91,7 @@ def restart_rounds(num_seeds: int, first: int = 4) -> tuple[int, ...]:
 def solve(arrays: KinematicArrays, chain: JointChain, targets: wp.array, *, lower, upper, q_init,
           seed: int, num_seeds: int, max_iters: int, pos_tol: float, rot_tol: float, early_stop: bool = True,
           rounds: tuple[int, ...] | None = None, stall_window: int = 5, stall_ratio: float = 0.9,
-          damping: float = 0.1, trace: wp.array | None = None) -> IKSolve:
+          damping: float = 1e-3, trace: wp.array | None = None) -> IKSolve:
     """Run batched IK on `targets` [T] (world_from_tcp) with `num_seeds` restarts each.
 
     Restart k of target t starts at q_init[t] when k == 0 and q_init is given, else at a configuration
@@ -107,8 +107,8 @@ def solve(arrays: KinematicArrays, chain: JointChain, targets: wp.array, *, lowe
 
     Args:
         lower, upper: joint limits [rad], shape [dof]. q_init: restart 0 per target, shape [T, dof], or None.
-        damping: initial LM damping lambda; 0.1 (formerly 1e-3) converges in 14 instead of 17 iterations
-            (mean) from random restarts, which start far off: 18 % fewer iterations per target, same success.
+        damping: initial LM damping lambda. 0.1 converges in 14 instead of 17 iterations (mean) and saves 15 %
+            of the iterations, but solved fewer targets (4081 instead of 4090 of 4096): 1e-3 it stays.
         trace: optional [T * K, max_iters] float array, given |e|^2 before each iteration (profiling).
 
     Raises:
