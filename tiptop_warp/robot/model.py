@@ -225,7 +225,9 @@ class Robot:
             num_seeds: restarts per target, uniform within the joint limits.
             q_init: optional start configuration(s) [dof] or [N, dof], used as the first restart; the answer
                 among successful restarts is then the one closest to it (every restart runs to its end).
-                Without it, all restarts of a target stop as soon as one has converged.
+                Without it, all restarts of a target stop as soon as one has converged (on the CPU they run in
+                rounds of 4, 8, 16, ... restarts, the next round only for targets still unsolved). Either way a
+                restart that stalls (|e|^2 down by < 10 % over 5 iterations) stops early: `kernels/ik.py`.
             max_iters: LM iterations per restart.
             pos_tol [m], rot_tol [rad]: success tolerances.
             limit_margin: keep answers this far [rad] inside the position limits (a controller tracking a
