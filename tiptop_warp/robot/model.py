@@ -225,7 +225,9 @@ class Robot:
             num_seeds: restarts per target, uniform within the joint limits.
             q_init: optional start configuration(s) [dof] or [N, dof], used as the first restart; the answer
                 among successful restarts is then the one closest to it (every restart runs to its end).
-                Without it, all restarts of a target stop as soon as one has converged.
+                Without it, all restarts of a target stop as soon as one has converged (on the CPU they run in
+                rounds of 4, 8, 16, ... restarts, the next round only for targets still unsolved). Either way a
+                restart that stalls (|e|^2 down by < 10 % over 5 iterations) stops early: `kernels/ik.py`.
             max_iters: LM iterations per restart.
             pos_tol [m], rot_tol [rad]: success tolerances.
             limit_margin: keep answers this far [rad] inside the position limits (a controller tracking a
@@ -249,8 +251,8 @@ class Robot:
             if q_init.shape[0] not in (1, n):
                 raise InputError(f"q_init must have 1 or {n} rows, got {q_init.shape[0]}")
             q_init = np.broadcast_to(q_init, (n, self.dof))
-        targets = wp.array([poses.matrix_to_transform(t) for t in T], dtype=wp.transform, device=self.device)
-        q, success, pos_err, rot_err = ik_kernels.solve(
+        targets = wp.array(poses.matrix_to_pose7(T).astype(np.float32), dtype=wp.transform, device=self.device)
+        q, success, pos_err, rot_err, _, _ = ik_kernels.solve(
             self.arrays, self._ik_chain, targets,
             lower=lower, upper=upper, q_init=None if q_init is None else np.clip(q_init, lower, upper),
             seed=seed, num_seeds=num_seeds, max_iters=max_iters, pos_tol=pos_tol, rot_tol=rot_tol,
