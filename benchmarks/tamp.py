@@ -41,7 +41,12 @@ from tiptop_warp.planning.tamp.planner import plan_tamp
 from tiptop_warp.planning.tamp.problem import load_problem
 from tiptop_warp.planning.tamp.scene_model import build_scene
 from tiptop_warp.planning.tamp.skeleton import Skeleton, plan_skeletons
-from tiptop_warp.planning.tamp.torch_twin import TorchTwin, TwinOptimizer
+
+try:  # the twin needs pytorch-kinematics (and its scipy / matplotlib); without them the kernel figures still run
+    from tiptop_warp.planning.tamp.torch_twin import TorchTwin, TwinOptimizer
+except ImportError as e:
+    TorchTwin = TwinOptimizer = None
+    print(f"torch twin unavailable ({e}): kernel figures only")
 from tiptop_warp.robot import load_robot
 
 PROBLEMS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_problems")
@@ -96,9 +101,12 @@ def bench_steps(robot, particles, moves, steps: int, device: str):
             data = initialize(robot, scene, skeleton, model, n, seed=0, config=config)
             q, place, grasp = data.q.numpy(), data.place.numpy(), data.grasp.numpy()
             kernel = median_ms(ParticleOptimizer(model, data, config).step, sync, steps, warmup=3)
-            twin = TorchTwin(robot, model, device="cuda" if device.startswith("cuda") else "cpu", dtype=torch.float32)
-            twin_opt = TwinOptimizer(twin, q, place, grasp, config)
-            twin_ms = median_ms(twin_opt.step, sync, steps, warmup=2)
+            twin_ms = float("nan")
+            if TorchTwin is not None:
+                twin = TorchTwin(robot, model, device="cuda" if device.startswith("cuda") else "cpu",
+                                 dtype=torch.float32)
+                twin_opt = TwinOptimizer(twin, q, place, grasp, config)
+                twin_ms = median_ms(twin_opt.step, sync, steps, warmup=2)
             rows.append((m, n, kernel, twin_ms))
             print(f"  {m:5d} {n:9d} {kernel:11.3f} {twin_ms:11.3f} {twin_ms / kernel:8.1f}x", flush=True)
     return rows
