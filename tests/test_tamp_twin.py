@@ -44,11 +44,7 @@ class Case:
     twin: TorchTwin
 
 
-def _rz(a: float) -> np.ndarray:
-    return np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
-
-
-def _perturb(robot, scene, skeleton, model, data, twin) -> None:
+def _perturb(robot, scene, model, data, twin) -> None:
     """Particle 0 as initialized; 1: configurations into the table, folded onto itself and past a limit;
     2: footprint off the face and lifted; 3: sunk into the support; 4: onto another movable object (a cylinder
     in two_trays); 5: the first moved object put into the gripper of the next pick; 6, 7: jittered."""
@@ -83,16 +79,17 @@ def _perturb(robot, scene, skeleton, model, data, twin) -> None:
 
 
 @pytest.fixture(scope="module")
-def cases(robot_cpu):
+def cases(robot):
+    """Perturbed batches of the three skeletons on each device (the kernels run there; the twin on the CPU)."""
     out = {}
     for name in ("pick_place", "stack_3", "two_trays"):
         problem = load_problem(os.path.join(EXAMPLES, f"{name}.yaml"))
-        scene = build_scene(problem.scene, GripperModel.from_robot(robot_cpu))
+        scene = build_scene(problem.scene, GripperModel.from_robot(robot))
         skeleton = plan_skeletons(problem.scene, problem.goal)[0]
-        model = build_model(robot_cpu, scene, skeleton, CONFIG)
-        data = initialize(robot_cpu, scene, skeleton, model, N, seed=0, config=CONFIG)
-        twin = TorchTwin(robot_cpu, model)
-        _perturb(robot_cpu, scene, skeleton, model, data, twin)
+        model = build_model(robot, scene, skeleton, CONFIG)
+        data = initialize(robot, scene, skeleton, model, N, seed=0, config=CONFIG)
+        twin = TorchTwin(robot, model)
+        _perturb(robot, scene, model, data, twin)
         out[name] = Case(model, data, twin)
     return out
 
@@ -186,7 +183,7 @@ def test_the_comparison_catches_a_changed_weight_or_a_dropped_term(cases):
             assert_terms_match(terms, _twin(case)[0])
 
 
-def test_rotation_term_resolves_small_angles(robot_cpu, cases):
+def test_rotation_term_resolves_small_angles(cases):
     """The kernel's ROTATION term at TCP errors of 0 to 3 mrad equals the float64 soft norm of sin^2(angle / 2).
     It used to compute 1 - <qa, qb>^2 in float32, which rounds to noise of ~1e-7 below a sine of ~3e-4 (the
     term then read up to 5e-4 per configuration at zero error, and its gradient was noise)."""

@@ -6,15 +6,20 @@ parse, independent of our FK kernel; it agrees with Newton's FK to 2e-7 m, ../sh
 It is the reference the kernels' terms and tape gradients are tested against, and the baseline the kernel step
 is timed against (`TwinOptimizer.step`: forward, backward and torch Adam, as `ParticleOptimizer.step`).
 Everything is batched torch over particles; Python loops run only over links (inside pytorch-kinematics) and
-over the three solid kinds. Poses are rotation matrices; the rotation term uses 1 - <qa, qb>^2 =
-(3 - tr(Ra^T Rb)) / 4, the same squared sine of half the angle without quaternions.
+over the movable objects (a handful, for their solid kinds). Poses are rotation matrices; the rotation term's
+1 - <qa, qb>^2 is computed as sin^2 of half the angle of Ra^T Rb (torch_geometry.half_angle_sin2).
 
-The kernels' broadphases are not replicated: each skips only pairs whose bounding spheres are at least the
-hinge's buffer apart, and such pairs cost exactly 0, so evaluating every pair gives the same value (where a
-bound fails to enclose what it stands for, the twin's terms and the kernels' differ: the tests would show it).
+The kernels' broadphases are not replicated: the self-collision one skips a link pair whose bounding spheres
+do not overlap, the robot-vs-movable and object-vs-object ones a pair whose bounds are at least the hinge's
+buffer apart; as long as each bound encloses what it stands for (the links' spheres; an object's spheres and
+its exact solid), such pairs cost exactly 0, so evaluating every pair gives the same value. Where a bound does
+not enclose, the twin's terms and the kernels' differ (tests/test_tamp_twin.py has such a case).
 """
 
 from __future__ import annotations
+
+import contextlib
+import io
 
 import numpy as np
 import pytorch_kinematics as pkin
@@ -49,7 +54,8 @@ class TorchTwin:
 
     def __init__(self, robot, model: pk.ParticleModel, *, device: str = "cpu", dtype=torch.float64):
         self.device, self.dtype, self.moves = torch.device(device), dtype, model.moves
-        with open(robot.config.urdf_path, "rb") as f:
+        with open(robot.config.urdf_path, "rb") as f, contextlib.redirect_stderr(io.StringIO()):
+            # (its URDF parser writes a line per unknown attribute, such as the Panda's friction parameters)
             self.chain = pkin.build_chain_from_urdf(f.read()).to(dtype=dtype, device=self.device)
         names = self.chain.get_joint_parameter_names()
         fingers = set(robot.config.finger_joints)
@@ -78,7 +84,6 @@ class TorchTwin:
         counts, feet = o.sphere_count.numpy(), o.foot_count.numpy()
         self.sphere_obj = t(np.repeat(np.arange(J), counts), torch.long)
         self.obj_local, self.obj_radius = t(o.local.numpy()), t(o.radius.numpy())
-        self.bound_local, self.bound_radius = t(o.bound_local.numpy()), t(o.bound_radius.numpy())
         init = o.initial.numpy()
         self.R0, self.p0 = t(quat_matrix(init[:, 3:])), t(init[:, :3])
         self.below = t(o.below.numpy())
