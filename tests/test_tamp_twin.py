@@ -82,8 +82,11 @@ def _perturb(robot, scene, model, data, twin) -> None:
 def cases(robot):
     """Perturbed batches of the three skeletons on each device (the kernels run there; the twin on the CPU)."""
     out = {}
-    for name in ("pick_place", "stack_3", "two_trays"):
-        problem = load_problem(os.path.join(EXAMPLES, f"{name}.yaml"))
+    for name in ("pick_place", "stack_3", "two_trays", "can_ball_tray"):
+        path = os.path.join(EXAMPLES, f"{name}.yaml")
+        if not os.path.exists(path):  # a cylinder and a ball into a movable tray: multi-part solids, round feet
+            path = os.path.join(os.path.dirname(__file__), "data", f"tamp_{name}.yaml")
+        problem = load_problem(path)
         scene = build_scene(problem.scene, GripperModel.from_robot(robot))
         skeleton = plan_skeletons(problem.scene, problem.goal)[0]
         model = build_model(robot, scene, skeleton, CONFIG)
@@ -131,7 +134,7 @@ def assert_gradients_match(kernel: np.ndarray, twin: np.ndarray, what: str) -> N
     np.testing.assert_allclose(kernel, twin, rtol=GRAD_RTOL, atol=GRAD_ATOL, err_msg=what)
 
 
-@pytest.mark.parametrize("name", ["pick_place", "stack_3", "two_trays"])
+@pytest.mark.parametrize("name", ["pick_place", "stack_3", "two_trays", "can_ball_tray"])
 def test_terms_loss_and_gradients_match_the_twin(cases, name):
     case = cases[name]
     k_terms, k_loss, k_gq, k_gp = _kernel(case)

@@ -54,9 +54,9 @@ def sdf_box(x, R, p, half):
 def sdf_cylinder(x, R, p, radius, half_height):
     """Signed distance [m] of points x [..., 3] to solid cylinders along their local z, shape [..., K]."""
     local = to_local(R, p, x.unsqueeze(-2))
-    radial = torch.sqrt(local[..., 0] ** 2 + local[..., 1] ** 2) - radius
+    radial = torch.linalg.vector_norm(local[..., :2], dim=-1) - radius  # gradient 0, not NaN, on the axis
     axial = local[..., 2].abs() - half_height
-    outside = torch.sqrt(radial.clamp(min=0.0) ** 2 + axial.clamp(min=0.0) ** 2)
+    outside = torch.linalg.vector_norm(torch.stack([radial.clamp(min=0.0), axial.clamp(min=0.0)], -1), dim=-1)
     return outside + torch.maximum(radial, axial).clamp(max=0.0)
 
 

@@ -91,6 +91,7 @@ class TorchTwin:
         frame = o.solid_frame.numpy()
         self.solid_R, self.solid_p = t(quat_matrix(frame[:, 3:])), t(frame[:, :3])
         self.solid_kind, self.solid_size = o.solid_kind.numpy(), t(o.solid_size.numpy())
+        self.part_obj = t(np.repeat(np.arange(J), o.solid_count.numpy()), torch.long)  # owner of each solid part
         # skeleton
         self.move_object = t(k.move_object.numpy(), torch.long)
         self.support_object = t(k.support_object.numpy(), torch.long)
@@ -141,21 +142,23 @@ class TorchTwin:
         return R, p
 
     def solid_clearance(self, x, radius, R, p) -> torch.Tensor:
-        """Clearance [m] of spheres (x [..., Q, 3], radius [Q]) to every movable object's exact solid placed at
-        R [..., J, 3, 3], p [..., J, 3] (leading dims of x and R match): shape [..., Q, J]."""
-        Rs, ps = R @ self.solid_R, apply(R, p, self.solid_p)  # world_from_solid
+        """Clearance [m] of spheres (x [..., Q, 3], radius [Q]) to every part of the movable objects' exact
+        solids (a tray's base and walls), the objects placed at R [..., J, 3, 3], p [..., J, 3] (leading dims of x
+        and R match): shape [..., Q, P] (part k belongs to object part_obj[k])."""
+        Ro, po = R[..., self.part_obj, :, :], p[..., self.part_obj, :]
+        Rs, ps = Ro @ self.solid_R, apply(Ro, po, self.solid_p)  # world_from_part
         out = []
-        for j, kind in enumerate(self.solid_kind):  # J objects, a handful
+        for j, kind in enumerate(self.solid_kind):  # P parts, a handful
             Rj, pj, size = Rs[..., j, :, :], ps[..., j, :], self.solid_size[j]
             d = to_local(Rj.unsqueeze(-3), pj.unsqueeze(-2), x)  # [..., Q, 3]
             if kind == int(pk.SOLID_BOX):
                 e = d.abs() - size
                 out.append(torch.linalg.vector_norm(e.clamp(min=0.0), dim=-1) + e.max(-1).values.clamp(max=0.0))
             elif kind == int(pk.SOLID_CYLINDER):
-                radial = torch.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2) - size[0]
+                radial = torch.linalg.vector_norm(d[..., :2], dim=-1) - size[0]  # gradient 0, not NaN, on the axis
                 axial = d[..., 2].abs() - size[2]
-                out.append(torch.sqrt(radial.clamp(min=0.0) ** 2 + axial.clamp(min=0.0) ** 2)
-                           + torch.maximum(radial, axial).clamp(max=0.0))
+                outside = torch.stack([radial.clamp(min=0.0), axial.clamp(min=0.0)], -1)
+                out.append(torch.linalg.vector_norm(outside, dim=-1) + torch.maximum(radial, axial).clamp(max=0.0))
             else:
                 out.append(torch.linalg.vector_norm(d, dim=-1) - size[0])
         return torch.stack(out, -1) - radius.unsqueeze(-1)
@@ -208,8 +211,8 @@ class TorchTwin:
         hinge = lambda clr, buf: (buf - clr).clamp(min=0.0)  # noqa: E731
         out[pk.TERM_ROBOT_WORLD] = sum(hinge(c, self.robot_buffer).sum((1, 2, 3))
                                        for c in self.world_clearance(centres, self.sphere_radius))
-        clr = self.solid_clearance(centres, self.sphere_radius, oR[:, t_of_c], op[:, t_of_c])  # [N, C, S, J]
-        other = torch.arange(len(self.solid_kind), device=self.device) != j_of_c[:, None]  # [C, J]
+        clr = self.solid_clearance(centres, self.sphere_radius, oR[:, t_of_c], op[:, t_of_c])  # [N, C, S, P]
+        other = self.part_obj[None, :] != j_of_c[:, None]  # [C, P]
         out[pk.TERM_ROBOT_MOVABLE] = (hinge(clr, self.robot_buffer) * other[:, None, :]).sum((1, 2, 3))
         # the released objects, after each move (time m + 1)
         after_R, after_p = oR[:, 1:], op[:, 1:]  # [N, M, J, ...]
@@ -217,9 +220,9 @@ class TorchTwin:
         xo = apply(after_R[:, :, self.sphere_obj], after_p[:, :, self.sphere_obj], self.obj_local)  # [N, M, Q, 3]
         out[pk.TERM_OBJECT_WORLD] = sum((hinge(c, self.object_buffer) * mine[..., None]).sum((1, 2, 3))
                                         for c in self.world_clearance(xo, self.obj_radius))
-        clr = self.solid_clearance(xo, self.obj_radius, after_R, after_p)  # [N, M, Q, J]
-        b = torch.arange(len(self.solid_kind), device=self.device)
-        others = (b != self.move_object[:, None]) & (b != self.support_object[:, None])  # [M, J]
+        clr = self.solid_clearance(xo, self.obj_radius, after_R, after_p)  # [N, M, Q, P]
+        b = self.part_obj
+        others = (b != self.move_object[:, None]) & (b != self.support_object[:, None])  # [M, P]
         out[pk.TERM_OBJECT_OBJECT] = (hinge(clr, self.object_buffer) * (mine[:, :, None] & others[:, None, :])
                                       ).sum((1, 2, 3))
         out[pk.TERM_SUPPORT], out[pk.TERM_RESTING] = self._support(oR, op)
