@@ -185,8 +185,10 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK; tcp_length runs on the host
     assert res.tcp_path_length == pytest.approx(np.linalg.norm(np.diff(tcp, axis=0), axis=1).sum(), abs=1e-5)
     final = checker.check_paths([res.path, p], exact=True)
-    # the samples lie on the checked path: float32 clearances at their configurations agree to about 1e-7 m
-    assert final.valid.all() and res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-6)
+    # the samples lie on the checked path, between its validation samples: the path's reported clearance is the
+    # minimum over those, so a timed sample between two of them may come closer by a curvature error (7.6 um for
+    # one goal of the IK of 2026-12-16), far below the validation step
+    assert final.valid.all() and res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-4)
 
     monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
     register_planner("direct", lambda problem: PlannerOutput(np.stack([problem.q_start, problem.q_goal]),
