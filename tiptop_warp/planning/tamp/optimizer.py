@@ -102,6 +102,8 @@ class ParticleOptimizer:
             for _ in range(min(cfg.check_every, cfg.steps - steps)):
                 self.step()
                 steps += 1
+                if time.perf_counter() > deadline:
+                    break
             terms = self.terms()
             ok = satisfied(terms, cfg)
             history.append((steps, worst_violation(terms, cfg).min()))
