@@ -22,7 +22,8 @@ from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan
 from tiptop_warp.planning.tamp.config import TampConfig
 from tiptop_warp.planning.tamp.planner import plan_tamp
 from tiptop_warp.planning.tamp.problem import GoalError, TampProblem, check_goal
-from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, box_spheres
+from tiptop_warp.planning.tamp.scene_model import obstacles
+from tiptop_warp.planning.world import PlanningWorld, box_spheres
 from tiptop_warp.robot import Robot, load_robot
 from tiptop_warp.sim import SceneSpec, SimWorld, displacement, on
 from tiptop_warp.types import GoalAtom, Outcome, Plan
@@ -94,19 +95,7 @@ def place_pose(scene: SceneSpec, world: SimWorld, obj: str, support: str, grasp:
 def planning_world(scene: SceneSpec, poses: dict[str, np.ndarray]) -> PlanningWorld:
     """The scene as planning obstacles: the table, and every object at `poses` (boxes and trays as their
     part boxes, named "name" or "name/k"; cylinders and spheres exact)."""
-    obstacles = [Box("table", scene.table.box().pose(), scene.table.size)]
-    for spec in scene.objects:
-        T = poses[spec.name]
-        if spec.shape == "cylinder":
-            obstacles.append(Cylinder(spec.name, T, spec.size[0], spec.size[1]))
-        elif spec.shape == "sphere":
-            obstacles.append(Sphere(spec.name, T[:3, 3], spec.size[0]))
-        else:
-            parts = spec.parts()
-            for k, part in enumerate(parts):
-                name = spec.name if len(parts) == 1 else f"{spec.name}/{k}"
-                obstacles.append(Box(name, T @ part.pose(), 2 * part.half))
-    return PlanningWorld(tuple(obstacles))
+    return obstacles(scene, poses)
 
 
 def held_spheres(scene: SceneSpec, name: str, world_from_object: np.ndarray, grasp: np.ndarray):
