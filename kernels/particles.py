@@ -9,9 +9,12 @@ pick of move m happens at time m, the release at time m + 1 (`object_poses_kerne
 object's pose at every time).
 
 Each term is >= 0 and exactly 0 when satisfied, written to row k of `terms` [TERM_COUNT, N]:
-- POSITION / ROTATION: TCP vs the grasp target, sum over configs of |dp|^2 [m^2] and of 1 - <q_tcp, q_target>^2
-  (the squared sine of half the rotation angle, free of the quaternion sign).
-- LIMITS: sum of squared joint-limit excess [rad^2].
+- POSITION / ROTATION: TCP vs the grasp target, sums over configs of |dp| [m] and of sin(angle / 2) (taken from
+  the vector part of the relative quaternion: free of the quaternion sign, and resolved in float32 where
+  1 - <q_tcp, q_target>^2 is not), each through `soft_norm`; `worst` [TERM_COUNT, N] keeps their largest
+  value per configuration for the satisfaction check.
+- LIMITS: sum of squared joint-limit excess [rad^2] (the optimizer also projects onto the limits).
+
 - SELF, ROBOT_WORLD, ROBOT_MOVABLE: summed penetration [m] of the robot's spheres with each other, with the
   fixed world (exact primitives) and with the movable objects at that time (the object being grasped or
   released excluded), each measured against a buffer distance [m] (hinge: 0 when every clearance >= buffer).
@@ -19,6 +22,11 @@ Each term is >= 0 and exactly 0 when satisfied, written to row k of `terms` [TER
   movable objects (its movable support excluded: RESTING and SUPPORT hold it there).
 - SUPPORT: summed distance [m] by which its footprint points leave the support face (box or disc).
 - RESTING: height error [m] of its lowest point above the support face (a small release gap).
+
+Every term but LIMITS grows linearly with its violation (exact penalties: with large enough weights the
+loss's minima are feasible), so no term's pull fades near its tolerance while a collision term still pulls.
+At a release (odd c) the robot's finger spheres close on the object (`robot_centres_kernel`); movable objects
+meet the others as their exact solids' parts (a tray's base and walls).
 """
 
 from __future__ import annotations
