@@ -14,7 +14,6 @@ Each term is >= 0 and exactly 0 when satisfied, written to row k of `terms` [TER
   1 - <q_tcp, q_target>^2 is not), each through `soft_norm`; `worst` [TERM_COUNT, N] keeps their largest
   value per configuration for the satisfaction check.
 - LIMITS: sum of squared joint-limit excess [rad^2] (the optimizer also projects onto the limits).
-
 - SELF, ROBOT_WORLD, ROBOT_MOVABLE: summed penetration [m] of the robot's spheres with each other, with the
   fixed world (exact primitives) and with the movable objects at that time (the object being grasped or
   released excluded), each measured against a buffer distance [m] (hinge: 0 when every clearance >= buffer).
