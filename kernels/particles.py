@@ -500,8 +500,9 @@ class ParticleModel:
 @dataclasses.dataclass
 class ParticleData:
     """One batch of N particles (MuJoCo-Warp's Data): the optimized variables q [N * C, dof] [rad] and place
-    [N * M, 4] (x, y, z [m], yaw [rad]), the grasp index of every move [N * M], and what `evaluate` computes
-    from them: object poses, link poses, robot sphere centres, terms [TERM_COUNT, N] and the loss [1]."""
+    [N * M, 4] (x, y, z [m], yaw [rad]), the grasp index of every move [N * M], and what
+    `planning.tamp.costs.evaluate` computes from them: object poses, link poses, robot sphere centres, terms
+    [TERM_COUNT, N] and the loss [1]."""
 
     q: wp.array
     place: wp.array
@@ -604,15 +605,3 @@ def weighted_sum(model: ParticleModel, data: ParticleData) -> None:
     """loss = sum of weight * term over terms and particles."""
     wp.launch(weighted_sum_kernel, dim=(TERM_COUNT, data.count), inputs=[data.terms, model.weights],
               outputs=[data.loss], device=model.device)
-
-
-ALL_TERMS = (grasp_and_limits, self_collision, robot_world, robot_movable, object_world, object_object, support)
-
-
-def evaluate(model: ParticleModel, data: ParticleData) -> None:
-    """Every term of every particle and the weighted loss (record it on a wp.Tape to get the gradients of
-    data.q and data.place). Launches only: nothing is copied to the host, so it can be graph-captured."""
-    prepare(model, data)
-    for term in ALL_TERMS:
-        term(model, data)
-    weighted_sum(model, data)

@@ -175,8 +175,8 @@ def test_named_errors():
                                                                                             xy=(0.7, -0.3)).build())
     for goal, words in [((GoalAtom("ghost", "table"),), "ghost"), ((GoalAtom("a", "ghost"),), "ghost"),
                         ((GoalAtom("a", "b"), GoalAtom("b", "a")), "cycle"), ((GoalAtom("wall", "a"),), "fixed"),
-                        ((GoalAtom("a", "a"),), "no pick-and-place"), ((GoalAtom("a", "ball"),), "sphere"),
-                        ((GoalAtom("a", "b"), GoalAtom("a", "table")), "also rest")]:
+                        ((GoalAtom("a", "a"),), "on itself"), ((GoalAtom("a", "ball"),), "sphere"),
+                        ((GoalAtom("a", "b"), GoalAtom("a", "table")), "two supports")]:
         with pytest.raises(SkeletonError, match=words):
             plan_skeletons(scene, goal)
     for bad in ["a", [("a",)], [["a", 3]], ["ab"]]:

@@ -37,11 +37,11 @@ def result_record(problem: TampProblem, res: TampResult | None, error: TiptopErr
 
 
 def execute_in_sim(problem: TampProblem, res: TampResult, robot) -> dict:
-    """Execute the plan in Newton (pipeline.run_scripted_episode with the plan given) and check every goal
-    atom in the simulated final state."""
-    from tiptop_warp.pipeline import run_scripted_episode
+    """Execute the plan in Newton (pipeline.run_episode with the plan given) and check every goal atom in the
+    simulated final state."""
+    from tiptop_warp.pipeline import run_episode
 
-    ep = run_scripted_episode(problem.scene, problem.goal, robot=robot, plan=res.plan)
+    ep = run_episode(problem.scene, problem.goal, robot=robot, plan=res.plan)
     o = ep.outcome
     return {"executed": True, "goal_holds": {str(a): bool(s) for a, s in zip(o.goal, o.satisfied)},
             "execution_success": o.success, "execution_failure": o.failure_reason}

@@ -147,7 +147,6 @@ def build_model(robot, scene: TampScene, skeleton: Skeleton, config: TampConfig)
         weights=wp.array(np.asarray(config.weights, np.float32), dtype=float, device=d), moves=len(skeleton.moves),
         object_count=len(scene.movable), link_count=len(robot.link_names),
         max_object_spheres=max(len(m.radii) for m in scene.movable), device=d)
-    model.keep_alive = world  # the primitives struct references its arrays
     return model
 
 

@@ -42,8 +42,9 @@ class _Refiner:
                           time_budget=5.0, **self._timing())
         self._append(res.trajectory)
 
-    def line(self, world, q: np.ndarray, distance: float, direction: str, label: str, *, towards: bool) -> np.ndarray:
-        """Straight TCP segment ending at q (towards) or starting at q; returns the configuration it reaches."""
+    def line(self, world, q: np.ndarray, distance: float, direction: str, label: str, *,
+             towards: bool) -> tuple[np.ndarray, TrajectoryStep]:
+        """Straight TCP segment ending at q (towards) or starting at q: (its other end [rad], the timed step)."""
         res = approach_retreat(self.robot, world, q, distance, direction, towards_q=towards, label=label,
                                **self._timing())
         if towards:

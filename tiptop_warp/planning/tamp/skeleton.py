@@ -19,8 +19,9 @@ from __future__ import annotations
 import collections
 import dataclasses
 
-from tiptop_warp.errors import TiptopError, short
+from tiptop_warp.errors import short
 from tiptop_warp.planning.tamp.footprints import TABLE, clear_candidates, initial_supports
+from tiptop_warp.planning.tamp.goal import GoalError, check_goal
 from tiptop_warp.scene import SceneSpec
 from tiptop_warp.types import GoalAtom
 
@@ -28,7 +29,7 @@ __all__ = ["PickPlace", "Skeleton", "SkeletonError", "initial_supports", "plan_s
 PURPOSES = ("goal", "clear")
 
 
-class SkeletonError(TiptopError, ValueError):
+class SkeletonError(GoalError):
     """No plan skeleton can reach the goal: it names a missing or fixed object, a cycle, or why search failed."""
 
 
@@ -72,37 +73,6 @@ class Skeleton:
     def clear_moves(self) -> int:
         """How many moves only clear the way."""
         return sum(m.purpose == "clear" for m in self.moves)
-
-
-def _check_goal(scene: SceneSpec, goal, supports: dict[str, str]) -> tuple[GoalAtom, ...]:
-    if isinstance(goal, (str, bytes)) or not isinstance(goal, (list, tuple)):
-        raise SkeletonError(f"the goal must be a list of On(object, support) atoms, got {short(goal)}")
-    for g in goal:
-        if not isinstance(g, GoalAtom) and not (isinstance(g, (list, tuple)) and len(g) == 2
-                                                and all(isinstance(n, str) for n in g)):
-            raise SkeletonError(f"a goal atom must be a GoalAtom or an (object, support) pair of names, got {short(g)}")
-    atoms = tuple(g if isinstance(g, GoalAtom) else GoalAtom(*g) for g in goal)
-    names, support_of = set(scene.names), {}
-    for a in atoms:
-        for name in (a.obj, a.support):
-            if name != TABLE and name not in names:
-                raise SkeletonError(f"goal {a} names unknown object {short(name)}; the scene has "
-                                    f"[{', '.join([*scene.names, TABLE])}]")
-        if a.obj == TABLE or a.obj == a.support:
-            raise SkeletonError(f"goal {a} is no pick-and-place")
-        if support_of.setdefault(a.obj, a.support) != a.support:
-            raise SkeletonError(f"goal {a}: {a.obj!r} cannot also rest on {support_of[a.obj]!r}")
-        if scene.object(a.obj).static and supports[a.obj] != a.support:
-            raise SkeletonError(f"goal {a} moves {a.obj!r}, which is fixed")
-        if a.support != TABLE and scene.object(a.support).shape == "sphere":
-            raise SkeletonError(f"goal {a}: {a.support!r} is a sphere, with no flat top to rest on")
-    for start in support_of:
-        chain = [start]
-        while chain[-1] in support_of and support_of[chain[-1]] not in chain:
-            chain.append(support_of[chain[-1]])
-        if chain[-1] in support_of:
-            raise SkeletonError(f"goal supports form a cycle: {' on '.join(chain + [support_of[chain[-1]]])}")
-    return atoms
 
 
 def _applicable(move: PickPlace, on: dict[str, str], goal: dict[str, str], moved: set, under: set,
@@ -162,7 +132,10 @@ def plan_skeletons(scene: SceneSpec, goal: tuple[GoalAtom, ...], *, max_skeleton
     if isinstance(max_clear_moves, bool) or not isinstance(max_clear_moves, int) or max_clear_moves < 0:
         raise SkeletonError(f"max_clear_moves must be an int >= 0, got {short(max_clear_moves)}")
     on = initial_supports(scene)
-    atoms = _check_goal(scene, goal, on)
+    try:
+        atoms = check_goal(scene, goal)
+    except GoalError as e:  # the problem files' goal check, raised as the task layer's error
+        raise SkeletonError(str(e), e.index) from None
     target = {a.obj: a.support for a in atoms}
     candidates = clear_candidates(scene, target, on)
     goal_moves = [PickPlace(a.obj, a.support) for a in atoms]

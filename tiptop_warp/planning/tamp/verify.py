@@ -36,7 +36,7 @@ class PlanCheck:
         return not self.problems
 
 
-def _grasped(scene: TampScene, poses: dict, tcp: np.ndarray) -> str | None:
+def _grasped(poses: dict, tcp: np.ndarray) -> str | None:
     d = {n: np.linalg.norm(T[:3, 3] - tcp[:3, 3]) for n, T in poses.items()}
     name = min(d, key=d.get) if d else None
     return name if name is not None and d[name] <= NEAR_TCP else None
@@ -72,7 +72,7 @@ def walk(robot, scene: TampScene, plan: Plan):
         if isinstance(step, GripperStep):
             tcp = robot.tcp_pose(q, check_limits=False)[0]
             if step.action == "close":
-                held = _grasped(scene, poses, tcp)
+                held = _grasped(poses, tcp)
                 tcp_from_obj = None if held is None else np.linalg.inv(tcp) @ poses[held]
             elif held is not None:
                 poses[held] = tcp @ tcp_from_obj
