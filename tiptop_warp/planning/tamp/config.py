@@ -12,8 +12,9 @@ import dataclasses
 
 import numpy as np
 
-from tiptop_warp.errors import InputError, short
+from tiptop_warp.errors import InputError
 from tiptop_warp.kernels.particles import TERM_COUNT, TERM_NAMES
+from tiptop_warp.planning.motion.options import check_int, check_number
 
 
 @dataclasses.dataclass(frozen=True)
@@ -71,17 +72,13 @@ class TampConfig:
     def __post_init__(self):
         for name in ("particles", "steps", "check_every", "stall_steps", "max_skeletons", "ranked_skeletons",
                      "refine_candidates", "ik_seeds"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 1_000_000:
-                raise InputError(f"TampConfig.{name} must be an integer in [1, 1000000], got {short(value)}")
-        for name in ("satisfied_fraction", "lr_q", "lr_place", "lr_decay", "robot_buffer", "object_buffer",
-                     "release_gap",
-                     "limit_margin", "time_budget", "approach", "lift", "speed_scale", "dt"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) or value < 0:
-                raise InputError(f"TampConfig.{name} must be a finite number >= 0, got {short(value)}")
-        if not 0 < self.satisfied_fraction <= 1 or self.time_budget <= 0 or self.speed_scale <= 0 or self.dt <= 0:
-            raise InputError("TampConfig: satisfied_fraction must be in (0, 1]; time_budget, speed_scale, dt > 0")
+            check_int(f"TampConfig.{name}", getattr(self, name), least=1, most=1_000_000)
+        for name in ("lr_q", "lr_place", "lr_decay", "robot_buffer", "object_buffer", "release_gap", "limit_margin",
+                     "approach", "lift"):
+            check_number(f"TampConfig.{name}", getattr(self, name), least=0.0)
+        check_number("TampConfig.satisfied_fraction", self.satisfied_fraction, positive=True, most=1.0)
+        for name in ("time_budget", "speed_scale", "dt"):
+            check_number(f"TampConfig.{name}", getattr(self, name), positive=True)
         for name in ("weights", "tolerances"):
             values = np.asarray(getattr(self, name), dtype=float)
             if values.shape != (TERM_COUNT,) or not np.isfinite(values).all() or (values < 0).any():
