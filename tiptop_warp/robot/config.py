@@ -41,6 +41,8 @@ class CameraMount:
         ee_from_cam: pose of the left camera's OpenCV optical frame in `ee_link`, shape [4, 4].
         baseline: distance from the left to the right camera along the left camera's +x [m].
         intrinsics: 3x3 pinhole matrix K [px]; width, height: image size [px].
+        q_capture: the arm configuration the scene is photographed from [rad] (the camera high over the
+            workspace, looking down at it), shape [dof].
     """
 
     ee_link: str
@@ -49,6 +51,7 @@ class CameraMount:
     intrinsics: np.ndarray
     width: int
     height: int
+    q_capture: np.ndarray
 
 
 @dataclasses.dataclass(frozen=True)
@@ -116,7 +119,8 @@ def load_config(name: str) -> RobotConfig:
                                                                     "acceleration", "jerk", "torque")))
         K = np.array([[cam["fx"], 0.0, cam["cx"]], [0.0, cam["fy"], cam["cy"]], [0.0, 0.0, 1.0]])
         camera = CameraMount(cam["ee_link"], np.asarray(cam["ee_from_cam"], dtype=np.float64),
-                             float(cam["baseline"]), K, int(cam["width"]), int(cam["height"]))
+                             float(cam["baseline"]), K, int(cam["width"]), int(cam["height"]),
+                             _array(cam, "q_capture", dof, path))
         return RobotConfig(
             name=cfg["name"], urdf_path=os.path.join(share, urdf["path"]), srdf_path=os.path.join(share, urdf["srdf"]),
             package_dirs={urdf["package"]: share}, base_link=kin["base_link"], tcp_link=kin["tcp_link"],
