@@ -1,0 +1,1 @@
+"""Observation -> SceneModel + goal: depth, point cloud, table, objects, shapes, grasps and grounding."""
