@@ -8,9 +8,11 @@ import pytest
 from tiptop_warp.errors import InputError
 from tiptop_warp.planning.tamp import solids
 from tiptop_warp.planning.tamp.grasps import (
+    GraspCandidates,
     GraspError,
     GraspSet,
     GripperModel,
+    filter_candidates,
     grasp_candidates,
     lowest_point,
     penetration,
@@ -218,6 +220,28 @@ def test_deterministic_and_capped(gripper):
     assert len(c) == 5 and np.array_equal(c.object_from_tcp, a.object_from_tcp[:5])
     assert np.array_equal(c.score, a.score[:5])
     assert a.kind[0] == "top"  # top-down first at the centre
+
+
+def test_given_candidates_pass_the_same_filters(gripper):
+    """Grasps given from outside (perception's) keep their own scores, best first, and meet the shape-based
+    filters: the planner's own candidates, given back with reversed scores, all pass in reversed order; the same
+    poses sunk 5 cm into the box (the palm inside its solid) and one wider than the opening are all dropped."""
+    obj = make("box", (0.04, 0.05, 0.06), yaw=0.4)
+    own = grasp_candidates(obj, gripper)
+    n = len(own)
+    given = GraspCandidates(own.object_from_tcp, own.width, np.linspace(0.1, 1.0, n), own.kind)
+    out = filter_candidates(obj, gripper, given)
+    assert len(out) == n and np.array_equal(out.object_from_tcp, own.object_from_tcp[::-1])
+    assert np.all(np.diff(out.score) <= 0) and out.score[0] == pytest.approx(1.0)
+    sunk = own.object_from_tcp.copy()
+    sunk[:, :3, 3] += 0.05 * sunk[:, :3, 2]  # 5 cm further along each approach
+    wide = np.full(n, gripper.max_opening)
+    with pytest.raises(GraspError):
+        filter_candidates(obj, gripper, GraspCandidates(sunk, own.width, np.ones(n), own.kind))
+    with pytest.raises(GraspError, match="opens"):
+        filter_candidates(obj, gripper, GraspCandidates(own.object_from_tcp, wide, np.ones(n), own.kind))
+    with pytest.raises(InputError):
+        filter_candidates(obj, gripper, GraspCandidates(own.object_from_tcp, own.width[:1], np.ones(n), own.kind))
 
 
 def test_penetration_catches_a_palm_inside_the_object(gripper):

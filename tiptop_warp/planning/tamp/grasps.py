@@ -34,13 +34,26 @@ import dataclasses
 
 import numpy as np
 
-from tiptop_warp.errors import InputError, RobotModelError, TiptopError, short
+from tiptop_warp.errors import InputError, TiptopError, short
 from tiptop_warp.planning.tamp import candidates
 from tiptop_warp.planning.tamp.solids import object_sdf
+from tiptop_warp.robot.gripper import GripperModel
 from tiptop_warp.scene import ObjectSpec
 
 KIND_FACTOR = {"top": 1.0, "rim": 0.9, "side": 0.6}
 CENTRE_SCALE = 0.05  # [m] horizontal TCP offset from the centre at which the centre factor is exp(-1/2)
+
+
+@dataclasses.dataclass(frozen=True)
+class GraspCandidates:
+    """Grasps proposed from outside the planner (perception's antipodal grasps), in the object frame: poses
+    object_from_tcp [G, 4, 4], widths across the fingers [m] [G], scores in (0, 1] [G], kinds [G]. The planner
+    filters them against its own model of the object (`filter_candidates`) and keeps their scores."""
+
+    object_from_tcp: np.ndarray
+    width: np.ndarray
+    score: np.ndarray
+    kind: tuple[str, ...]
 
 
 class GraspError(TiptopError, ValueError):
@@ -73,64 +86,6 @@ class GraspSet:
 
     def __len__(self) -> int:
         return len(self.score)
-
-
-@dataclasses.dataclass(frozen=True)
-class GripperModel:
-    """The hand and finger collision spheres in the TCP frame, fingers open at `max_opening`.
-
-    Attributes:
-        centres: sphere centres in the TCP frame [m], shape [S, 3]; radii: their radii [m], shape [S].
-        max_opening: the finger opening the spheres are at [m]; finger_depth: how far the fingers reach past
-            the palm along +z [m] (the deepest an object can go between them).
-    """
-
-    centres: np.ndarray
-    radii: np.ndarray
-    max_opening: float
-    finger_depth: float
-
-    @property
-    def tip(self) -> float:
-        """How far the fingertips reach past the TCP along +z [m]."""
-        return float(np.max(self.centres[:, 2] + self.radii))
-
-    @property
-    def palm_depth(self) -> float:
-        """How far the palm (the hand's spheres between the fingers) is behind the TCP along -z [m]."""
-        return self.finger_depth - self.tip
-
-    @property
-    def pad_half_width(self) -> float:
-        """Half the fingers' extent along the TCP x axis (beside the closing axis) past the palm [m]."""
-        past_palm = self.centres[:, 2] + self.radii > -self.palm_depth + 1e-9
-        return float(np.max(np.abs(self.centres[past_palm, 0]) + self.radii[past_palm]))
-
-    @classmethod
-    def from_robot(cls, robot) -> GripperModel:
-        """The hand and finger spheres of `robot.collision` in the TCP frame at `robot.gripper_opening`.
-
-        Args:
-            robot: a tiptop_warp.robot.Robot; its hand and finger links must be rigid with the TCP.
-        """
-        cfg, m = robot.config, robot.collision
-        try:
-            hand = robot.link_names.index(cfg.hand_link)
-            fingers = [robot.link_names.index(name) for name in cfg.finger_links]
-        except ValueError:
-            raise RobotModelError(f"{robot.name}: hand or finger link missing from the URDF") from None
-        if any(link not in m.rigid_with_tcp for link in (hand, *fingers)):
-            raise RobotModelError(f"{robot.name}: the hand and fingers must be rigid with the TCP")
-        link_pose = robot.fk(np.asarray(cfg.q_home))[0]  # any q: the links are rigid with the TCP
-        tcp_from_link = np.linalg.inv(link_pose[robot.tcp_index]) @ link_pose
-        sel = np.flatnonzero(np.isin(m.sphere_link, [hand, *fingers]))
-        T = tcp_from_link[m.sphere_link[sel]]
-        centres = np.einsum("sij,sj->si", T[:, :3, :3], m.sphere_local[sel]) + T[:, :3, 3]
-        radii = np.asarray(m.sphere_radius[sel], float)
-        top = centres[:, 2] + radii
-        palm = float(np.max(top[m.sphere_link[sel] == hand]))
-        return cls(centres=centres, radii=radii, max_opening=float(robot.gripper_opening),
-                   finger_depth=float(np.max(top)) - palm)
 
 
 def grasp_candidates(obj: ObjectSpec, gripper: GripperModel, *, clearance: float = 0.002,
@@ -168,6 +123,33 @@ def grasp_candidates(obj: ObjectSpec, gripper: GripperModel, *, clearance: float
     order = idx[rank]
     return GraspSet(obj=obj.name, object_from_tcp=_frozen(cand.object_from_tcp[order]), score=_frozen(score[rank]),
                     width=_frozen(cand.width[order]), kind=tuple(cand.kind[i] for i in order))
+
+
+def filter_candidates(obj: ObjectSpec, gripper: GripperModel, given: GraspCandidates, *, clearance: float = 0.002,
+                      max_grasps: int = 64) -> GraspSet:
+    """`given` grasps of `obj` that pass grasp_candidates' filters against the planner's model of it (fit the
+    opening, no gripper sphere deeper than `clearance` into its solid, none below its bottom), best score first.
+
+    Raises:
+        GraspError: none passes; InputError: a bad argument.
+    """
+    _check_arguments(obj, gripper, clearance, max_grasps)
+    T = np.asarray(given.object_from_tcp, float).reshape(-1, 4, 4)
+    width, score = np.asarray(given.width, float).ravel(), np.asarray(given.score, float).ravel()
+    if not (len(T) == len(width) == len(score) == len(given.kind)) or not set(given.kind) <= set(KIND_FACTOR):
+        raise InputError(f"grasp candidates of {obj.name!r}: poses, widths, scores and kinds must agree in number, "
+                         f"kinds among {', '.join(KIND_FACTOR)}")
+    if not len(T):
+        raise GraspError(f"object {obj.name!r}: no grasp candidates were given")
+    fits = width <= gripper.max_opening - 2.0 * clearance
+    depth = penetration(obj, gripper, T)
+    above = lowest_point(gripper, T) >= obj.local_bounds()[0][2] + clearance
+    keep = np.flatnonzero(fits & (depth <= clearance) & above)
+    if not len(keep):
+        raise GraspError(_no_grasp_message(obj, gripper, clearance, width, fits, depth, above))
+    order = keep[np.argsort(-score[keep], kind="stable")[:max_grasps]]
+    return GraspSet(obj=obj.name, object_from_tcp=_frozen(T[order]), score=_frozen(np.maximum(score[order], 1e-12)),
+                    width=_frozen(width[order]), kind=tuple(given.kind[i] for i in order))
 
 
 def penetration(obj: ObjectSpec, gripper: GripperModel, object_from_tcp: np.ndarray) -> np.ndarray:

@@ -143,7 +143,7 @@ def plan_tamp(problem: TampProblem, robot, *, config: TampConfig | None = None, 
     skeletons = plan_skeletons(problem.scene, problem.goal, max_skeletons=config.max_skeletons)
     if skeletons and not skeletons[0].moves:
         return TampResult(Plan(q_start, ()), skeletons[0], [], time.perf_counter() - t0, 0.0)
-    scene = build_scene(problem.scene, GripperModel.from_robot(robot))
+    scene = build_scene(problem.scene, GripperModel.from_robot(robot), problem.grasps)
     candidates, attempts = [], []
     for k, skeleton in enumerate(skeletons[:config.ranked_skeletons]):
         try:

@@ -58,6 +58,8 @@ class TampProblem:
         q_start: start configuration [rad], shape [7], or None for the robot's home.
         instruction: the task in words; name: the problem's name; source: the file it came from, "" if built
             in code.
+        grasps: optional grasp candidates per object name (grasps.GraspCandidates, e.g. perceived ones), used
+            instead of those the planner derives from the object's shape; objects not named keep the latter.
     """
 
     scene: SceneSpec
@@ -66,6 +68,7 @@ class TampProblem:
     instruction: str = ""
     name: str = ""
     source: str = ""
+    grasps: dict | None = None
 
 
 def load_problem(path: str) -> TampProblem:

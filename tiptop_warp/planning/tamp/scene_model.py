@@ -9,7 +9,7 @@ import dataclasses
 import numpy as np
 
 from tiptop_warp.errors import TiptopError
-from tiptop_warp.planning.tamp.grasps import GraspError, GraspSet, GripperModel, grasp_candidates
+from tiptop_warp.planning.tamp.grasps import GraspError, GraspSet, GripperModel, filter_candidates, grasp_candidates
 from tiptop_warp.planning.tamp.object_spheres import object_spheres
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, SphereSet
 from tiptop_warp.scene import ObjectSpec, SceneSpec
@@ -134,16 +134,25 @@ def footprint(spec: ObjectSpec) -> tuple[np.ndarray, float]:
     return pts[z <= z.min() + 1e-6], below
 
 
-def build_scene(scene: SceneSpec, gripper: GripperModel) -> TampScene:
-    """Spheres, footprints and grasps of every movable object."""
+def build_scene(scene: SceneSpec, gripper: GripperModel, given_grasps: dict | None = None) -> TampScene:
+    """Spheres, footprints and grasps of every movable object; `given_grasps` (name -> grasps.GraspCandidates)
+    replaces the shape-derived candidates of the objects it names, filtered against their solids (when none of
+    an object's given grasps survive, its shape-derived ones are used)."""
     movable = []
     for spec in scene.objects:
         if spec.static:
             continue
         centres, radii = object_spheres(spec)
         foot, below = footprint(spec)
+        grasps, why = None, ""
+        given = (given_grasps or {}).get(spec.name)
+        if given is not None:
+            try:
+                grasps = filter_candidates(spec, gripper, given)
+            except GraspError:
+                pass
         try:
-            grasps, why = grasp_candidates(spec, gripper), ""
+            grasps = grasps or grasp_candidates(spec, gripper)
         except GraspError as e:  # only an error if a skeleton must move it
             grasps, why = None, str(e)
         movable.append(MovableModel(spec, centres, radii, foot, below, grasps, why))
