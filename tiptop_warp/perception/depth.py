@@ -18,6 +18,8 @@ import numpy as np
 from tiptop_warp.observation import Observation
 from tiptop_warp.perception.types import DepthError, DepthImage
 
+MODES = {"sgbm": cv2.STEREO_SGBM_MODE_SGBM, "hh": cv2.STEREO_SGBM_MODE_HH, "3way": cv2.STEREO_SGBM_MODE_SGBM_3WAY}
+
 
 @dataclasses.dataclass(frozen=True)
 class StereoConfig:
@@ -28,6 +30,8 @@ class StereoConfig:
             the nearest depth seen, fx * baseline / num_disparities (0.375 m for fx 600 px, baseline 6 cm).
         min_disparity: smallest disparity searched [px].
         block_size: odd matching window side [px].
+        mode: "hh" (cost aggregated along 8 paths: on the rendered scenes half the error and a third of the
+            outliers of "sgbm", at twice its time), "sgbm" (5 paths) or "3way" (fastest).
         p1_factor, p2_factor: SGBM smoothness penalties P1 = p1_factor * block_size^2 (disparity steps of
             1 px), P2 = p2_factor * block_size^2 (larger steps); P2 > P1.
         uniqueness_ratio: margin [%] by which the best match must beat the second best.
@@ -40,7 +44,8 @@ class StereoConfig:
 
     num_disparities: int = 96
     min_disparity: int = 0
-    block_size: int = 5
+    block_size: int = 9
+    mode: str = "hh"
     p1_factor: int = 8
     p2_factor: int = 32
     uniqueness_ratio: int = 10
@@ -60,6 +65,8 @@ class StereoConfig:
             raise ValueError(f"need 0 <= p1_factor < p2_factor, got {self.p1_factor}, {self.p2_factor}")
         if not 0 < self.min_depth < self.max_depth:
             raise ValueError(f"need 0 < min_depth < max_depth [m], got {self.min_depth}, {self.max_depth}")
+        if self.mode not in MODES:
+            raise ValueError(f"unknown SGBM mode {self.mode!r}; modes: {', '.join(MODES)}")
 
     def matcher(self, min_disparity: int | None = None) -> cv2.StereoSGBM:
         b2 = self.block_size * self.block_size
@@ -67,7 +74,7 @@ class StereoConfig:
             minDisparity=self.min_disparity if min_disparity is None else min_disparity,
             numDisparities=self.num_disparities, blockSize=self.block_size, P1=self.p1_factor * b2,
             P2=self.p2_factor * b2, disp12MaxDiff=self.disp12_max_diff, uniquenessRatio=self.uniqueness_ratio,
-            speckleWindowSize=self.speckle_window, speckleRange=self.speckle_range, mode=cv2.STEREO_SGBM_MODE_SGBM)
+            speckleWindowSize=self.speckle_window, speckleRange=self.speckle_range, mode=MODES[self.mode])
 
 
 def disparities(left: np.ndarray, right: np.ndarray, config: StereoConfig) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,138 @@
+"""Objects on the table: the cloud's points above the table plane, split into Euclidean clusters of like colour.
+
+Points more than `min_height` above the plane and inside the table's xy bounds (grown by `bounds_margin`) are
+voxel-downsampled; voxels are linked when within `cluster_radius` of each other and within `colour_threshold`
+in colour, and the connected components (kernels.perception `cluster_labels`, on a wp.HashGrid) are the
+objects. Every point takes its voxel's label; clusters with too few points or too large an extent are dropped.
+
+Colour: CIELAB (cv2.cvtColor) of the brightness-normalised RGB (each colour scaled so that its brightest channel
+is 1). Shading and the textures' light and dark squares change a surface's brightness, not its chromaticity, so
+one object stays within a few deltaE while two objects of different colours are far apart: touching objects of
+different colours split, one object's checkerboard does not.
+
+`segments_from_instances` is the oracle ("segmented" mode): the ground-truth instance ids give the segments.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import cv2
+import numpy as np
+
+from tiptop_warp.kernels import perception as kp
+from tiptop_warp.observation import Observation
+from tiptop_warp.perception.types import NoObjectsError, PointCloud, Segment, TablePlane
+
+DARK = 0.08  # brightest-channel level below which a colour is normalised as if it were this bright (noise floor)
+
+
+@dataclasses.dataclass(frozen=True)
+class SegmentConfig:
+    """Attributes:
+        min_height: least height above the table plane of an object point [m]; max_height: most [m].
+        bounds_margin: growth of the table's xy bounds within which objects are kept [m].
+        voxel_size: side of the downsampling voxels [m]; cluster_radius: link distance of voxels [m].
+        colour_threshold: largest colour difference of linked voxels [CIELAB deltaE].
+        min_points: fewest cloud points of an object; max_extent: largest xy extent of an object [m].
+        min_object_height: least height of an object's top above the table [m]: flatter clusters are the
+            table's own depth noise (stereo puts a few per cent of table points several mm high).
+        device: Warp device (None: the default).
+    """
+
+    min_height: float = 0.004
+    max_height: float = 0.5
+    bounds_margin: float = 0.02
+    voxel_size: float = 0.004
+    cluster_radius: float = 0.009
+    colour_threshold: float = 25.0
+    min_points: int = 100
+    min_object_height: float = 0.01
+    max_extent: float = 0.4
+    device: str | None = None
+
+    def __post_init__(self):
+        if not 0 < self.voxel_size <= self.cluster_radius:
+            raise ValueError(f"need 0 < voxel_size <= cluster_radius [m], got {self.voxel_size}, "
+                             f"{self.cluster_radius}")
+
+
+def normalised_lab(rgb: np.ndarray) -> np.ndarray:
+    """CIELAB (L 0-100, a, b) of uint8 RGB colours [N, 3] scaled to unit brightest channel, float32 [N, 3]."""
+    c = np.asarray(rgb, np.float32).reshape(-1, 3) / 255.0
+    c = np.clip(c / np.maximum(c.max(axis=1, keepdims=True), DARK), 0.0, 1.0)
+    return cv2.cvtColor(c.reshape(-1, 1, 3), cv2.COLOR_RGB2Lab).reshape(-1, 3)
+
+
+def voxelise(points: np.ndarray, size: float) -> tuple[np.ndarray, int]:
+    """Voxel index of each point [N] (voxels numbered in lexicographic key order) and the voxel count."""
+    keys = np.floor(np.asarray(points, np.float64) / size).astype(np.int64)
+    _, inverse = np.unique(keys, axis=0, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    return inverse, int(inverse.max()) + 1
+
+
+def _means(values: np.ndarray, group: np.ndarray, count: int) -> np.ndarray:
+    sums = np.stack([np.bincount(group, values[:, k], minlength=count) for k in range(values.shape[1])], axis=1)
+    return sums / np.bincount(group, minlength=count)[:, None]
+
+
+def _ordered(cloud: PointCloud, groups: list[np.ndarray]) -> list[Segment]:
+    """Segments of index groups, sorted by centroid x, then y."""
+    centroid = [cloud.points[g].mean(axis=0) for g in groups]
+    order = sorted(range(len(groups)), key=lambda k: (float(centroid[k][0]), float(centroid[k][1])))
+    return [Segment(cloud.subset(groups[k]), groups[k]) for k in order]
+
+
+def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig | None = None) -> list[Segment]:
+    """The objects standing on `table`, one Segment each, sorted by centroid x then y.
+
+    Raises:
+        NoObjectsError: nothing stands above the table, or every cluster is too small or too large.
+    """
+    config = SegmentConfig() if config is None else config
+    pts = np.asarray(cloud.points, np.float64)
+    height = pts @ table.normal - table.offset
+    lo, hi = table.lo - config.bounds_margin, table.hi + config.bounds_margin
+    above = np.flatnonzero((height > config.min_height) & (height < config.max_height)
+                           & np.all((pts[:, :2] >= lo) & (pts[:, :2] <= hi), axis=1))
+    if above.size == 0:
+        raise NoObjectsError(f"no point stands more than {config.min_height * 1e3:.0f} mm above the table "
+                             f"within its bounds ({len(cloud)} points, {len(table.inliers)} on the table)")
+    voxel, count = voxelise(pts[above], config.voxel_size)
+    centres = _means(pts[above], voxel, count)
+    colours = _means(normalised_lab(cloud.colours[above]), voxel, count)
+    labels = kp.cluster_labels(centres, colours, radius=config.cluster_radius,
+                               colour_threshold=config.colour_threshold, device=config.device)[voxel]
+    groups, dropped = [], []
+    for label in np.unique(labels):
+        g = above[labels == label]
+        extent = pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0)
+        top = height[g].max()
+        if len(g) >= config.min_points and extent.max() <= config.max_extent and top >= config.min_object_height:
+            groups.append(g)
+        else:
+            dropped.append(len(g))
+    if not groups:
+        raise NoObjectsError(f"{above.size} points above the table form {len(dropped)} clusters, none with "
+                             f"{config.min_points}+ points, an extent under {config.max_extent} m and a top "
+                             f"{config.min_object_height * 1e3:.0f}+ mm high (largest {max(dropped)} points)")
+    return _ordered(cloud, groups)
+
+
+def segments_from_instances(obs: Observation, cloud: PointCloud) -> list[Segment]:
+    """Segments of the ground-truth instance ids ("segmented" mode): every named instance but the table (robot
+    and background pixels carry no name), sorted by centroid x then y.
+
+    Raises:
+        NoObjectsError: the observation has no instance ids, or no object's pixel is in the cloud.
+    """
+    if obs.instance_ids is None:
+        raise NoObjectsError("segmented mode: the observation carries no instance ids (render it with oracle=True)")
+    ids = np.asarray(obs.instance_ids).reshape(-1)[cloud.pixels]
+    objects = sorted(k for k, name in obs.instance_names.items() if name != "table")
+    groups = [np.flatnonzero(ids == k) for k in objects]
+    groups = [g for g in groups if g.size]
+    if not groups:
+        raise NoObjectsError(f"segmented mode: none of the {len(objects)} named objects has a point in the cloud")
+    return _ordered(cloud, groups)
