@@ -316,3 +316,12 @@ def test_all_nan_depth_raises_depth_error(obs):
         ground_truth_depth(blank)
     with pytest.raises(EmptyPointCloudError):
         point_cloud(obs, DepthImage(np.full(obs.depth.shape, np.nan, np.float32), "stereo"))
+
+
+def test_table_and_segments_are_deterministic(stereo):
+    """The same cloud and seed give the same table and the same segments, point for point."""
+    cloud = stereo["cloud"]
+    plane = fit_table(cloud)
+    assert np.array_equal(plane.inliers, stereo["table"].inliers) and plane.offset == stereo["table"].offset
+    again = segment_objects(cloud, plane)
+    assert [s.index.tolist() for s in again] == [s.index.tolist() for s in stereo["segments"]]
