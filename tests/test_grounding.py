@@ -166,7 +166,8 @@ def test_category_words_match_and_are_preferred():
     ("the red block", {"a": box("red")}, GroundingError, ("no action verb",)),
     ("pick up the red block", {"a": box("red")}, GroundingError, ("no target",)),
     ("put the red block next to the tray", {"a": box("red"), "t": tray()}, GroundingError, ("next",)),
-    ("put the block on the table and on the tray", {"a": box("red"), "t": tray()}, GroundingError, ()),
+    ("put the block on the table and on the tray", {"a": box("red"), "t": tray()}, GroundingError,
+     ("'on' has no object",)),
     ("", {"a": box("red")}, GroundingError, ()),
 ])
 def test_failures_are_named_errors(instruction, objects, error, words):

@@ -309,7 +309,8 @@ def _parse(instruction: str, known_category_words: set[str]) -> list[_Clause]:
             pos += 1
         objects = [_parse_np(w, known_category_words) for w in _split_np_list(toks[start:pos])]
         if not objects:
-            raise GroundingError(f"cannot ground {instruction!r}: {verb!r} names no object")
+            what = f"{toks[pos]!r} has no object before it" if pos < n else f"{verb!r} names no object"
+            raise GroundingError(f"cannot ground {instruction!r}: {what} (one target per object)")
         if pos >= n or toks[pos] in VERBS:
             clauses.append(_Clause(verb, objects, None))  # "pick up X": its target comes later
             continue
