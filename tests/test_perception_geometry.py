@@ -275,9 +275,11 @@ def _check_segments(obs, segments, min_iou: float) -> dict[str, float]:
 
 def test_stereo_segments_match_the_instance_masks(obs, stereo):
     """Each of the 4 objects (a box touching a cylinder of another colour, a sphere, a tray) gets one segment of
-    pixel IoU >= 0.85 with its ground-truth instance mask; segments are sorted by centroid x then y."""
+    pixel IoU >= 0.85 with its ground-truth instance mask, and there are no others (the slivers of table texture
+    that block matching drags along the objects' edges are dropped); segments are sorted by centroid x then y."""
     segments = stereo["segments"]
     ious = _check_segments(obs, segments, 0.85)
+    assert len(segments) == 4
     print("\nstereo segment IoU: " + ", ".join(f"{k} {v:.3f}" for k, v in ious.items()) +
           f" ({len(segments)} segments)")
     centroids = [tuple(s.cloud.points.mean(axis=0)[:2]) for s in segments]

@@ -37,6 +37,9 @@ class SegmentConfig:
         min_points: fewest cloud points of an object; max_extent: largest xy extent of an object [m].
         min_object_height: least height of an object's top above the table [m]: flatter clusters are the
             table's own depth noise (stereo puts a few per cent of table points several mm high).
+        sliver_erosion: [px] and sliver_min_kept: a cluster whose pixel mask keeps less than this share when
+            eroded by `sliver_erosion` px is a sliver, not a surface: the table texture that block matching drags
+            to a foreground object's depth along its edges (foreground fattening), split off by its colour.
         device: Warp device (None: the default).
     """
 
@@ -49,6 +52,8 @@ class SegmentConfig:
     min_points: int = 100
     min_object_height: float = 0.01
     max_extent: float = 0.4
+    sliver_erosion: int = 2
+    sliver_min_kept: float = 0.35
     device: str | None = None
 
     def __post_init__(self):
@@ -109,7 +114,8 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
         g = above[labels == label]
         extent = pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0)
         top = height[g].max()
-        if len(g) >= config.min_points and extent.max() <= config.max_extent and top >= config.min_object_height:
+        if (len(g) >= config.min_points and extent.max() <= config.max_extent and top >= config.min_object_height
+                and not _sliver(cloud.pixels[g], cloud.image_shape, config)):
             groups.append(g)
         else:
             dropped.append(len(g))
@@ -118,6 +124,17 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
                              f"{config.min_points}+ points, an extent under {config.max_extent} m and a top "
                              f"{config.min_object_height * 1e3:.0f}+ mm high (largest {max(dropped)} points)")
     return _ordered(cloud, groups)
+
+
+def _sliver(pixels: np.ndarray, image_shape: tuple[int, int], config: SegmentConfig) -> bool:
+    """Whether the pixel mask keeps less than config.sliver_min_kept of itself under an erosion (after a 3x3
+    closing that fills single missing pixels)."""
+    mask = np.zeros(int(np.prod(image_shape)), np.uint8)
+    mask[pixels] = 1
+    mask = cv2.morphologyEx(mask.reshape(image_shape), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
+    k = 2 * config.sliver_erosion + 1
+    kept = cv2.erode(mask, np.ones((k, k), np.uint8)).sum()
+    return bool(kept < config.sliver_min_kept * mask.sum())
 
 
 def segments_from_instances(obs: Observation, cloud: PointCloud) -> list[Segment]:
