@@ -1,0 +1,362 @@
+"""An object's geometry from its observed points: hull mesh, optional convex decomposition, primitive class and size.
+
+One wrist camera sees each object from one side (its top and the sides facing the camera). As TiPToP does, the
+points are extended down to the table (each point also projected onto the plane, or a column of points under it)
+so the convex hull reaches the table and closes the unseen back.
+
+Decomposition ("coacd"): the hull of the extended points is convex, so decomposing it gives it back. Instead a
+2.5D surface keeps the concavity the camera saw: a height map over the table (per xy cell of `cell` metres the
+top height of the points in it, cells enclosed by the footprint filled from their nearest neighbour), extruded
+down to the table as one watertight mesh (corner heights the mean of the adjacent cells, walls down to the table
+around the footprint, a flat bottom). coacd decomposes that mesh. Overhangs (a mug's handle) are filled down to
+the table, which is right for a planner that sets objects on the table.
+
+Classification, all in the table frame (z = the plane's normal, height above the plane):
+  box: yaw from a minimum-area rectangle of the points' xy (cv2.minAreaRect), faces refined to the median of the
+      side points seen near them, top at the median of the highest points; z from the table to the top;
+  cylinder: upright, circle fitted (geometric least squares) to the points within OUTLINE_BAND of the footprint's
+      outline (the top rim and the silhouette), top as for the box;
+  sphere: least-squares sphere (algebraic start, Gauss-Newton on the geometric distance);
+  the kind is the one whose RMS |signed distance| of the observed points to its solid is smallest, when that is
+  within `fit_tolerance`; else "other" (size: the hull's extents in the box frame);
+  container: the height map has a raised border and an interior floor lower than the rim by more than
+      `container_depth` over `container_fraction` of its seen cells, and the rim height is below the narrower
+      horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim height).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import cv2
+import numpy as np
+import trimesh
+from scipy import ndimage
+from scipy.spatial import ConvexHull
+
+from tiptop_warp.errors import InputError
+from tiptop_warp.perception.types import PerceptionError, Segment, ShapeFit, TablePlane
+
+KINDS = ("box", "cylinder", "sphere")
+OUTLINE_BAND = 0.003  # [m] points this close to the xy outline are the cylinder fit's rim points
+TOP_BAND = 0.01  # [m] points this far under the highest are the top face's
+MIN_POINTS = 10
+
+
+class ShapeFitError(PerceptionError):
+    """An object's points are too few or degenerate to fit a shape to."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ShapeConfig:
+    """Options of `fit_shape`.
+
+    Attributes:
+        decomposition: "hull" (no decomposition) or "coacd" (convex parts of the height-map mesh).
+        coacd_threshold: coacd's concavity threshold (smaller: more, tighter parts).
+        fit_tolerance: largest RMS distance [m] of the points to a primitive for it to be accepted.
+        down_step: spacing [m] of the column of points under each point down to the table; 0: each point is
+            projected onto the table only (the hull is the same; columns give denser walls).
+        cell: height-map cell [m]; container_depth: how far [m] a container's floor is below its rim at least;
+        container_fraction: share of the interior's seen cells that must be that low.
+        min_fill: least share of a box's or cylinder's top that the points' footprint must cover (an L-shape fits
+            its bounding box's faces closely but fills 60 % of its top; stereo noise inflates the footprint, so
+            this separates concave outlines, not a box from a cylinder).
+    """
+
+    decomposition: str = "hull"
+    coacd_threshold: float = 0.1
+    fit_tolerance: float = 0.005
+    down_step: float = 0.0
+    cell: float = 0.005
+    container_depth: float = 0.008
+    container_fraction: float = 0.6
+    min_fill: float = 0.75
+
+    def __post_init__(self):
+        if self.decomposition not in ("hull", "coacd"):
+            raise InputError(f"decomposition is 'hull' or 'coacd', got {self.decomposition!r}")
+        for name in ("coacd_threshold", "fit_tolerance", "cell", "container_depth", "container_fraction", "min_fill"):
+            if not np.isfinite(getattr(self, name)) or getattr(self, name) <= 0:
+                raise InputError(f"ShapeConfig.{name} must be positive, got {getattr(self, name)}")
+        if not np.isfinite(self.down_step) or self.down_step < 0:
+            raise InputError(f"ShapeConfig.down_step must be >= 0, got {self.down_step}")
+
+
+# ---------------------------------------------------------------------------- table frame
+def world_from_table(table: TablePlane) -> np.ndarray:
+    """Frame [4, 4] with z the table's normal, x the world x projected on the plane, origin on the plane."""
+    n = np.asarray(table.normal, float) / np.linalg.norm(table.normal)
+    x = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = x - (x @ n) * n
+    x /= np.linalg.norm(x)
+    T = np.eye(4)
+    T[:3, :3] = np.column_stack([x, np.cross(n, x), n])
+    T[:3, 3] = n * table.offset
+    return T
+
+
+def to_table(points: np.ndarray, table: TablePlane) -> np.ndarray:
+    """World points [N, 3] in the table frame (z = height above the plane) [N, 3] float64."""
+    T = world_from_table(table)
+    return (np.asarray(points, float) - T[:3, 3]) @ T[:3, :3]
+
+
+def extend_to_table(points: np.ndarray, table: TablePlane, step: float = 0.0) -> np.ndarray:
+    """The points with, under each, its projection on the table (`step` 0) or a column of points `step` [m]
+    apart down to it; world frame, float64 [M, 3]."""
+    p = np.asarray(points, float)
+    n = np.asarray(table.normal, float) / np.linalg.norm(table.normal)
+    h = p @ n - table.offset
+    if step <= 0:
+        return np.concatenate([p, p - h[:, None] * n])
+    k = np.maximum(np.ceil(np.maximum(h, 0.0) / step).astype(int), 1)
+    owner = np.repeat(np.arange(len(p)), k)
+    frac = (np.arange(len(owner)) - np.repeat(np.cumsum(k) - k, k)) / np.repeat(k, k)  # 0 .. (k-1)/k
+    below = p[owner] - ((1.0 - frac) * h[owner])[:, None] * n  # from the table (frac 0) up towards the point
+    return np.concatenate([p, below])
+
+
+# ---------------------------------------------------------------------------- height map
+def height_map(local: np.ndarray, cell: float):
+    """Top height per xy cell of table-frame points [N, 3]: (heights [nx, ny], NaN where no point is; origin [2]
+    of cell (0, 0)'s corner [m]). A cell's height is the mean of its points within 4 mm of its highest."""
+    origin = local[:, :2].min(0) - cell
+    ij = np.floor((local[:, :2] - origin) / cell).astype(int)
+    shape = tuple(ij.max(0) + 2)
+    flat = np.ravel_multi_index(ij.T, shape)
+    top = np.full(shape[0] * shape[1], -np.inf)
+    np.maximum.at(top, flat, local[:, 2])
+    near = local[:, 2] > top[flat] - 0.004
+    s, c = np.zeros_like(top), np.zeros_like(top)
+    np.add.at(s, flat[near], local[near, 2])
+    np.add.at(c, flat[near], 1.0)
+    h = np.where(c > 0, s / np.maximum(c, 1), np.nan).reshape(shape)
+    return h, origin
+
+
+def fill_footprint(h: np.ndarray) -> np.ndarray:
+    """Heights with the empty cells enclosed by the footprint given their nearest seen cell's height, and cells
+    touching only diagonally joined (so the extruded mesh is a manifold)."""
+    seen = np.isfinite(h)
+    inside = ndimage.binary_fill_holes(ndimage.binary_closing(seen, iterations=1)) | seen
+    _, (ii, jj) = ndimage.distance_transform_edt(~seen, return_indices=True)
+    out = np.where(inside, h[ii, jj], np.nan)
+    occ = np.isfinite(out)
+    a, b, c, d = occ[:-1, :-1], occ[1:, :-1], occ[:-1, 1:], occ[1:, 1:]
+    for i, j in zip(*np.nonzero((a & d & ~b & ~c) | (b & c & ~a & ~d))):
+        block = out[i:i + 2, j:j + 2]
+        block[np.isnan(block)] = np.nanmin(block)
+    return out
+
+
+def heightfield_mesh(h: np.ndarray, origin: np.ndarray, cell: float) -> trimesh.Trimesh:
+    """Watertight mesh of the height map extruded down to z = 0 (table frame): top from corner heights (mean of the
+    adjacent cells), walls around the footprint (a quarter cell inside the cells' outline), a flat bottom."""
+    occ = np.isfinite(h)
+    nx, ny = h.shape
+    hs, cs = np.zeros((nx + 1, ny + 1)), np.zeros((nx + 1, ny + 1))
+    shift = np.zeros((nx + 1, ny + 1, 2))  # sum of the adjacent cells' centres relative to the corner
+    for di in (0, 1):
+        for dj in (0, 1):
+            hs[di:di + nx, dj:dj + ny] += np.where(occ, h, 0.0)
+            cs[di:di + nx, dj:dj + ny] += occ
+            shift[di:di + nx, dj:dj + ny] += occ[..., None] * (0.5 - np.array([di, dj]))
+    used = cs > 0
+    vid = -np.ones((nx + 1, ny + 1), int)
+    vid[used] = np.arange(used.sum())
+    ci, cj = np.nonzero(used)
+    # outline corners move a quarter cell inwards (half way to their cells' centres): a cell on the outline is
+    # on average half covered, and a one-cell-wide wall keeps half its width
+    xy = origin + cell * (np.column_stack([ci, cj]) + 0.5 * shift[used] / cs[used][:, None])
+    top = np.column_stack([xy, hs[used] / cs[used]])
+    bottom = np.column_stack([xy, np.zeros(len(xy))])
+    nv = len(xy)
+    i, j = np.nonzero(occ)
+    a, b, c, d = vid[i, j], vid[i + 1, j], vid[i + 1, j + 1], vid[i, j + 1]
+    faces = [np.column_stack([a, b, c]), np.column_stack([a, c, d]),
+             np.column_stack([a, c, b]) + nv, np.column_stack([a, d, c]) + nv]
+    pad = np.pad(occ, 1)
+    for (di, dj), (P, Q) in (((0, -1), (a, b)), ((1, 0), (b, c)), ((0, 1), (c, d)), ((-1, 0), (d, a))):
+        wall = ~pad[i + 1 + di, j + 1 + dj]
+        p, q = P[wall], Q[wall]
+        faces += [np.column_stack([p + nv, q + nv, q]), np.column_stack([p + nv, q, p])]
+    return trimesh.Trimesh(np.concatenate([top, bottom]), np.concatenate(faces), process=True)
+
+
+def decompose(mesh: trimesh.Trimesh, threshold: float) -> tuple[trimesh.Trimesh, ...]:
+    """Convex parts of `mesh` by coacd (each the convex hull of a part's vertices)."""
+    import coacd
+
+    coacd.set_log_level("error")
+    parts = coacd.run_coacd(coacd.Mesh(np.asarray(mesh.vertices, float), np.asarray(mesh.faces, int)),
+                            threshold=threshold, seed=0, mcts_iterations=60, resolution=1000)
+    return tuple(trimesh.Trimesh(v, f).convex_hull for v, f in parts)
+
+
+# ---------------------------------------------------------------------------- primitive fits
+def _top(z: np.ndarray) -> float:
+    hi = np.percentile(z, 99.0)
+    return float(np.median(z[z > hi - TOP_BAND]))
+
+
+def _rot2(yaw: float) -> np.ndarray:
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, -s], [s, c]])
+
+
+def _wrap_yaw(yaw: float) -> float:
+    return float((yaw + 0.5 * np.pi) % np.pi - 0.5 * np.pi)
+
+
+def _box_sdf(u: np.ndarray, half: np.ndarray) -> np.ndarray:
+    d = np.abs(u) - half
+    return np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(1), 0.0)
+
+
+def fit_box(local: np.ndarray, top: float):
+    """Upright box of table-frame points [N, 3]: (centre [3], yaw, size [3], rms)."""
+    (cx, cy), _, angle = cv2.minAreaRect(local[:, :2].astype(np.float32))
+    yaw, c = _wrap_yaw(np.radians(angle)), np.array([cx, cy])
+    R = _rot2(yaw)
+    u = (local[:, :2] - c) @ R  # box-frame xy
+    lo, hi = np.percentile(u, 0.5, axis=0), np.percentile(u, 99.5, axis=0)
+    side = local[:, 2] < top - TOP_BAND
+    for k in (0, 1):  # a face seen from the side sits at the median of the side points near it
+        for bound, face in ((lo, lo[k]), (hi, hi[k])):
+            near = side & (np.abs(u[:, k] - face) < 0.01)
+            if near.sum() >= 15:
+                bound[k] = np.median(u[near, k])
+    centre_xy = c + R @ (0.5 * (lo + hi))
+    size = np.array([*(hi - lo), top])
+    q = np.column_stack([(local[:, :2] - centre_xy) @ R, local[:, 2] - 0.5 * top])
+    rms = float(np.sqrt(np.mean(_box_sdf(q, 0.5 * size) ** 2)))
+    return np.array([*centre_xy, 0.5 * top]), yaw, size, rms
+
+
+def _outline_points(xy: np.ndarray) -> np.ndarray:
+    hull = ConvexHull(xy)
+    eq = hull.equations  # a x + b y + c <= 0 inside, (a, b) unit
+    dist = -(xy @ eq[:, :2].T + eq[:, 2]).max(1)
+    return xy[dist < OUTLINE_BAND]
+
+
+def fit_circle(xy: np.ndarray, iterations: int = 10):
+    """Least-squares circle of points [N, 2]: (centre [2], radius); algebraic (Kasa) start, Gauss-Newton."""
+    A = np.column_stack([2 * xy, np.ones(len(xy))])
+    sol = np.linalg.lstsq(A, (xy ** 2).sum(1), rcond=None)[0]
+    c, r = sol[:2], np.sqrt(max(sol[2] + sol[:2] @ sol[:2], 1e-12))
+    for _ in range(iterations):
+        d = xy - c
+        rho = np.maximum(np.linalg.norm(d, axis=1), 1e-12)
+        J = np.column_stack([-d / rho[:, None], -np.ones(len(xy))])
+        step = np.linalg.lstsq(J, -(rho - r), rcond=None)[0]
+        c, r = c + step[:2], r + step[2]
+    return c, float(abs(r))
+
+
+def fit_cylinder(local: np.ndarray, top: float):
+    """Upright cylinder of table-frame points: (centre [3], radius, height, rms)."""
+    rim = _outline_points(local[:, :2])
+    c, r = fit_circle(rim if len(rim) >= MIN_POINTS else local[:, :2])
+    radial = np.linalg.norm(local[:, :2] - c, axis=1) - r
+    axial = np.abs(local[:, 2] - 0.5 * top) - 0.5 * top
+    sdf = np.hypot(np.maximum(radial, 0), np.maximum(axial, 0)) + np.minimum(np.maximum(radial, axial), 0)
+    return np.array([*c, 0.5 * top]), r, top, float(np.sqrt(np.mean(sdf ** 2)))
+
+
+def fit_sphere(p: np.ndarray, iterations: int = 10):
+    """Least-squares sphere of points [N, 3]: (centre [3], radius, rms)."""
+    A = np.column_stack([2 * p, np.ones(len(p))])
+    sol = np.linalg.lstsq(A, (p ** 2).sum(1), rcond=None)[0]
+    c, r = sol[:3], np.sqrt(max(sol[3] + sol[:3] @ sol[:3], 1e-12))
+    for _ in range(iterations):
+        d = p - c
+        rho = np.maximum(np.linalg.norm(d, axis=1), 1e-12)
+        J = np.column_stack([-d / rho[:, None], -np.ones(len(p))])
+        step = np.linalg.lstsq(J, -(rho - r), rcond=None)[0]
+        c, r = c + step[:3], r + step[3]
+    r = float(abs(r))
+    return c, r, float(np.sqrt(np.mean((np.linalg.norm(p - c, axis=1) - r) ** 2)))
+
+
+def footprint_area(h: np.ndarray, cell: float) -> float:
+    """Area [m^2] of a height map's footprint: its cells less half a cell along the outline (a cell on the
+    outline is on average half covered)."""
+    occ = np.pad(np.isfinite(h), 1)
+    edges = np.sum(occ[1:, :] != occ[:-1, :]) + np.sum(occ[:, 1:] != occ[:, :-1])
+    return float(occ.sum() * cell ** 2 - 0.5 * edges * cell ** 2)
+
+
+def is_container(h: np.ndarray, cell: float, config: ShapeConfig) -> bool:
+    """Whether a filled height map [nx, ny] has a raised border around a floor lower than the rim (see the module
+    docstring); flatness is checked by the caller."""
+    foot = np.isfinite(h)
+    border_cells = max(1, int(np.ceil(0.012 / cell)))
+    interior = ndimage.binary_erosion(foot, iterations=border_cells)
+    if interior.sum() < 6:
+        return False
+    rim = np.percentile(h[foot & ~interior], 90.0)
+    floor = h[interior]
+    return bool(np.mean(floor < rim - config.container_depth) >= config.container_fraction)
+
+
+# ---------------------------------------------------------------------------- the fit
+def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeConfig()) -> ShapeFit:
+    """The object's hull mesh, optional convex parts, kind, container flag, pose and size (module docstring).
+
+    Args:
+        segment: the object's observed world points (segment.cloud.points [N, 3]).
+        table: the support plane; config: options.
+
+    Returns:
+        ShapeFit in the world frame; world_from_object at the primitive's bounding-box centre, z the table's
+        normal, yaw in [-pi/2, pi/2).
+
+    Raises:
+        ShapeFitError: fewer than MIN_POINTS points, or all of them on the table.
+    """
+    points = np.asarray(segment.cloud.points, float)
+    if len(points) < MIN_POINTS or not np.isfinite(points).all():
+        raise ShapeFitError(f"an object needs at least {MIN_POINTS} finite points to fit a shape, got {len(points)}")
+    local = to_table(points, table)
+    top = _top(local[:, 2])
+    if top <= 1e-3:
+        raise ShapeFitError(f"the object's points are on the table (top {top * 1000:.1f} mm above it)")
+    hull = trimesh.Trimesh(extend_to_table(points, table, config.down_step)).convex_hull
+    h, origin = height_map(local, config.cell)
+    h = fill_footprint(h)
+    parts = ()
+    if config.decomposition == "coacd":
+        mesh = heightfield_mesh(h, origin, config.cell)
+        mesh.apply_transform(world_from_table(table))
+        parts = decompose(mesh, config.coacd_threshold)
+
+    box_c, yaw, box_size, box_rms = fit_box(local, top)
+    cyl_c, radius, height, cyl_rms = fit_cylinder(local, top)
+    sph_c, sph_r, sph_rms = fit_sphere(local)
+    fits = {"box": (box_rms, box_c, yaw, tuple(box_size)),
+            "cylinder": (cyl_rms, cyl_c, 0.0, (radius, height)),
+            "sphere": (sph_rms, sph_c, 0.0, (sph_r,))}
+    area = footprint_area(h, config.cell)
+    fill = {"box": area / (box_size[0] * box_size[1]), "cylinder": area / (np.pi * radius ** 2)}
+    for k in fill:
+        if fill[k] < config.min_fill:
+            fits[k] = (np.inf, *fits[k][1:])
+    container = bool(is_container(h, config.cell, config) and top < min(box_size[:2]))
+    best = "box" if container else min(fits, key=lambda k: fits[k][0])
+    rms, centre, yaw, size = fits[best]
+    if not container and rms > config.fit_tolerance:
+        best, rms = "other", min(box_rms, cyl_rms, sph_rms)
+        R = _rot2(fits["box"][2])
+        v = to_table(hull.vertices, table)
+        u = np.column_stack([v[:, :2] @ R, v[:, 2]])
+        lo, hi = u.min(0), u.max(0)
+        mid = 0.5 * (lo + hi)
+        centre = np.array([*(R @ mid[:2]), mid[2]])
+        yaw, size = fits["box"][2], tuple(hi - lo)
+    table_from_object = np.eye(4)
+    table_from_object[:2, :2] = _rot2(yaw)
+    table_from_object[:3, 3] = centre
+    return ShapeFit(kind=best, container=container, world_from_object=world_from_table(table) @ table_from_object,
+                    size=tuple(float(s) for s in size), residual=float(rms), mesh=hull, parts=parts)
