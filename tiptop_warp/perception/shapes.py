@@ -117,6 +117,31 @@ def extend_to_table(points: np.ndarray, table: TablePlane, step: float = 0.0) ->
     return np.concatenate([p, below])
 
 
+def wall_points(points: np.ndarray, table: TablePlane, step: float = 0.004, cell: float = 0.005) -> np.ndarray:
+    """Columns of points `step` [m] apart from the highest point of each cell on the footprint's outline down to
+    the table (the walls the camera does not see, closing the object's back for grasp sampling), world frame
+    [M, 3] float64; none inside the footprint (they would be inside the object)."""
+    local = to_table(points, table)
+    h, origin = height_map(local, cell)
+    h = fill_footprint(h)
+    foot = np.isfinite(h)
+    outline = foot & ~ndimage.binary_erosion(foot)
+    ij = np.floor((local[:, :2] - origin) / cell).astype(int)
+    flat = np.ravel_multi_index(ij.T, h.shape)
+    order = np.lexsort((-local[:, 2], flat))  # by cell, highest first
+    first = order[np.r_[True, np.diff(flat[order]) != 0]]
+    tops = local[first[outline.ravel()[flat[first]]]]
+    if len(tops) == 0:
+        return np.zeros((0, 3))
+    cols = []
+    for t in tops:
+        z = np.arange(t[2] - step, 0.0, -step)
+        cols.append(np.column_stack([np.tile(t[:2], (len(z), 1)), z]))
+    col = np.concatenate(cols) if cols else np.zeros((0, 3))
+    T = world_from_table(table)
+    return col @ T[:3, :3].T + T[:3, 3]
+
+
 # ---------------------------------------------------------------------------- height map
 def height_map(local: np.ndarray, cell: float):
     """Top height per xy cell of table-frame points [N, 3]: (heights [nx, ny], NaN where no point is; origin [2]
