@@ -238,10 +238,10 @@ def test_ransac_recovers_a_tilted_plane_with_outliers():
 
 def test_rendered_table_is_at_height_zero(stereo):
     """The stereo cloud's table: normal within 0.5 deg of +z, height within 2 mm of the true 0, bounds inside
-    what the camera sees (x 0.26-0.9 m)."""
+    what the camera sees (x 0.3-0.99 m)."""
     plane = stereo["table"]
     assert plane.normal[2] > np.cos(np.radians(0.5)) and abs(plane.height) < 2e-3
-    assert 0.24 < plane.lo[0] < 0.35 and 0.8 < plane.hi[0] < 0.92 and plane.lo[1] < -0.2 and plane.hi[1] > 0.2
+    assert 0.24 < plane.lo[0] < 0.35 and 0.85 < plane.hi[0] < 1.0 and plane.lo[1] < -0.2 and plane.hi[1] > 0.2
     print(f"\nstereo table: height {plane.height * 1e3:+.2f} mm, tilt "
           f"{np.degrees(np.arccos(plane.normal[2])):.3f} deg, {len(plane.inliers)} inliers")
 

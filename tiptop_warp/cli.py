@@ -1,10 +1,13 @@
 """`tiptop-warp` command line.
 
-    tiptop-warp run SCENARIO|PROBLEM.yaml [--seed N] [--html OUT.html] [--json OUT.json] [--save-plan PLAN.json]
+    tiptop-warp run SCENARIO|PROBLEM.yaml [--seed N] [--perception MODE] [--instruction TEXT] [--html OUT.html]
+                    [--json OUT.json] [--save-plan PLAN.json]
     tiptop-warp replay PLAN.json [--scene SCENARIO] [--seed N] [--json OUT.json] [--html OUT.html]
     tiptop-warp plan PROBLEM.yaml [--plan-out PLAN.json] [--json OUT] [--html OUT] [--device D] [--particles N]
                      [--budget S] [--seed K]
     tiptop-warp tamp-bench DIR [--device D] [--particles N] [--budget S] [--seed K] [--execute] [--json OUT] [-v]
+    tiptop-warp perceive SCENE [--seed N] [--instruction TEXT] [--mode stereo|depth|segmented|known] [--json OUT]
+                         [--html OUT]
     tiptop-warp demo [--device cpu|cuda] [--out out/demo.html] [--no-html] [--seed N]
     tiptop-warp motion-view PROBLEMS_DIR NAME [--planner P] [--device D] [--time-budget S] [--seed K]
                             [--option NAME=VALUE ...] [--spheres] [--html OUT.html]
@@ -24,7 +27,7 @@ import sys
 import time
 
 from tiptop_warp import cli_checks as chk
-from tiptop_warp import cli_tamp
+from tiptop_warp import cli_perceive, cli_tamp
 from tiptop_warp.errors import MotionPlanningError, PlannerUnavailableError, SimulationError, TimingError, TiptopError
 
 OK, FAILED, BAD_INPUT = 0, 1, 2
@@ -42,6 +45,7 @@ FAILURES = {
 }
 PLANNERS = "auto (default: rrtc then trajopt on the CPU, trajopt then rrtc on a GPU), trajopt, rrtc, rrtstar or prm"
 FAILURES.update(cli_tamp.FAILURES)
+FAILURES.update(cli_perceive.FAILURES)
 RUN_FAILURES = (MotionPlanningError, SimulationError, TimingError)  # raised by the work, not by a check before it
 
 
@@ -70,7 +74,8 @@ def _run(args) -> int:
     chk.check_seed(args.seed)
     _check_outputs(args, "html", "json", "save-plan")
     rep = run_scenario(args.scenario, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan,
-                       planner=args.task_planner, particles=args.particles)
+                       planner=args.task_planner, particles=args.particles, perception=args.perception,
+                       instruction=args.instruction)
     return OK if rep["success"] else FAILED
 
 
@@ -232,6 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
     mv.add_argument("--html", default="out/motion.html", help="where to write the page (default out/motion.html)")
     mv.set_defaults(func=_motion_view)
     cli_tamp.add_commands(sub, _subparser)
+    cli_perceive.add_commands(sub, _subparser)
     return ap
 
 

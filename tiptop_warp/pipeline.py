@@ -2,9 +2,14 @@
 
 Plans come from the particle planner (`planning.tamp.plan_tamp`, planner "tamp") or, as the baseline, from
 `planning.scripted` (one top-down grasp per goal atom, placed at the support's centre; planner "scripted").
-Until perception lands, the planner's scene is the declared one with each object where the settled
-simulation has it (an oracle). Planning never sees the simulator: this module reads poses out of the world
-and hands plain data to the planner.
+
+The particle planner plans in the scene perception reports (`perception.perceive`): by default from the
+rendered stereo pair, photographed from the robot config's q_capture (the episode starts there unless the
+scene sets robot_q0); perception "known" is the oracle, the declared scene with each object where the settled
+simulation has it. The goal is grounded from the instruction when one is given, otherwise the expected goal is
+carried over to the perceived objects they match. Success is always checked on the expected goal, in the
+simulated final state. Planning never sees the simulator: this module reads pixels (or, for `known`, poses)
+out of the world and hands plain data to the planner.
 """
 
 from __future__ import annotations
@@ -18,8 +23,12 @@ import numpy as np
 from tiptop_warp.control import ImpedanceController, execute_plan
 from tiptop_warp.control.tracker import ExecutionReport
 from tiptop_warp.errors import InputError, TiptopError, short
+from tiptop_warp.perception.perceive import MODES as PERCEPTION_MODES
+from tiptop_warp.perception.perceive import Perception, perceive_scene
+from tiptop_warp.perception.types import PerceptionError
 from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan, top_down_tcp
 from tiptop_warp.planning.tamp.config import TampConfig
+from tiptop_warp.planning.tamp.grasps import GraspCandidates
 from tiptop_warp.planning.tamp.planner import plan_tamp
 from tiptop_warp.planning.tamp.problem import GoalError, TampProblem, check_goal
 from tiptop_warp.planning.tamp.scene_model import obstacles
@@ -60,6 +69,7 @@ class Episode:
     report: ExecutionReport | None
     outcome: Outcome
     recording: Recording
+    perception: Perception | None = None
 
 
 def grasp_pose(scene: SceneSpec, world: SimWorld, name: str) -> np.ndarray:
@@ -145,9 +155,56 @@ def observed_scene(scene: SceneSpec, world: SimWorld) -> SceneSpec:
 
 def tamp_plan(robot: Robot, scene: SceneSpec, world: SimWorld, atoms: tuple[GoalAtom, ...], *,
               config: TampConfig | None = None, seed: int = 0) -> Plan:
-    """The particle planner's plan from the world as it is now (observed_scene, the arm's configuration)."""
+    """The particle planner's plan from the world as it is now, with known poses (observed_scene)."""
     problem = TampProblem(observed_scene(scene, world), atoms, q_start=world.q())
     return plan_tamp(problem, robot, config=config or TampConfig(), seed=seed).plan
+
+
+def perceived_grasps(perception: Perception) -> dict[str, GraspCandidates]:
+    """Perceived grasps in each object's frame, for the planner (objects without any keep the planner's own)."""
+    out = {}
+    for o in perception.scene.objects:
+        if o.grasps is not None and len(o.grasps):
+            object_from_tcp = np.linalg.solve(o.spec.world_from_object, o.grasps.world_from_tcp)
+            out[o.name] = GraspCandidates(object_from_tcp, o.grasps.width, o.grasps.score, o.grasps.kind)
+    return out
+
+
+def perceive_world(scene: SceneSpec, world: SimWorld, robot: Robot, mode: str, instruction: str,
+                   config=None) -> Perception:
+    """Photograph the world with the wrist camera (ground truth kept for measuring) and perceive it in `mode`;
+    `known` reads the true scene at the settled poses instead."""
+    from tiptop_warp.sim.camera import StereoCamera
+
+    truth = observed_scene(scene, world)
+    obs = StereoCamera(world).observe(instruction) if mode != "known" else None
+    if obs is None:
+        from tiptop_warp.perception.known import known_scene
+        from tiptop_warp.perception.perceive import PerceptionReport
+
+        return Perception(known_scene(truth), PerceptionReport("known"))
+    return perceive_scene(obs, mode=mode, robot=robot, config=config, truth=truth)
+
+
+def ground_goal(perception: Perception, instruction: str | None, atoms: tuple[GoalAtom, ...]):
+    """The goal over the perceived objects: grounded from `instruction`, or (no instruction) the expected `atoms`
+    carried over to the perceived objects matching their objects. Returns (perceived atoms, in true names)."""
+    from tiptop_warp.perception.grounding.grounder import ground
+    from tiptop_warp.perception.quality import in_true_names
+
+    matches = perception.report.matches if perception.report.mode != "known" else {n: n for n in perception.scene.names}
+    if instruction:
+        grounded = ground(instruction, {o.name: o.attributes for o in perception.scene.objects}).atoms
+    else:
+        by_truth = {}
+        for name, true in matches.items():
+            by_truth.setdefault(true, name)
+        missing = sorted({x for a in atoms for x in (a.obj, a.support) if x != "table" and x not in by_truth})
+        if missing:
+            raise PerceptionError(f"perception found no object matching {', '.join(missing)} (perceived: "
+                                  f"{', '.join(perception.scene.names) or 'nothing'})")
+        grounded = tuple(GoalAtom(by_truth.get(a.obj, a.obj), by_truth.get(a.support, a.support)) for a in atoms)
+    return grounded, in_true_names(grounded, matches)
 
 
 def run_scripted_episode(scene: SceneSpec, goal, **options) -> Episode:
@@ -156,37 +213,66 @@ def run_scripted_episode(scene: SceneSpec, goal, **options) -> Episode:
 
 
 def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: str = "tamp",
+                perception: str = "stereo", instruction: str | None = None, perception_config=None,
                 tamp_config: TampConfig | None = None, seed: int = 0,
                 settings: PickPlaceSettings = PickPlaceSettings(), plan: Plan | None = None,
                 progress=None) -> Episode:
-    """Build and settle the world, plan (unless `plan` is given), execute, check the goal atoms.
+    """Build and settle the world, perceive and plan (unless `plan` is given), execute, check the goal atoms.
 
     Args:
-        planner: "tamp" (the particle planner, with `tamp_config` and `seed`) or "scripted" (the baseline,
-            with `settings`).
+        goal: the expected goal, (object, support) pairs over the scene's objects: what success is checked on.
+        planner: "tamp" (the particle planner, with `tamp_config` and `seed`, planning in what `perception`
+            reports) or "scripted" (the baseline, with `settings`; it reads true poses).
+        perception: one of perception.perceive.MODES ("stereo" from the rendered pair; "known" the oracle).
+        instruction: grounded into the goal the planner plans for; None plans the expected goal itself.
         progress: optional `progress(message: str)` called as each stage starts (the stages take seconds).
     """
     if planner not in PLANNERS:
         raise InputError(f"unknown planner {short(planner)}; planners: {', '.join(PLANNERS)}")
+    if perception not in PERCEPTION_MODES:
+        raise InputError(f"unknown perception mode {short(perception)}; modes: {', '.join(PERCEPTION_MODES)}")
     atoms = check_goal(scene, goal) if plan is None or len(goal) else ()  # replaying a plan needs no goal
     robot = robot or load_robot("franka_panda")
     say = progress or (lambda message: None)
     outcome, timings, recording = Outcome(atoms), {}, Recording()
+    photographed = plan is None and planner == "tamp" and perception != "known"
+    if photographed and scene.robot_q0 is None:
+        scene = dataclasses.replace(scene, robot_q0=robot.config.camera.q_capture)
     say(f"building and settling the scene ({len(scene.objects)} objects)")
     t = time.perf_counter()
     world = SimWorld(scene, robot.config)
     world.settle(0.5)
     timings["sim_setup_s"] = time.perf_counter() - t
-    report = None
-    try:
-        t = time.perf_counter()
-        if plan is None:
+    report, seen = None, None
+    if plan is None and planner == "tamp":
+        try:
+            t = time.perf_counter()
+            say(f"perceiving the scene ({perception})")
+            seen = perceive_world(scene, world, robot, perception, instruction or "", perception_config)
+            timings["perception_s"] = time.perf_counter() - t
+            outcome.perception = seen.report.to_dict()
+            stage = "grounding"
+            t = time.perf_counter()
+            grounded, outcome.grounded = ground_goal(seen, instruction, atoms)
+            timings["grounding_s"] = time.perf_counter() - t
+            stage = "planning"
+            t = time.perf_counter()
+            say(f"planning {len(grounded)} goal atom(s) with the particle planner")
+            problem = TampProblem(seen.scene.scene_spec(), grounded, q_start=world.q(), instruction=instruction or "",
+                                  grasps=perceived_grasps(seen) or None)
+            plan = plan_tamp(problem, robot, config=tamp_config or TampConfig(), seed=seed).plan
+            timings["planning_s"] = time.perf_counter() - t
+        except TiptopError as e:
+            failed = "perception" if "perception_s" not in timings else stage
+            outcome.failure_stage, outcome.failure_reason = failed, str(e)
+    elif plan is None:
+        try:
+            t = time.perf_counter()
             say(f"planning {len(atoms)} goal atom(s) with the {planner} planner")
-            plan = (tamp_plan(robot, scene, world, atoms, config=tamp_config, seed=seed) if planner == "tamp"
-                    else scripted_plan(robot, scene, world, atoms, settings))
-        timings["planning_s"] = time.perf_counter() - t
-    except TiptopError as e:
-        outcome.failure_stage, outcome.failure_reason = "planning", str(e)
+            plan = scripted_plan(robot, scene, world, atoms, settings)
+            timings["planning_s"] = time.perf_counter() - t
+        except TiptopError as e:
+            outcome.failure_stage, outcome.failure_reason = "planning", str(e)
     if plan is not None and not outcome.failure_stage:
         try:
             t = time.perf_counter()
@@ -202,5 +288,4 @@ def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: 
     outcome.satisfied = tuple(on(world, a.obj, a.support) for a in atoms)
     outcome.displacement = {n: displacement(world, n) for n in world.objects}
     outcome.timings = timings
-    return Episode(scene, plan, report, outcome, recording)
-
+    return Episode(scene, plan, report, outcome, recording, seen)

@@ -113,8 +113,15 @@ def check_outputs(**paths: str | None) -> None:
 
 
 def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, json_out: str | None = None,
-                 plan_out: str | None = None, planner: str = "tamp", particles: int | None = None) -> dict:
-    """Run a scenario end to end; print and return its report (dict, JSON-ready)."""
+                 plan_out: str | None = None, planner: str = "tamp", particles: int | None = None,
+                 perception: str = "stereo", instruction: str | None = None) -> dict:
+    """Run a scenario end to end; print and return its report (dict, JSON-ready).
+
+    Args:
+        perception: how the planner's scene is obtained (perception.perceive.MODES; "stereo" from pixels).
+        instruction: grounded into the goal (default: the scenario's INSTRUCTION; "" plans its GOAL as given).
+    """
+    from tiptop_warp.perception.perceive import MODES as PERCEPTION_MODES
     from tiptop_warp.pipeline import PLANNERS, run_episode
     from tiptop_warp.plan_json import save_plan
     from tiptop_warp.planning.tamp.config import TampConfig
@@ -126,13 +133,18 @@ def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, j
         raise ScenarioError(f"unknown planner {planner!r}; planners: {', '.join(PLANNERS)}")
     if particles is not None:
         TampConfig(particles=particles)  # InputError for a bad count, before any work
+    if perception not in PERCEPTION_MODES:
+        raise ScenarioError(f"unknown perception mode {perception!r}; modes: {', '.join(PERCEPTION_MODES)}")
     check_outputs(html=html, json=json_out, save_plan=plan_out)
     module = load_scenario(name_or_path)
     scene = build_scenario_scene(module, seed)
     robot = load_robot("franka_panda")
+    text = (getattr(module, "INSTRUCTION", "") or "") if instruction is None else instruction
     episode = run_episode(scene, module.GOAL, robot=robot, planner=planner, seed=seed, progress=_progress,
-                          tamp_config=TampConfig() if particles is None else TampConfig(particles=particles))
+                          tamp_config=TampConfig() if particles is None else TampConfig(particles=particles),
+                          perception=perception, instruction=text or None)
     report = episode_report(episode, name_or_path, seed)
+    report["instruction"] = text
     if plan_out and episode.plan is not None:
         save_plan(episode.plan, plan_out)
     report["wall_s"] = time.perf_counter() - t0
@@ -186,6 +198,7 @@ def episode_report(episode, name: str, seed: int) -> dict:
     rep = {"scenario": name, "seed": seed, "success": o.success,
            "goal": {str(a): bool(s) for a, s in zip(o.goal, o.satisfied)},
            "failure_stage": o.failure_stage, "failure_reason": o.failure_reason,
+           "grounded_goal": [str(a) for a in o.grounded], "perception": o.perception,
            "timings": o.timings, "tracking": o.tracking,
            "displacement_m": {k: float(v) for k, v in o.displacement.items()}}
     if episode.recording.time:
@@ -200,6 +213,15 @@ def episode_report(episode, name: str, seed: int) -> dict:
 def print_report(rep: dict, html: str | None) -> None:
     status = "SUCCESS" if rep["success"] else f"FAILED at {rep['failure_stage'] or 'goal check'}"
     print(f"scenario {rep['scenario']} (seed {rep['seed']}): {status}")
+    if rep.get("instruction"):
+        print(f"  instruction: {rep['instruction']!r}")
+    if rep.get("perception"):
+        p = rep["perception"]
+        print(f"  perception ({p['mode']}, {p['total_s']:.2f} s): " + ", ".join(
+            f"{q['name']} = {q['truth'] or '?'}" for q in p["objects"]) + (f"; missed {', '.join(p['missed'])}"
+                                                                           if p["missed"] else ""))
+    if rep.get("grounded_goal"):
+        print(f"  grounded goal: {', '.join(rep['grounded_goal'])}")
     for atom, ok in rep["goal"].items():
         print(f"  {atom}: {'holds' if ok else 'does not hold'}")
     if rep["failure_reason"]:
@@ -227,7 +249,8 @@ def main(script_path: str, argv: list[str] | None = None) -> None:
     wp.config.log_level = wp.LOG_WARNING
     try:
         rep = run_scenario(script_path, seed=args.seed, html=args.html, json_out=args.json, plan_out=args.save_plan,
-                           planner=args.task_planner, particles=args.particles)
+                           planner=args.task_planner, particles=args.particles, perception=args.perception,
+                           instruction=args.instruction)
     except TiptopError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -243,6 +266,12 @@ def add_run_arguments(ap: argparse.ArgumentParser) -> None:
                     help="tamp: the particle planner (default); scripted: the one-top-down-grasp baseline")
     ap.add_argument("--particles", type=int, default=None, metavar="N",
                     help="particles per skeleton of the tamp planner (default 256)")
+    ap.add_argument("--perception", default="stereo", choices=("stereo", "depth", "segmented", "known"),
+                    help="where the planner's scene comes from: stereo (default: the rendered stereo pair), depth "
+                         "(true depth), segmented (true depth and instances), known (the true scene)")
+    ap.add_argument("--instruction", default=None, metavar="TEXT",
+                    help="the task in words, grounded into the goal (default: the scenario's own; '' plans the "
+                         "scenario's GOAL as given)")
 
 
 def _ensure_dir(path: str) -> None:

@@ -82,6 +82,9 @@ class Outcome:
         failure_stage / failure_reason: where and why the episode stopped early ("" when it did not).
         timings: wall time per stage [s]; tracking: the tracker's error summary; displacement: how far each
         object moved [m].
+        grounded: the goal perception grounded from the instruction, in the true objects' names (an atom naming a
+            perceived object that matches no true one keeps the perceived name), to compare with `goal`.
+        perception: the perception report (mode, stage times, quality figures) as a dict; {} when none ran.
     """
 
     goal: tuple[GoalAtom, ...]
@@ -91,6 +94,8 @@ class Outcome:
     timings: dict = dataclasses.field(default_factory=dict)
     tracking: dict = dataclasses.field(default_factory=dict)
     displacement: dict = dataclasses.field(default_factory=dict)
+    grounded: tuple[GoalAtom, ...] = ()
+    perception: dict = dataclasses.field(default_factory=dict)
 
     @property
     def success(self) -> bool:

@@ -19,6 +19,7 @@ import dataclasses
 
 import cv2
 import numpy as np
+from scipy.spatial import cKDTree
 
 from tiptop_warp.kernels import perception as kp
 from tiptop_warp.observation import Observation
@@ -35,8 +36,13 @@ class SegmentConfig:
         voxel_size: side of the downsampling voxels [m]; cluster_radius: link distance of voxels [m].
         colour_threshold: largest colour difference of linked voxels [CIELAB deltaE].
         min_points: fewest cloud points of an object; max_extent: largest xy extent of an object [m].
-        min_object_height: least height of an object's top above the table [m]: flatter clusters are the
-            table's own depth noise (stereo puts a few per cent of table points several mm high).
+        min_object_height: least height of an object's top above the table [m], its top taken robustly as the
+            95th percentile of its points' heights: flatter clusters are the table's own depth noise (stereo puts
+            a few per cent of table points several mm high, most of all beside objects, with outliers higher).
+        margin_height: [m], margin_distance: [m] a low cluster (top under margin_height) of the table's colour
+            (within colour_threshold of its inliers' median) whose points lie within margin_distance of another
+            cluster (median distance) is that cluster's margin of table texture matched at its depth, not an
+            object (stereo's foreground fattening around a low object).
         sliver_erosion: [px] and sliver_min_kept: a cluster whose pixel mask keeps less than this share when
             eroded by `sliver_erosion` px is a sliver, not a surface: the table texture that block matching drags
             to a foreground object's depth along its edges (foreground fattening), split off by its colour.
@@ -50,8 +56,10 @@ class SegmentConfig:
     cluster_radius: float = 0.009
     colour_threshold: float = 25.0
     min_points: int = 100
-    min_object_height: float = 0.01
+    min_object_height: float = 0.012
     max_extent: float = 0.4
+    margin_height: float = 0.03
+    margin_distance: float = 0.02
     sliver_erosion: int = 2
     sliver_min_kept: float = 0.35
     device: str | None = None
@@ -113,17 +121,43 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
     for label in np.unique(labels):
         g = above[labels == label]
         extent = pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0)
-        top = height[g].max()
+        top = np.percentile(height[g], 95)
         if (len(g) >= config.min_points and extent.max() <= config.max_extent and top >= config.min_object_height
                 and not _sliver(cloud.pixels[g], cloud.image_shape, config)):
             groups.append(g)
         else:
             dropped.append(len(g))
+    groups = [g for g in _without_margins(groups, pts, height, normalised_lab(cloud.colours), table, config)
+              if len(g) >= config.min_points]
     if not groups:
         raise NoObjectsError(f"{above.size} points above the table form {len(dropped)} clusters, none with "
                              f"{config.min_points}+ points, an extent under {config.max_extent} m and a top "
                              f"{config.min_object_height * 1e3:.0f}+ mm high (largest {max(dropped)} points)")
     return _ordered(cloud, groups)
+
+
+def _without_margins(groups: list, pts: np.ndarray, height: np.ndarray, lab: np.ndarray, table: TablePlane,
+                     config: SegmentConfig) -> list:
+    """`groups` less the table-coloured margins of other groups (SegmentConfig.margin_height), and, in a group
+    whose colour is far from the table's (twice colour_threshold), less its table-coloured points: the margin
+    joined to it through the blended pixels of its outline."""
+    if len(table.inliers) == 0:
+        return groups
+    table_lab = np.median(lab[table.inliers], axis=0)
+    for i, g in enumerate(groups):
+        off_table = np.linalg.norm(lab[g] - table_lab, axis=1)
+        if np.median(off_table) > 2 * config.colour_threshold:
+            groups[i] = g[off_table >= config.colour_threshold]
+    out = []
+    for i, g in enumerate(groups):
+        low = np.percentile(height[g], 95) < config.margin_height
+        if low and np.linalg.norm(np.median(lab[g], axis=0) - table_lab) < config.colour_threshold:
+            others = np.concatenate([h for j, h in enumerate(groups) if j != i])
+            distance, _ = cKDTree(pts[others]).query(pts[g], k=1)
+            if np.median(distance) < config.margin_distance:
+                continue
+        out.append(g)
+    return out
 
 
 def _sliver(pixels: np.ndarray, image_shape: tuple[int, int], config: SegmentConfig) -> bool:

@@ -321,7 +321,7 @@ def is_container(h: np.ndarray, cell: float, config: ShapeConfig) -> bool:
     interior = ndimage.binary_erosion(foot, iterations=border_cells)
     if interior.sum() < 6:
         return False
-    rim = np.percentile(h[foot & ~interior], 90.0)
+    rim = np.percentile(h[foot & ~interior], 97.0)  # the ring is wider than a wall: its top few cells are the rim
     floor = h[interior]
     return bool(np.mean(floor < rim - config.container_depth) >= config.container_fraction)
 
@@ -360,6 +360,8 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
     box_c, yaw, box_size, box_rms = fit_box(local, top)
     cyl_c, radius, height, cyl_rms = fit_cylinder(local, top)
     sph_c, sph_r, sph_rms = fit_sphere(local)
+    if abs(2 * sph_r - top) > max(0.2 * top, 0.005) or abs(sph_c[2] - sph_r) > 0.005:
+        sph_rms = np.inf  # not a ball resting on the table: its diameter is its height, its bottom on the table
     fits = {"box": (box_rms, box_c, yaw, tuple(box_size)),
             "cylinder": (cyl_rms, cyl_c, 0.0, (radius, height)),
             "sphere": (sph_rms, sph_c, 0.0, (sph_r,))}

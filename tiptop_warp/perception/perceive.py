@@ -1,0 +1,205 @@
+"""Observation -> SceneModel (+ goal): the stages of perception composed, in one of four modes.
+
+Modes (each produces the same SceneModel, so the cost of a stage to success is measured by switching one):
+  stereo     the rendered stereo pair only (StereoSGBM depth): the default, what a real robot has;
+  depth      ground-truth depth, our segmentation;
+  segmented  ground-truth depth and instance ids;
+  known      the scene's true shapes and poses (the oracle; needs the true scene).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from tiptop_warp.errors import InputError, short
+from tiptop_warp.observation import Observation
+from tiptop_warp.perception import quality
+from tiptop_warp.perception.cloud import point_cloud
+from tiptop_warp.perception.config import PerceptionConfig
+from tiptop_warp.perception.depth import ground_truth_depth, stereo_depth
+from tiptop_warp.perception.grasps import grasp_objects
+from tiptop_warp.perception.grounding.attributes import describe
+from tiptop_warp.perception.grounding.grounder import Grounding, ground
+from tiptop_warp.perception.known import known_scene
+from tiptop_warp.perception.scene_model import (
+    PerceivedObject,
+    SceneModel,
+    separate,
+    spec_from_fit,
+    table_spec,
+    unique_names,
+)
+from tiptop_warp.perception.segment import segment_objects, segments_from_instances
+from tiptop_warp.perception.shapes import fit_shape
+from tiptop_warp.perception.table import fit_table
+from tiptop_warp.perception.types import DepthImage, PointCloud, TablePlane
+from tiptop_warp.robot.gripper import GripperModel
+from tiptop_warp.scene import SceneSpec
+
+MODES = ("stereo", "depth", "segmented", "known")
+
+
+@dataclasses.dataclass
+class PerceptionReport:
+    """How perception went: the mode, wall time per stage [s] (in the order they ran), and, where the observation
+    carries ground truth, quality figures (depth error, per-object match / IoU / centre error / volume ratio, true
+    objects missed)."""
+
+    mode: str
+    timings: dict = dataclasses.field(default_factory=dict)
+    depth: dict = dataclasses.field(default_factory=dict)
+    objects: list = dataclasses.field(default_factory=list)
+    missed: list = dataclasses.field(default_factory=list)
+
+    @property
+    def total_seconds(self) -> float:
+        return float(sum(self.timings.values()))
+
+    @property
+    def matches(self) -> dict[str, str]:
+        """Perceived name -> true name (from the ground-truth pixels)."""
+        return {q.name: q.truth for q in self.objects}
+
+    def to_dict(self) -> dict:
+        return {"mode": self.mode, "timings_s": dict(self.timings), "total_s": self.total_seconds,
+                "depth": dict(self.depth), "objects": [dataclasses.asdict(q) for q in self.objects],
+                "missed": list(self.missed)}
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Perception:
+    """What perception hands to planning: the scene, the grounded goal (None until grounded) and the report;
+    the depth image and point cloud are kept for viewing (None in `known` mode)."""
+
+    scene: SceneModel
+    report: PerceptionReport
+    grounding: Grounding | None = None
+    depth: DepthImage | None = None
+    cloud: PointCloud | None = None
+    table: TablePlane | None = None
+
+    @property
+    def goal(self):
+        return () if self.grounding is None else self.grounding.atoms
+
+
+class _Clock:
+    def __init__(self, timings: dict):
+        self.timings, self.t = timings, time.perf_counter()
+
+    def lap(self, stage: str) -> None:
+        now = time.perf_counter()
+        self.timings[stage] = self.timings.get(stage, 0.0) + now - self.t
+        self.t = now
+
+
+def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config: PerceptionConfig | None = None,
+                   truth: SceneSpec | None = None) -> Perception:
+    """Perceive the scene of `obs` (not yet grounded: see `perceive`).
+
+    Args:
+        mode: one of MODES. robot: the tiptop_warp.robot.Robot that took the picture (its own pixels are masked
+            out by its collision spheres at obs.q0; None: loaded by the config's robot name).
+        truth: the true scene at the photograph (needed by `known`; with it the report measures centres and
+            volumes).
+
+    Raises:
+        InputError: an unknown mode, or a mode whose ground truth the observation lacks.
+        PerceptionError subclasses: a stage cannot go on (empty depth, no table, no objects).
+    """
+    config = config or PerceptionConfig()
+    _check_mode(mode, obs, truth)
+    report = PerceptionReport(mode)
+    clock = _Clock(report.timings)
+    if mode == "known":
+        scene = known_scene(truth, obs)
+        clock.lap("known")
+        return _measured(Perception(scene, report), obs, truth)
+    depth = stereo_depth(obs, config.stereo) if mode == "stereo" else ground_truth_depth(obs)
+    clock.lap("depth")
+    robot = _load_robot(robot, config)
+    cloud = point_cloud(obs, depth, config.cloud, _robot_spheres(robot, obs, config))
+    clock.lap("point cloud")
+    table = fit_table(cloud, config.table)
+    clock.lap("table")
+    segments = (segments_from_instances(obs, cloud) if mode == "segmented"
+                else segment_objects(cloud, table, config.segment))
+    clock.lap("segmentation")
+    fits = [fit_shape(s, table, config.shape) for s in segments]
+    clock.lap("shapes")
+    attributes = [describe(s.cloud.points, s.cloud.colours, f.kind, f.container, *_geometry(f)) for s, f in
+                  zip(segments, fits)]
+    names = unique_names([a.describe().replace(" ", "_") for a in attributes])
+    clock.lap("attributes")
+    specs = separate([spec_from_fit(n, f, a, table.height) for n, f, a in zip(names, fits, attributes)])
+    robot = _load_robot(robot, config)
+    grasps = grasp_objects([seg.cloud.points for seg in segments], table, GripperModel.from_robot(robot),
+                           config.grasps)
+    clock.lap("grasps")
+    objects = tuple(PerceivedObject(n, a, spec, s.cloud.points, s.cloud.pixels, f, g)
+                    for n, a, spec, s, f, g in zip(names, attributes, specs, segments, fits, grasps))
+    scene = SceneModel(table_spec(table, specs), objects, np.asarray(obs.q0, float))
+    scene.scene_spec()  # SceneModelError now if the layout is inconsistent
+    clock.lap("scene model")
+    return _measured(Perception(scene, report, depth=depth, cloud=cloud, table=table), obs, truth)
+
+
+def perceive(obs: Observation, *, instruction: str | None = None, grounder=None, **options) -> Perception:
+    """`perceive_scene`, then ground `instruction` (default obs.instruction) over the perceived objects with
+    `grounder(instruction, {name: Attributes}) -> Grounding` (default: the rule-based `grounder.ground`).
+
+    Raises:
+        GroundingError subclasses: a referent matched nothing or several objects (the message names the words).
+    """
+    out = perceive_scene(obs, **options)
+    t = time.perf_counter()
+    text = obs.instruction if instruction is None else instruction
+    grounding = (grounder or ground)(text, {o.name: o.attributes for o in out.scene.objects})
+    out.report.timings["grounding"] = time.perf_counter() - t
+    return dataclasses.replace(out, grounding=grounding)
+
+
+def _check_mode(mode: str, obs: Observation, truth: SceneSpec | None) -> None:
+    if mode not in MODES:
+        raise InputError(f"unknown perception mode {short(mode)}; modes: {', '.join(MODES)}")
+    if not isinstance(obs, Observation):
+        raise InputError(f"perception needs an Observation, got {type(obs).__name__}")
+    if mode in ("depth", "segmented") and obs.depth is None:
+        raise InputError(f"perception mode {mode!r} needs the observation's ground-truth depth; it has none")
+    if mode == "segmented" and obs.instance_ids is None:
+        raise InputError("perception mode 'segmented' needs the observation's ground-truth instance ids")
+    if mode == "known" and truth is None:
+        raise InputError("perception mode 'known' needs the true scene (truth=SceneSpec)")
+
+
+def _geometry(fit) -> tuple:
+    """(extents sorted largest first [m], height [m], hull volume [m^3]) of a fit's hull."""
+    ext = fit.mesh.extents
+    return tuple(sorted((float(e) for e in ext), reverse=True)), float(ext[2]), float(fit.mesh.volume)
+
+
+def _load_robot(robot, config: PerceptionConfig):
+    if robot is None:
+        from tiptop_warp.robot import load_robot
+
+        robot = load_robot(config.robot)
+    return robot
+
+
+def _robot_spheres(robot, obs: Observation, config: PerceptionConfig):
+    """World centres [S, 3] and radii [S] [m] of the robot's collision spheres at obs.q0."""
+    spheres = np.asarray(robot.spheres(obs.q0, check_limits=False), float).reshape(-1, 4)
+    return spheres[:, :3], spheres[:, 3]
+
+
+def _measured(out: Perception, obs: Observation, truth: SceneSpec | None) -> Perception:
+    """Fill the report's quality figures where the observation carries ground truth."""
+    if out.depth is not None and obs.depth is not None:
+        out.report.depth = quality.depth_quality(out.depth, obs)
+    if obs.instance_ids is not None:
+        out.report.objects = quality.object_quality(out.scene, obs, truth)
+        out.report.missed = quality.missed_objects(out.scene, obs)
+    return out
