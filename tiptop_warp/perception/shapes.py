@@ -19,9 +19,10 @@ Classification, all in the table frame (z = the plane's normal, height above the
   sphere: least-squares sphere (algebraic start, Gauss-Newton on the geometric distance);
   the kind is the one whose RMS |signed distance| of the observed points to its solid is smallest, when that is
   within `fit_tolerance`; else "other" (size: the hull's extents in the box frame);
-  container: the height map has a raised border and an interior floor lower than the rim by more than
-      `container_depth` over `container_fraction` of its seen cells, and the rim height is below the narrower
-      horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim height).
+  container: the median-height map (robust to depth noise) has a raised border and an interior whose median is
+      lower than the rim by more than `container_depth`, and the rim height is below `container_flatness` times
+      the narrower horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim
+      height).
 """
 
 from __future__ import annotations
@@ -57,8 +58,9 @@ class ShapeConfig:
         fit_tolerance: largest RMS distance [m] of the points to a primitive for it to be accepted.
         down_step: spacing [m] of the column of points under each point down to the table; 0: each point is
             projected onto the table only (the hull is the same; columns give denser walls).
-        cell: height-map cell [m]; container_depth: how far [m] a container's floor is below its rim at least;
-        container_fraction: share of the interior's seen cells that must be that low.
+        cell: height-map cell [m]; container_depth: how far [m] a container's floor (the median of its interior
+        cells' median heights) is below its rim at least; container_flatness: a container's rim height is at most
+        this share of its narrower horizontal side (trays, plates, bowls are flat; a box's top face is no floor).
         min_fill: least share of a box's or cylinder's top that the points' footprint must cover (an L-shape fits
             its bounding box's faces closely but fills 60 % of its top; stereo noise inflates the footprint, so
             this separates concave outlines, not a box from a cylinder).
@@ -69,14 +71,14 @@ class ShapeConfig:
     fit_tolerance: float = 0.005
     down_step: float = 0.0
     cell: float = 0.005
-    container_depth: float = 0.008
-    container_fraction: float = 0.6
+    container_depth: float = 0.005
+    container_flatness: float = 0.5
     min_fill: float = 0.75
 
     def __post_init__(self):
         if self.decomposition not in ("hull", "coacd"):
             raise InputError(f"decomposition is 'hull' or 'coacd', got {self.decomposition!r}")
-        for name in ("coacd_threshold", "fit_tolerance", "cell", "container_depth", "container_fraction", "min_fill"):
+        for name in ("coacd_threshold", "fit_tolerance", "cell", "container_depth", "container_flatness", "min_fill"):
             if not np.isfinite(getattr(self, name)) or getattr(self, name) <= 0:
                 raise InputError(f"ShapeConfig.{name} must be positive, got {getattr(self, name)}")
         if not np.isfinite(self.down_step) or self.down_step < 0:
@@ -143,13 +145,20 @@ def wall_points(points: np.ndarray, table: TablePlane, step: float = 0.004, cell
 
 
 # ---------------------------------------------------------------------------- height map
-def height_map(local: np.ndarray, cell: float):
+def height_map(local: np.ndarray, cell: float, statistic: str = "top"):
     """Top height per xy cell of table-frame points [N, 3]: (heights [nx, ny], NaN where no point is; origin [2]
-    of cell (0, 0)'s corner [m]). A cell's height is the mean of its points within 4 mm of its highest."""
+    of cell (0, 0)'s corner [m]). A cell's height is the mean of its points within 4 mm of its highest, or with
+    statistic "median" the median of its points (robust to depth noise, which biases the top upwards)."""
     origin = local[:, :2].min(0) - cell
     ij = np.floor((local[:, :2] - origin) / cell).astype(int)
     shape = tuple(ij.max(0) + 2)
     flat = np.ravel_multi_index(ij.T, shape)
+    if statistic == "median":
+        order = np.lexsort((local[:, 2], flat))
+        cells, start, count = np.unique(flat[order], return_index=True, return_counts=True)
+        h = np.full(shape[0] * shape[1], np.nan)
+        h[cells] = local[order[start + count // 2], 2]
+        return h.reshape(shape), origin
     top = np.full(shape[0] * shape[1], -np.inf)
     np.maximum.at(top, flat, local[:, 2])
     near = local[:, 2] > top[flat] - 0.004
@@ -323,7 +332,7 @@ def is_container(h: np.ndarray, cell: float, config: ShapeConfig) -> bool:
         return False
     rim = np.percentile(h[foot & ~interior], 97.0)  # the ring is wider than a wall: its top few cells are the rim
     floor = h[interior]
-    return bool(np.mean(floor < rim - config.container_depth) >= config.container_fraction)
+    return bool(np.median(floor) < rim - config.container_depth)
 
 
 # ---------------------------------------------------------------------------- the fit
@@ -370,7 +379,8 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
     for k in fill:
         if fill[k] < config.min_fill:
             fits[k] = (np.inf, *fits[k][1:])
-    container = bool(is_container(h, config.cell, config) and top < min(box_size[:2]))
+    median_map, _ = height_map(local, config.cell, "median")
+    container = bool(is_container(fill_footprint(median_map), config.cell, config) and top < config.container_flatness * min(box_size[:2]))
     best = "box" if container else min(fits, key=lambda k: fits[k][0])
     rms, centre, yaw, size = fits[best]
     if not container and rms > config.fit_tolerance:
