@@ -380,7 +380,8 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
         if fill[k] < config.min_fill:
             fits[k] = (np.inf, *fits[k][1:])
     median_map, _ = height_map(local, config.cell, "median")
-    container = bool(is_container(fill_footprint(median_map), config.cell, config) and top < config.container_flatness * min(box_size[:2]))
+    flat = top < config.container_flatness * min(box_size[:2])
+    container = bool(flat and is_container(fill_footprint(median_map), config.cell, config))
     best = "box" if container else min(fits, key=lambda k: fits[k][0])
     rms, centre, yaw, size = fits[best]
     if not container and rms > config.fit_tolerance:
