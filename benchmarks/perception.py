@@ -1,0 +1,238 @@
+"""Perception against the simulator's ground truth, over random table-top scenes, in every mode; and grasp
+success: each single object's best perceived grasp executed in simulation.
+
+    python benchmarks/perception.py [--scenes 10] [--seed 0] [--modes stereo depth segmented known]
+                                    [--grasp-trials 3] [--json OUT]
+
+Scenes: a tray and 1-4 objects (red block, blue can, green ball, orange cracker box, yellow block, purple can),
+distinct colours, random poses in the camera's view; the instruction names one object by colour and noun and the
+tray. Figures per mode: depth median error (pixels at 0.5-0.8 m) and valid share, pixel IoU per object, centre
+error, hull volume ratio, objects missed or extra, grounding correct (the grounded goal in true names equals
+the expected one), time per stage. Grasp success: per shape, one object alone on the table photographed from
+q_capture, perceived from stereo, its best grasp executed (approach, close, lift 15 cm, carry 10 cm, release): a
+success when the lift raised the object by 10 cm or more and it was released within 3 cm of the carry's end
+(a ball may roll on afterwards).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+CATALOGUE = [  # name, shape, size, colour, noun, category
+    ("red_block", "box", (0.04, 0.05, 0.06), (0.85, 0.1, 0.1), "block", "block"),
+    ("blue_can", "cylinder", (0.03, 0.1), (0.2, 0.4, 0.9), "can", "can"),
+    ("green_ball", "sphere", (0.028,), (0.1, 0.6, 0.2), "ball", "ball"),
+    ("orange_crackers", "box", (0.05, 0.09, 0.07), (0.85, 0.55, 0.1), "box", "cracker box"),
+    ("yellow_block", "box", (0.045, 0.045, 0.045), (0.9, 0.8, 0.1), "block", "block"),
+    ("purple_can", "cylinder", (0.033, 0.09), (0.5, 0.2, 0.7), "can", "can"),
+]
+COLOUR_WORD = {"red_block": "red", "blue_can": "blue", "green_ball": "green", "orange_crackers": "orange",
+               "yellow_block": "yellow", "purple_can": "purple"}
+
+
+def random_scene(seed: int, robot_q0):
+    """(SceneSpec, instruction, expected goal) of a random scene."""
+    from tiptop_warp.sim import SceneBuilder
+
+    rng = np.random.default_rng(seed)
+    b = SceneBuilder().robot(robot_q0)
+    tray_xy = (rng.uniform(0.4, 0.65), rng.choice([-1, 1]) * rng.uniform(0.15, 0.22))
+    b.add_tray("tray", xy=tray_xy, size=(0.2, 0.15, 0.02), colour=(0.3, 0.3, 0.3), category="tray")
+    placed = [(np.array(tray_xy), 0.13)]
+    chosen = rng.choice(len(CATALOGUE), size=rng.integers(1, 5), replace=False)
+    names = []
+    for k in chosen:
+        name, shape, size, colour, _, category = CATALOGUE[k]
+        radius = 0.5 * float(np.hypot(*size[:2])) if shape == "box" else size[0]
+        for _ in range(200):
+            xy = np.array([rng.uniform(0.38, 0.75), rng.uniform(-0.25, 0.25)])
+            if all(np.linalg.norm(xy - c) > radius + r + 0.03 for c, r in placed):
+                break
+        else:
+            continue
+        placed.append((xy, radius))
+        options = dict(xy=tuple(xy), colour=colour, category=category, texture="checker")
+        if shape == "box":
+            b.add_box(name, size=size, yaw=rng.uniform(-1.5, 1.5), **options)
+        elif shape == "cylinder":
+            b.add_cylinder(name, radius=size[0], height=size[1], **options)
+        else:
+            b.add_sphere(name, radius=size[0], **options)
+        names.append(name)
+    target = names[rng.integers(len(names))]
+    noun = next(c[4] for c in CATALOGUE if c[0] == target)
+    return b.build(), f"put the {COLOUR_WORD[target]} {noun} on the tray", {f"On({target}, tray)"}
+
+
+def photograph(scene, robot):
+    from tiptop_warp.pipeline import observed_scene
+    from tiptop_warp.sim import SimWorld
+    from tiptop_warp.sim.camera import StereoCamera
+
+    world = SimWorld(scene, robot.config)
+    world.settle(0.5)
+    return world, StereoCamera(world), observed_scene(scene, world)
+
+
+def quality_run(args, robot) -> dict:
+    from tiptop_warp.errors import TiptopError
+    from tiptop_warp.perception.perceive import perceive
+    from tiptop_warp.perception.quality import in_true_names
+
+    rows = {m: [] for m in args.modes}
+    for k in range(args.scenes):
+        scene, instruction, expected = random_scene(args.seed + k, robot.config.camera.q_capture)
+        world, camera, truth = photograph(scene, robot)
+        obs = camera.observe(instruction)
+        for mode in args.modes:
+            rec = {"scene": args.seed + k, "instruction": instruction, "objects": len(scene.objects)}
+            try:
+                out = perceive(obs, mode=mode, robot=robot, truth=truth)
+                matches = out.report.matches if mode != "known" else {n: n for n in out.scene.names}
+                grounded = {str(a) for a in in_true_names(out.goal, matches)}
+                rep = out.report.to_dict()
+                rec |= {"depth": rep["depth"], "per_object": rep["objects"], "missed": rep["missed"],
+                        "extra": sum(1 for q in rep["objects"] if not q["truth"]), "timings": rep["timings_s"],
+                        "total_s": rep["total_s"], "grounded_ok": grounded == expected}
+            except TiptopError as e:
+                rec |= {"error": f"{type(e).__name__}: {e}", "grounded_ok": False}
+            rows[mode].append(rec)
+        print(f"scene {args.seed + k}: {len(scene.objects)} objects, " + ", ".join(
+            f"{m} {'ok' if rows[m][-1]['grounded_ok'] else 'FAIL'}" for m in args.modes), file=sys.stderr)
+    return rows
+
+
+def summarise(rows: dict) -> dict:
+    out = {}
+    for mode, recs in rows.items():
+        objs = [q for r in recs for q in r.get("per_object", []) if q["truth"]]
+        depth = [r["depth"]["depth_median_error_m"] for r in recs if r.get("depth")]
+        stages = {}
+        for r in recs:
+            for s, v in r.get("timings", {}).items():
+                stages.setdefault(s, []).append(v)
+        out[mode] = {
+            "scenes": len(recs), "errors": sum(1 for r in recs if "error" in r),
+            "grounding_correct": sum(r["grounded_ok"] for r in recs),
+            "objects": len(objs), "missed": sum(len(r.get("missed", [])) for r in recs),
+            "extra": sum(r.get("extra", 0) for r in recs),
+            "iou_median": float(np.median([q["iou"] for q in objs])) if objs else float("nan"),
+            "iou_min": float(np.min([q["iou"] for q in objs])) if objs else float("nan"),
+            "iou_share_ge_085": float(np.mean([q["iou"] >= 0.85 for q in objs])) if objs else float("nan"),
+            "centre_error_median_m": float(np.median([q["centre_error"] for q in objs])) if objs else float("nan"),
+            "centre_error_max_m": float(np.max([q["centre_error"] for q in objs])) if objs else float("nan"),
+            "volume_ratio_median": float(np.median([q["volume_ratio"] for q in objs])) if objs else float("nan"),
+            "depth_median_error_m": float(np.median(depth)) if depth else float("nan"),
+            "stage_median_s": {s: float(np.median(v)) for s, v in stages.items()},
+            "total_median_s": float(np.median([r["total_s"] for r in recs if "total_s" in r])) if recs else 0.0,
+        }
+    return out
+
+
+def grasp_trial(shape_entry, seed: int, robot) -> dict:
+    """One object alone, perceived from stereo; its best grasp executed; did it move 10 cm and land upright?"""
+    from tiptop_warp.control import ImpedanceController, execute_plan
+    from tiptop_warp.errors import TiptopError
+    from tiptop_warp.perception.perceive import perceive_scene
+    from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan
+    from tiptop_warp.sim import SceneBuilder
+
+    name, shape, size, colour, _, category = shape_entry
+    rng = np.random.default_rng(seed)
+    b = SceneBuilder().robot(robot.config.camera.q_capture)
+    options = dict(xy=(rng.uniform(0.45, 0.65), rng.uniform(-0.15, 0.05)), colour=colour, category=category,
+                   texture="checker")
+    if shape == "box":
+        b.add_box(name, size=size, yaw=rng.uniform(-1.5, 1.5), **options)
+    elif shape == "cylinder":
+        b.add_cylinder(name, radius=size[0], height=size[1], **options)
+    else:
+        b.add_sphere(name, radius=size[0], **options)
+    world, camera, truth = photograph(b.build(), robot)
+    rec = {"object": name, "shape": shape, "seed": seed}
+    try:
+        seen = perceive_scene(camera.observe(""), robot=robot)
+        o = seen.scene.objects[0]
+        grasp = o.grasps.world_from_tcp[0]
+        rec |= {"grasp_kind": o.grasps.kind[0], "grasp_width_m": float(o.grasps.width[0])}
+        place = grasp.copy()
+        place[1, 3] += 0.10
+        place[2, 3] += 0.005
+        plan = pick_and_place_plan(robot, world.q(), grasp, place, PickPlaceSettings())
+        start = world.object_pose(name)[:3, 3].copy()
+        track = {"rise": 0.0, "released": None}
+
+        def watch(t: float) -> None:
+            p = world.object_pose(name)[:3, 3]
+            track["rise"] = max(track["rise"], float(p[2] - start[2]))
+            if track["rise"] > 0.05 and p[2] - start[2] < 0.01 and track["released"] is None:
+                track["released"] = p - start  # back down at the carry's end
+
+        execute_plan(plan, world, ImpedanceController.from_config(robot.config),
+                     lambda q: robot.tcp_pose(q, check_limits=False), on_cycle=watch)
+        released = track["released"] if track["released"] is not None else world.object_pose(name)[:3, 3] - start
+        miss = float(np.linalg.norm(released[:2] - [0.0, 0.10]))
+        rec |= {"rise_m": track["rise"], "release_miss_m": miss,
+                "success": bool(track["rise"] >= 0.10 and miss < 0.03)}
+    except TiptopError as e:
+        rec |= {"success": False, "error": f"{type(e).__name__}: {e}"}
+    return rec
+
+
+def depth_text(s: dict, mode: str) -> str:
+    return f"{s['depth_median_error_m'] * 1e3:.2f}" if mode == "stereo" else "true"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenes", type=int, default=10)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--modes", nargs="+", default=["stereo", "depth", "segmented", "known"])
+    ap.add_argument("--grasp-trials", type=int, default=3, help="trials per catalogue object (0: none)")
+    ap.add_argument("--json", default=None)
+    args = ap.parse_args()
+    import warp as wp
+
+    wp.config.log_level = wp.LOG_WARNING
+    from tiptop_warp.robot import load_robot
+
+    robot = load_robot("franka_panda")
+    t0 = time.perf_counter()
+    rows = quality_run(args, robot) if args.scenes else {}
+    summary = summarise(rows)
+    grasps = [grasp_trial(entry, args.seed + k, robot) for entry in CATALOGUE for k in range(args.grasp_trials)]
+    print(f"perception over {args.scenes} random scenes (seeds {args.seed}..{args.seed + args.scenes - 1}), "
+          f"{time.perf_counter() - t0:.0f} s")
+    print(f"{'mode':10s} {'ground':>7s} {'err':>4s} {'obj':>4s} {'miss':>4s} {'extra':>5s} {'IoU med':>8s} "
+          f"{'IoU>=.85':>8s} {'centre med/max mm':>18s} {'vol':>5s} {'depth mm':>8s} {'time s':>6s}")
+    for mode, s in summary.items():
+        print(f"{mode:10s} {s['grounding_correct']:>3d}/{s['scenes']:<3d} {s['errors']:>4d} {s['objects']:>4d} "
+              f"{s['missed']:>4d} {s['extra']:>5d} {s['iou_median']:>8.3f} {s['iou_share_ge_085']:>8.0%} "
+              f"{s['centre_error_median_m'] * 1e3:>8.1f}/{s['centre_error_max_m'] * 1e3:<8.1f} "
+              f"{s['volume_ratio_median']:>5.2f} {depth_text(s, mode):>8s} {s['total_median_s']:>6.2f}")
+    for mode, s in summary.items():
+        print(f"  {mode} median stage times: " + ", ".join(f"{k} {v:.3f} s" for k, v in s["stage_median_s"].items()))
+    if grasps:
+        ok = sum(g["success"] for g in grasps)
+        print(f"grasp success (best perceived grasp executed): {ok}/{len(grasps)} = {ok / len(grasps):.0%}")
+        for entry in CATALOGUE:
+            mine = [g for g in grasps if g["object"] == entry[0]]
+            print(f"  {entry[0]:16s} {sum(g['success'] for g in mine)}/{len(mine)}" + "".join(
+                f"  [{g.get('error', '')[:90]}]" for g in mine if not g["success"]))
+    if args.json:
+        os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
+        with open(args.json, "w") as f:
+            json.dump({"summary": summary, "scenes": rows, "grasps": grasps}, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
