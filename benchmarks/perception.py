@@ -17,7 +17,6 @@ success when the lift raised the object by 10 cm or more and it was released wit
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import os
 import sys
