@@ -140,7 +140,9 @@ class Attributes:
         colour: colour name ("red", "blue", ...); rgb: its mean colour, floats in [0, 1] (3,);
         shape: "box", "cylinder", "sphere" or "other"; container: a flat container (tray, plate, bowl);
         extents: bounding-box full extents, sorted largest first [m] (3,); height [m]; volume [m^3];
-        category: a known category name (from a `known` scene or a learned detector) or "".
+        category: a known category name (from a `known` scene or a learned detector) or "";
+        centre: the object's world position (x, y, z) [m] (world = the robot base, +x away from the robot, +y to
+            its left, +z up), or () when unknown (such an object cannot take part in a spatial relation).
     """
 
     colour: str
@@ -151,6 +153,7 @@ class Attributes:
     height: float
     volume: float
     category: str = ""
+    centre: tuple[float, float, float] = ()
 
     def describe(self) -> str:
         """A short phrase: "red box", "grey container"."""
