@@ -97,8 +97,7 @@ VERBS = frozenset("put place move serve stack set drop pack give bring transfer 
                   "store pick grab lift get insert drag slide push".split())
 PREPOSITIONS = {"on": "on", "onto": "on", "upon": "on", "atop": "on", "to": "on", "in": "on", "into": "on",
                 "inside": "on", "within": "on"}
-UNSUPPORTED_RELATIONS = frozenset("next beside near behind front left right under below beneath between around "
-                                  "off out from away above over".split())
+UNSUPPORTED_RELATIONS = frozenset("next under below beneath between around off out from away above over".split())
 FILLERS = frozenset("please kindly robot now go ahead just me us".split())
 CONJUNCTIONS = frozenset({"and", "then", ",", "also", "finally"})
 PRONOUNS = frozenset({"it", "them"})
@@ -114,6 +113,21 @@ SIZES = {"big": "big", "large": "big", "huge": "big", "giant": "big", "small": "
 SUPERLATIVES = {"largest": ("volume", max), "biggest": ("volume", max), "smallest": ("volume", min),
                 "littlest": ("volume", min), "tiniest": ("volume", min), "tallest": ("height", max),
                 "highest": ("height", max), "shortest": ("height", min), "lowest": ("height", min)}
+# spatial words, from the robot's point of view (world = the robot base, +x away from it, +y to its left); each is
+# a score to maximise: ("axis", i, sign): sign * centre[i]; ("dist", sign): sign * the xy distance to the base
+SPATIAL_ADJECTIVES = {"left": ("axis", 1, 1), "right": ("axis", 1, -1), "front": ("axis", 0, -1),
+                      "back": ("axis", 0, 1), "rear": ("axis", 0, 1), "far": ("dist", 1), "near": ("dist", -1)}
+SPATIAL_SUPERLATIVES = {"leftmost": ("axis", 1, 1), "rightmost": ("axis", 1, -1), "frontmost": ("axis", 0, -1),
+                        "backmost": ("axis", 0, 1), "rearmost": ("axis", 0, 1), "nearest": ("dist", -1),
+                        "closest": ("dist", -1), "farthest": ("dist", 1), "furthest": ("dist", 1)}
+# relative phrases after the noun: "X behind Y": ("axis", i, sign): sign * (x[i] - y[i]) >= SPATIAL_GAP;
+# ("next",): the nearest match within NEXT_TO_RADIUS; ("nearest", sign): the match nearest to (sign -1) or
+# farthest from (sign 1) Y
+RELATIONS = {"behind": ("axis", 0, 1), "infrontof": ("axis", 0, -1), "leftof": ("axis", 1, 1),
+             "rightof": ("axis", 1, -1), "nextto": ("next",), "beside": ("next",), "near": ("next",),
+             "nearest": ("nearest", -1), "closest": ("nearest", -1), "farthest": ("nearest", 1),
+             "furthest": ("nearest", 1)}
+RELATIONS_AFTER_NOUN = frozenset({"near", "nearest", "closest", "farthest", "furthest"})  # adjectives before it
 IGNORED_MODIFIERS = frozenset("dark light bright pale other remaining empty of".split())
 # noun -> (class, synonym group); class None: any class. The group named like the class is the class word.
 NOUNS = {
@@ -132,6 +146,11 @@ NOUNS = {
 }
 CLASS_WORDS = frozenset({"box", "cylinder", "sphere", "container"})
 PHRASES = (  # multi-word units, rewritten before tokenizing (longest first)
+    ("to the left of", "leftof"), ("on the left of", "leftof"), ("left of", "leftof"),
+    ("to the right of", "rightof"), ("on the right of", "rightof"), ("right of", "rightof"),
+    ("in front of", "infrontof"), ("in back of", "behind"), ("next to", "nextto"), ("close to", "near"),
+    ("closest to", "closest"), ("nearest to", "nearest"), ("farthest from", "farthest"),
+    ("furthest from", "furthest"),
     ("boxes of crackers", "crackerboxes"), ("box of crackers", "crackerbox"), ("cracker boxes", "crackerboxes"),
     ("cracker box", "crackerbox"), ("on top of", "on"), ("inside of", "inside"), ("in to", "into"),
     ("all of the", "all"), ("all the", "all"), ("each of the", "each"), ("every one of the", "each"),
@@ -141,9 +160,13 @@ PHRASES = (  # multi-word units, rewritten before tokenizing (longest first)
 IRREGULAR_PLURALS = {"boxes": "box", "dishes": "dish", "crackerboxes": "crackerbox", "glasses": "glass",
                      "items": "item", "ones": "one"}
 
-_DISPLAY = {"crackerbox": "cracker box", "crackerboxes": "cracker boxes"}
+_DISPLAY = {"crackerbox": "cracker box", "crackerboxes": "cracker boxes", "leftof": "left of",
+            "rightof": "right of", "infrontof": "in front of", "nextto": "next to"}
 SUPERLATIVE_TIE = 1.05  # extremes closer than this ratio are a tie
 SIZE_SPLIT_RATIO = 1.3  # big / small need a volume gap of at least this ratio among the matches
+SPATIAL_GAP = 0.02  # [m] a spatial choice must lead the next candidate by this much; "behind" etc. by this much
+NEXT_TO_RADIUS = 0.15  # [m] "next to / beside / near X": within this xy distance of X's centre
+_AXES = ("x (away from the robot)", "y (to the robot's left)")
 
 
 def _singular(word: str) -> str | None:
@@ -200,6 +223,15 @@ class _NP:
     category_words: list[str] = dataclasses.field(default_factory=list)
     ignored: list[str] = dataclasses.field(default_factory=list)
     pronoun: bool = False
+    spatial: str | None = None  # a spatial adjective or superlative before the noun ("left", "leftmost")
+    relation: str | None = None  # a relative phrase after the noun: its word (a key of RELATIONS) ...
+    ref: _NP | None = None  # ... and its reference, a phrase naming one object
+
+    @property
+    def head_text(self) -> str:
+        """The words before the relative phrase ("the block" of "the block behind the can")."""
+        n = len(self.words) - (len(self.ref.words) + 1 if self.relation else 0)
+        return " ".join(_DISPLAY.get(w, w) for w in self.words[:n])
 
     @property
     def text(self) -> str:
@@ -214,12 +246,37 @@ class _NP:
         return NOUNS[self.nouns[-1]][0] if self.nouns and self.nouns[-1] in NOUNS else None
 
 
+def _relation_at(words: list[str], known_category_words: set[str]) -> int | None:
+    """Index of the word that starts a relative phrase ("behind", "left of", a "near" after a noun), or None."""
+    head_seen = False
+    for i, w in enumerate(words):
+        if w in RELATIONS and (w not in RELATIONS_AFTER_NOUN or head_seen):
+            return i
+        head_seen = head_seen or w in NOUNS or _singular(w) is not None or w in known_category_words
+    return None
+
+
 def _parse_np(words: list[str], known_category_words: set[str]) -> _NP:
     np_ = _NP(words=list(words))
     if len(words) == 1 and words[0] in PRONOUNS:
         np_.pronoun = True
         return np_
     rest = list(words)
+    i = _relation_at(rest, known_category_words)
+    if i is not None:  # "the block behind the can": the head "the block", the relation, the reference "the can"
+        rel, ref = rest[i], rest[i + 1:]
+        rest = rest[:i]
+        if all(w in DETERMINERS for w in ref):  # "the block nearest (to) me / the robot" (fillers are dropped)
+            if RELATIONS[rel][0] != "nearest":
+                raise GroundingError(f"{np_.text!r}: {_DISPLAY.get(rel, rel)!r} names no object after it")
+            j = next((j for j, w in enumerate(rest) if not (w in DETERMINERS or w in COUNT_WORDS or w.isdigit())),
+                     len(rest))
+            rest.insert(j, rel)  # = "the nearest block"
+        else:
+            np_.relation, np_.ref = rel, _parse_np(ref, known_category_words)
+            if np_.ref.pronoun or np_.ref.is_table:
+                raise GroundingError(f"{np_.text!r}: a spatial relation needs an object after "
+                                     f"{_DISPLAY.get(rel, rel)!r}, not {np_.ref.text!r}")
     while rest and (rest[0] in DETERMINERS or rest[0] in COUNT_WORDS or rest[0].isdigit()):
         w = rest[0]
         if w == "one" and (np_.det is not None or len(rest) == 1):
@@ -243,9 +300,16 @@ def _parse_np(words: list[str], known_category_words: set[str]) -> _NP:
         elif w in SIZES:
             np_.sizes.append(SIZES[w])
         elif w in SUPERLATIVES:
-            if np_.superlative is not None:
+            if np_.superlative is not None or np_.spatial in SPATIAL_SUPERLATIVES:
                 raise GroundingError(f"two superlatives in {np_.text!r}")
             np_.superlative = w
+        elif w in SPATIAL_SUPERLATIVES or (w in SPATIAL_ADJECTIVES and not np_.nouns and not np_.category_words):
+            if np_.spatial is not None:
+                raise GroundingError(f"{np_.text!r}: one spatial word per object ({np_.spatial!r} and {w!r}); "
+                                     f"say e.g. 'the left tray behind the can'")
+            if np_.superlative is not None and w in SPATIAL_SUPERLATIVES:
+                raise GroundingError(f"two superlatives in {np_.text!r}")
+            np_.spatial = w
         elif w in NOUNS:
             np_.nouns.append(w)
         elif _singular(w) is not None:
@@ -341,8 +405,11 @@ def _parse(instruction: str, known_category_words: set[str]) -> list[_Clause]:
             pending = None
         resolved.append(c)
     if pending is not None:
+        placed = [o for o in pending.objects if o.relation]
+        hint = (f"; {placed[0].text!r} names the object by where it is, it is not a place to put it (goals are "
+                f"On(object, support) only)" if placed else "")
         raise GroundingError(f"cannot ground {instruction!r}: no target (on / in what?) for "
-                             f"{' and '.join(o.text for o in pending.objects)!r}")
+                             f"{' and '.join(o.text for o in pending.objects)!r}{hint}")
     if not resolved:
         raise GroundingError(f"cannot ground {instruction!r}: no action and target found")
     return resolved
@@ -381,9 +448,15 @@ class _Matcher:
         return out
 
     def candidates(self, np_: _NP, pool: list[str], role: str, notes: list[str] | None = None) -> list[str]:
-        """Objects of `pool` that every word of `np_` matches (sorted); UnknownReferenceError when none. Where a
-        noun names the category of some matches, only those are kept (a "cracker box" before a plain box)."""
-        if not np_.nouns and not np_.colours and not np_.category_words and not np_.sizes and not np_.superlative:
+        """Objects of `pool` that every word of `np_` matches (sorted), then its relative phrase ("behind the can")
+        holds for; UnknownReferenceError when none. Where a noun names the category of some matches, only those
+        are kept (a "cracker box" before a plain box)."""
+        if (np_.spatial in SPATIAL_ADJECTIVES and not np_.nouns and not np_.colours and not np_.category_words
+                and not np_.sizes):
+            raise GroundingError(f"{np_.text!r} ({role}) is a place, not an object: goals are On(object, support) "
+                                 f"only; name the object ('the {np_.spatial} tray')")
+        if (not np_.nouns and not np_.colours and not np_.category_words and not np_.sizes and not np_.superlative
+                and not np_.spatial):
             words = tuple(np_.ignored) or tuple(np_.words)
             raise UnknownReferenceError(
                 f"{np_.text!r} ({role}) names no object: the word(s) {', '.join(words)} match nothing; objects: "
@@ -398,6 +471,8 @@ class _Matcher:
                     notes.append(f"{np_.text!r}: {', '.join(named)} named {w!r} by category, preferred to "
                                  f"{', '.join(n for n in matched if n not in named)}")
                 matched = named
+        if matched and np_.relation:
+            return self.apply_relation(np_, matched, role, notes if notes is not None else [])
         if matched:
             return matched
         unmatched = tuple(w for w, f in filters if not any(f(n) for n in pool))
@@ -406,6 +481,95 @@ class _Matcher:
         raise UnknownReferenceError(f"{np_.text!r} ({role}) matches no object: {what}; objects: "
                                     f"{'; '.join(self.available())}", np_.text, unmatched or tuple(np_.words),
                                     self.available())
+
+    def centres(self, names, phrase: str) -> dict[str, tuple[float, float]]:
+        """name -> (x, y) of its centre; GroundingError when some are unknown."""
+        unknown = [n for n in names if len(self.objects[n].centre) < 2]
+        if unknown:
+            raise GroundingError(f"{phrase!r}: the positions of {', '.join(unknown)} are unknown (no centre), so a "
+                                 f"spatial relation over them cannot be resolved")
+        return {n: (float(self.objects[n].centre[0]), float(self.objects[n].centre[1])) for n in names}
+
+    def apply_relation(self, np_: _NP, matched: list[str], role: str, notes: list[str]) -> list[str]:
+        """The matches for which np_'s relative phrase holds (sorted); UnknownReferenceError when none."""
+        rel_text = _DISPLAY.get(np_.relation, np_.relation)
+        ref_role = f"reference of {rel_text!r} in {np_.text!r}"
+        ref_np = np_.ref
+        refs = _select(ref_np, self.candidates(ref_np, self.names, ref_role, notes), self, ref_role, notes)
+        if len(refs) != 1:
+            raise AmbiguousReferenceError(f"{ref_np.text!r} ({ref_role}) must name one object but matches "
+                                          f"{len(refs)}: {', '.join(refs)}", ref_np.text, tuple(refs))
+        ref = refs[0]
+        cands = [n for n in matched if n != ref]
+        xy = self.centres(cands + [ref], np_.text)
+        rx, ry = xy[ref]
+        kind = RELATIONS[np_.relation]
+        dist = {n: float(((xy[n][0] - rx) ** 2 + (xy[n][1] - ry) ** 2) ** 0.5) for n in cands}
+        if kind[0] == "axis":
+            _, axis, sign = kind
+            kept = [n for n in cands if sign * (xy[n][axis] - xy[ref][axis]) >= SPATIAL_GAP]
+            why = (f"{'larger' if sign > 0 else 'smaller'} {'xy'[axis]} than {ref} by at least "
+                   f"{SPATIAL_GAP * 100:.0f} cm")
+        else:
+            pool = [n for n in cands if dist[n] <= NEXT_TO_RADIUS] if kind[0] == "next" else cands
+            why = (f"within {NEXT_TO_RADIUS * 100:.0f} cm of {ref}" if kind[0] == "next" else
+                   f"{'nearest to' if kind[1] < 0 else 'farthest from'} {ref}")
+            if kind[0] == "next" and (_distributive(np_) or np_.det == "a"):
+                kept = pool  # "the blocks next to the can": every match that near
+            else:
+                sign = kind[1] if kind[0] == "nearest" else -1
+                order = sorted(pool, key=lambda n: (-sign * dist[n], n))
+                if len(order) > 1 and abs(dist[order[0]] - dist[order[1]]) < SPATIAL_GAP:
+                    raise AmbiguousReferenceError(
+                        f"{np_.text!r} ({role}): {order[0]} and {order[1]} are {dist[order[0]]:.3f} m and "
+                        f"{dist[order[1]]:.3f} m from {ref}, within {SPATIAL_GAP * 100:.0f} cm of each other; "
+                        f"cannot tell which is meant", np_.text, tuple(order))
+                kept = order[:1]
+                why += " (the nearest such)" if kind[0] == "next" else ""
+        if not kept:
+            where = "; ".join(f"{n} at ({xy[n][0]:.2f}, {xy[n][1]:.2f})" for n in cands) or "no other match"
+            raise UnknownReferenceError(
+                f"{np_.text!r} ({role}) matches no object: no {np_.head_text!r} is {rel_text} {ref} (at "
+                f"({rx:.2f}, {ry:.2f}); {why}); matches of {np_.head_text!r}: {where}", np_.text, (np_.text,),
+                self.available())
+        notes.append(f"{np_.text!r}: {rel_text} {ref} ({why}) -> {', '.join(kept)} of {', '.join(matched)}")
+        return sorted(kept)
+
+    def apply_spatial(self, np_: _NP, cands: list[str], notes: list[str]) -> list[str]:
+        """A spatial adjective ("the left tray") or superlative ("the leftmost block", "the nearest can"): the
+        extreme (count) match(es), leading the next by SPATIAL_GAP; a plural adjective ("the left trays") splits
+        the matches at their largest gap."""
+        if np_.spatial is None:
+            return cands
+        w = np_.spatial
+        xy = self.centres(cands, np_.text)
+        kind = SPATIAL_ADJECTIVES.get(w) or SPATIAL_SUPERLATIVES[w]
+        if kind[0] == "axis":
+            score = {n: kind[2] * xy[n][kind[1]] for n in cands}
+            along = _AXES[kind[1]]
+        else:
+            score = {n: kind[1] * (xy[n][0] ** 2 + xy[n][1] ** 2) ** 0.5 for n in cands}
+            along = "distance from the robot base in xy"
+        order = sorted(cands, key=lambda n: (-score[n], n))
+        if len(order) < 2:
+            notes.append(f"{w!r}: only {', '.join(order)} to choose from")
+            return order
+        if w in SPATIAL_ADJECTIVES and np_.plural and np_.count is None:
+            gaps = [score[order[i]] - score[order[i + 1]] for i in range(len(order) - 1)]
+            k = max(range(len(gaps)), key=lambda j: gaps[j]) + 1
+        else:
+            k = np_.count or 1
+            if len(order) < k:
+                raise NotEnoughObjectsError(f"{np_.text!r}: asks for {k}, only {len(order)} match: "
+                                            f"{', '.join(order)}")
+        if len(order) > k and score[order[k - 1]] - score[order[k]] < SPATIAL_GAP:
+            raise AmbiguousReferenceError(
+                f"{np_.text!r}: {order[k - 1]} and {order[k]} are {abs(score[order[k - 1]] - score[order[k]]):.3f} "
+                f"m apart along {along} (less than {SPATIAL_GAP * 100:.0f} cm); cannot tell which is {w}; "
+                f"candidates: {', '.join(order)}", np_.text, tuple(order))
+        chosen = sorted(order[:k])
+        notes.append(f"{w!r} by {along} -> {', '.join(chosen)} of {', '.join(sorted(cands))}")
+        return chosen
 
     def metric(self, name: str, which: str) -> float:
         a = self.objects[name]
@@ -452,6 +616,7 @@ def _select(np_: _NP, cands: list[str], m: _Matcher, role: str, notes: list[str]
             need: int | None = None) -> list[str]:
     """Apply the determiner / count: the chosen objects (sorted). `need`: how many a distribution asks for."""
     cands = m.apply_size(np_, cands, np_.count if np_.superlative else None, notes)
+    cands = m.apply_spatial(np_, cands, notes)
     if np_.superlative:
         if need is not None and len(cands) != need:
             raise NotEnoughObjectsError(f"{np_.text!r}: {len(cands)} chosen, {need} needed ({role})")
@@ -532,8 +697,9 @@ def ground(instruction: str, objects: Mapping[str, Attributes]) -> Grounding:
             try:
                 cands = m.candidates(obj_np, pool, "object to move", notes)
             except UnknownReferenceError:
+                words_match = any(all(f(n) for _, f in m.filters(obj_np)) for n in pool)  # the relation failed
                 inside = [n for n in supports if n != TABLE and all(f(n) for _, f in m.filters(obj_np))]
-                if inside and obj_np.nouns + obj_np.colours + obj_np.category_words:
+                if inside and obj_np.nouns + obj_np.colours + obj_np.category_words and not words_match:
                     raise GroundingError(f"cannot ground {instruction!r}: {obj_np.text!r} matches only "
                                          f"{', '.join(inside)}, its own support: an object cannot be put on "
                                          f"itself") from None
