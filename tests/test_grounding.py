@@ -5,6 +5,7 @@ One rendered scene (the scene colours on checker-textured objects, photographed 
 module for the colour test on real pixels.
 """
 
+import dataclasses
 import http.server
 import json
 import threading
@@ -192,6 +193,132 @@ def test_error_fields_carry_the_phrase_and_the_objects():
     with pytest.raises(UnknownReferenceError) as unk:
         ground("put the purple ball on the tray", {"a": ball("red"), "t": tray()})
     assert unk.value.words == ("purple",) and unk.value.available == ("a: red sphere", "t: grey container")
+
+
+# ------------------------------------------------------------------------------------------------ spatial relations
+def at(a, x, y, z=0.0):
+    """`a` placed at world (x, y, z) [m] (+x away from the robot, +y to its left)."""
+    return dataclasses.replace(a, centre=(x, y, z))
+
+
+def wall():
+    return Attributes("grey", (0.5, 0.5, 0.5), "other", False, (0.3, 0.2, 0.02), 0.2, 1.2e-3, "wall")
+
+
+WALL = {"b": at(box("red"), 0.4, 0.0), "w": at(wall(), 0.5, 0.0), "t": at(tray(), 0.65, 0.0)}
+TWO_TRAYS = {"b": at(box("red"), 0.4, 0.0), "tl": at(tray(), 0.55, 0.2), "tr": at(tray(), 0.55, -0.2)}
+ROW = {"b1": at(box("red"), 0.40, 0.10), "b2": at(box("blue"), 0.45, -0.10), "b3": at(box("green"), 0.50, 0.0),
+       "c": at(can("red"), 0.55, -0.05), "t": at(tray(), 0.60, 0.30)}
+CANS = {"c1": at(can("red"), 0.45, 0.15), "c2": at(can("blue"), 0.45, -0.15), "cube": at(box("green"), 0.45, 0.0),
+        "plate": at(tray("white", "plate"), 0.6, -0.15), "p2": at(tray("white", "plate"), 0.58, 0.15),
+        "bowl": at(tray("white", "bowl"), 0.6, 0.0)}
+
+SPATIAL_CASES = [  # (instruction, objects, expected atoms)
+    ("put the block on the tray behind the wall", WALL, {("b", "t")}),  # one tray: the relation holds
+    ("put the cube on the left tray", TWO_TRAYS, {("b", "tl")}),
+    ("put the cube on the right tray", TWO_TRAYS, {("b", "tr")}),
+    ("put the cube on the tray to the left of the block", TWO_TRAYS, {("b", "tl")}),
+    ("put the leftmost block on the tray", ROW, {("b1", "t")}),
+    ("put the rightmost block in the tray", ROW, {("b2", "t")}),
+    ("put the two rightmost blocks in the tray", ROW, {("b2", "t"), ("b3", "t")}),
+    ("put the nearest block on the tray", ROW, {("b1", "t")}),
+    ("put the farthest block on the tray", ROW, {("b3", "t")}),
+    ("put the block closest to me on the tray", ROW, {("b1", "t")}),
+    ("put the block nearest the tray on the can", ROW, {("b1", "c")}),
+    ("put the block next to the can on the tray", ROW, {("b3", "t")}),
+    ("put the block beside the can on the tray", ROW, {("b3", "t")}),
+    ("put the blocks near the can on the tray", ROW, {("b2", "t"), ("b3", "t")}),
+    ("move the green block in front of the can onto the tray", ROW, {("b3", "t")}),
+    ("move the block in front of the red block onto the tray", {"b1": at(box("red"), 0.5, 0.0),
+                                                               "b2": at(box("blue"), 0.4, 0.02),
+                                                               "t": at(tray(), 0.6, 0.3)}, {("b2", "t")}),
+    ("put the block behind the blue block on the tray", ROW, {("b3", "t")}),
+    ("put the block to the left of the green block on the tray", ROW, {("b1", "t")}),
+    ("put the blocks left of the can on the tray", ROW, {("b1", "t"), ("b3", "t")}),
+    ("put the red can on the plate to the right of the bowl", CANS, {("c1", "plate")}),
+    ("put the red can on the plate to the left of the bowl", CANS, {("c1", "p2")}),
+    ("put the blue can on the plate right of the bowl", {**CANS, "c2": can("blue")}, {("c2", "plate")}),
+    ("put the cube on the plate next to the red can", CANS, {("cube", "p2")}),
+    ("pick up the block next to the can and put it on the tray", ROW, {("b3", "t")}),
+    ("put the left blocks in the tray", {"a": at(box("red"), 0.4, 0.2), "b": at(box("red"), 0.45, 0.18),
+                                         "c": at(box("red"), 0.4, -0.1), "t": at(tray(), 0.6, 0.0)},
+     {("a", "t"), ("b", "t")}),
+    ("put the red block back on the tray", ROW, {("b1", "t")}),  # "back" after the noun is no spatial word
+]
+
+
+@pytest.mark.parametrize("instruction, objects, atoms", SPATIAL_CASES, ids=[c[0][:56] for c in SPATIAL_CASES])
+def test_spatial_instruction_table(instruction, objects, atoms):
+    """Spatial adjectives, superlatives and relative phrases (on the moved objects or on the support) pick the
+    referent from the object centres, from the robot's point of view; the explanation says which rule chose."""
+    g = ground(instruction, objects)
+    assert {(a.obj, a.support) for a in g.atoms} == atoms, g.explanation
+    assert set(g.keep) == set(objects) - {o for o, _ in atoms}
+    assert g.explanation
+
+
+def test_spatial_explanation_names_the_relation():
+    """The explanation quotes the phrase, the relation and its reference object."""
+    text = "\n".join(ground("put the block on the tray behind the wall", WALL).explanation)
+    assert "'the tray behind the wall': behind w" in text
+    text = "\n".join(ground("put the cube on the left tray", TWO_TRAYS).explanation)
+    assert "'left' by y" in text and "tl" in text
+
+
+def test_centre_is_optional_and_last():
+    """Attributes built without a centre (every existing constructor) have centre (); the old positional order
+    is unchanged."""
+    a = box("red")
+    assert a.centre == () and a.category == "" and dataclasses.fields(Attributes)[-1].name == "centre"
+
+
+NO_CENTRES = {"b": box("red"), "tl": tray(), "tr": tray()}
+CLOSE_TRAYS = {"b": at(box("red"), 0.4, 0.0), "t1": at(tray(), 0.55, 0.10), "t2": at(tray(), 0.55, 0.09)}
+
+
+@pytest.mark.parametrize("instruction, objects, error, words", [
+    ("put the block on the tray behind the wall", {**WALL, "t": at(tray(), 0.45, 0.2)}, UnknownReferenceError,
+     ("the tray behind the wall", "w")),  # one tray, in front of the wall: the relation fails
+    ("put the block behind the can on the tray", ROW, UnknownReferenceError, ("the block behind the can",)),
+    ("put the block next to the tray on the can", ROW, UnknownReferenceError, ("next to", "15 cm")),
+    ("put the cube on the left tray", CLOSE_TRAYS, AmbiguousReferenceError, ("the left tray", "t1", "t2")),
+    ("put the cube on the nearest tray", CLOSE_TRAYS, AmbiguousReferenceError, ("t1", "t2")),
+    ("put the cube on the tray next to the block", {"b": at(box("red"), 0.4, 0.0), "t1": at(tray(), 0.5, 0.0),
+                                                     "t2": at(tray(), 0.3, 0.005)}, AmbiguousReferenceError,
+     ("t1", "t2")),
+    ("put the blue block behind the red block on the tray", {**ROW, "b4": at(box("red"), 0.3, 0.0)},
+     AmbiguousReferenceError, ("the red block", "b1", "b4")),  # the reference must name one object
+    ("put the block behind the tray on the tray", ROW, UnknownReferenceError, ("behind",)),
+    ("put the cube on the left tray", NO_CENTRES, GroundingError, ("unknown", "tl", "tr")),
+    ("put the cube on the tray behind the block", {"b": box("red"), "t": at(tray(), 0.6, 0.0)}, GroundingError,
+     ("unknown", "b")),
+    ("put the red block under the tray", ROW, GroundingError, ("under",)),
+    ("put the red block between the cans", ROW, GroundingError, ("between",)),
+    ("put the red block beneath the tray", ROW, GroundingError, ("beneath",)),
+    ("move the can from the tray to the block", ROW, GroundingError, ("from",)),
+    ("put the block next to the can", ROW, GroundingError, ("no target", "next to the can")),
+    ("put the red block on the right", ROW, GroundingError, ("a place, not an object",)),
+])
+def test_spatial_failures_are_named_errors(instruction, objects, error, words):
+    """A relation no candidate satisfies is an UnknownReferenceError naming the whole phrase; candidates too close
+    to tell apart (under 2 cm) or a reference naming several objects are ambiguous; objects without centres, the
+    refused words and a place used as a target are GroundingErrors."""
+    with pytest.raises(error) as info:
+        ground(instruction, objects)
+    for w in words:
+        assert w in str(info.value)
+    if error is AmbiguousReferenceError:
+        assert len(info.value.matches) >= 2
+
+
+def test_spatial_error_fields():
+    """The ambiguous spatial choice carries the phrase and the candidates; the failed relation the phrase."""
+    with pytest.raises(AmbiguousReferenceError) as amb:
+        ground("put the cube on the left tray", CLOSE_TRAYS)
+    assert amb.value.phrase == "the left tray" and set(amb.value.matches) == {"t1", "t2"}
+    with pytest.raises(UnknownReferenceError) as unk:
+        ground("put the block behind the can on the tray", ROW)
+    assert unk.value.phrase == "the block behind the can"
 
 
 # ------------------------------------------------------------------------------------------------ colour names

@@ -8,11 +8,15 @@ Grammar (words are lower-cased; punctuation other than commas is dropped; see th
                                                             which then names X as "it" / "them")
     objects     := np ((and | ,)+ np)*
     PREP        := on | onto | in | into | inside | to | upon | atop | within | "on top of" | "inside of"
-    np          := [DET | COUNT] [MODIFIER]* [NOUN]* | "it" | "them" | "the table"
+    np          := [DET | COUNT] [MODIFIER]* [NOUN]* [RELATION np] | "it" | "them" | "the table"
     DET         := the | a | an | any | one | each | every | all | "all the" | "all of the" | both | these | those
     COUNT       := digits | two .. ten
     MODIFIER    := colour | big/large/small/little/tall/short | largest/biggest/smallest/tallest/shortest
                  | a word of some object's category
+                 | SPATIAL: left / right / front / back / rear / near / far (before the noun)
+                   | leftmost / rightmost / frontmost / backmost / nearest / closest / farthest / furthest
+    RELATION    := behind | "in front of" | [to | on the] "left of" | [to | on the] "right of" | "next to" | beside
+                 | near | nearest [to] | closest [to] | farthest [from]   (the last four only after a noun)
     NOUN        := a shape, category or container noun (plurals too) | object / thing / item / one
 
 Semantics (the explanation of the result says which rule chose what):
@@ -32,6 +36,22 @@ Semantics (the explanation of the result says which rule chose what):
 - the moved objects exclude the support(s) of their clause (nothing is put on itself) and, unless the noun names
   a container, containers (they are supports, normally not moved).
 - keep: every object that is not moved.
+- spatial words use the objects' Attributes.centre, from the robot's point of view (world = the robot base, +x
+  away from it, +y to its left); an object without a centre cannot take part (GroundingError). A SPATIAL
+  adjective or superlative picks the extreme match (count of them, default 1) along y (left, right), x (front,
+  back) or the xy distance to the base (near, far, nearest, farthest); it must lead the next match by 2 cm
+  (SPATIAL_GAP), else AmbiguousReferenceError. A plural adjective ("the left trays") splits the matches at
+  their largest gap. One spatial word per noun; an np of a spatial adjective only ("on the left") is a place,
+  not an object: GroundingError.
+- a RELATION filters the matches against its np, which must name one object: behind / in front of = larger /
+  smaller x by at least 2 cm; left of / right of = larger / smaller y by at least 2 cm; next to / beside / near
+  = the nearest match within 15 cm in xy (NEXT_TO_RADIUS; every match within it for a plural or "a"); nearest
+  / farthest X = the match nearest to / farthest from X ("nearest me", "closest to the robot": to the base);
+  nearest candidates within 2 cm of each other are ambiguous. No match left: UnknownReferenceError naming the
+  whole phrase. It modifies the moved objects or the support ("put the block behind the can on the tray", "put
+  the block on the tray behind the wall"); a clause whose only "target" is a relation ("put the block next to
+  the can") has no support: GroundingError (a place is not a goal).
+- still refused: under, below, beneath, between, around, above, over, off, out, from, away, a lone "next".
 """
 
 from __future__ import annotations
