@@ -6,12 +6,15 @@ import warp as wp
 def compile_all(device: str = "cpu", dofs: tuple[int, ...] = (7,)) -> None:
     """Load (compiling where the cache misses) all kernel modules of this package on `device`."""
     # importing a module registers its kernels with Warp
-    from . import (  # noqa: F401  # noqa: F401
+    from . import (  # noqa: F401
         certify,
         collision,
+        grasp_sampling,
         ik,
         kinematics,
         optim,
+        particles,
+        perception,
         rollout,
         rrt_connect,
         sampling,

@@ -8,7 +8,7 @@ import numpy as np
 
 from tiptop_warp.sim import SceneBuilder, SceneSpec
 
-INSTRUCTION = "put the block on the tray behind the wall"
+INSTRUCTION = "put the red block on the tray to the left of the wall"  # left: +y, as the robot sees it
 GOAL = [("block", "tray")]
 
 

@@ -551,3 +551,15 @@ def test_llm_is_off_without_environment(monkeypatch, server):
     monkeypatch.setenv("TIPTOP_LLM_TIMEOUT", "soon")
     with pytest.raises(GroundingError, match="TIPTOP_LLM_TIMEOUT"):
         llm_grounder_from_env()
+
+
+def test_wall_is_recognised_by_its_shape():
+    """Perceived objects carry no category: "the wall" matches a box that is tall and thin (30 x 3 x 30 cm),
+    not a block beside it; the spatial relation then uses the wall's centre (left of = larger y)."""
+    objects = {"grey_box": at(Attributes("grey", (0.6, 0.6, 0.6), "box", False, (0.3, 0.3, 0.03), 0.3, 2.7e-3),
+                              0.52, 0.04),
+               "red_box": at(box("red"), 0.5, -0.17), "grey_container": at(tray(), 0.5, 0.24)}
+    g = ground("put the red block on the tray to the left of the wall", objects)
+    assert g.atoms == (GoalAtom("red_box", "grey_container"),)
+    with pytest.raises(UnknownReferenceError):
+        ground("put the red block on the tray to the right of the wall", objects)

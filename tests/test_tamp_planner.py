@@ -130,14 +130,15 @@ def test_plans_execute_in_newton(robot_cpu, solved, name):
 
 
 def test_block_over_wall_episode_plans_with_the_particle_planner(robot_cpu):
-    """The scenario episode's default planner is the particle planner, and its plan works in Newton."""
+    """The scenario episode's default planner is the particle planner, planning from stereo pixels in the
+    perceived scene (its steps name the perceived block), and its plan works in Newton."""
     from tiptop_warp.pipeline import run_episode
     from tiptop_warp.scenario import load_scenario
 
     module = load_scenario("block_over_wall")
     ep = run_episode(module.build_scene(0), module.GOAL, robot=robot_cpu, tamp_config=TampConfig(particles=32))
     assert ep.outcome.success, (ep.outcome.satisfied, ep.outcome.failure_reason)
-    assert [s.label for s in ep.plan.steps][:2] == ["transit to block", "approach block"]  # not the scripted plan
+    assert [s.label for s in ep.plan.steps][:2] == ["transit to red_box", "approach red_box"]  # not the scripted plan
 
 
 def test_tamp_bench_command_reports_and_executes(tmp_path):

@@ -7,7 +7,7 @@ import numpy as np
 
 from tiptop_warp.observation import Observation
 from tiptop_warp.perception.grounding.attributes import colour_name
-from tiptop_warp.perception.scene_model import PerceivedObject, SceneModel
+from tiptop_warp.perception.scene_model import PerceivedObject, SceneModel, spec_centre
 from tiptop_warp.perception.types import Attributes
 from tiptop_warp.scene import ObjectSpec, SceneSpec
 
@@ -16,14 +16,15 @@ SHAPE_CLASS = {"box": "box", "cylinder": "cylinder", "sphere": "sphere", "tray":
 
 def spec_attributes(spec: ObjectSpec) -> Attributes:
     """Attributes read off a spec: its colour's name, its shape class, container or not, its true extents and
-    the volume of its convex hull, its category."""
+    the volume of its convex hull, its category, its centre."""
     rgb = np.round(255 * np.asarray(spec.colour)).astype(np.uint8)[None]
     name, _ = colour_name(rgb)
     lo, hi = spec.local_bounds()
     extents = tuple(sorted((float(e) for e in hi - lo), reverse=True))
     return Attributes(colour=name, rgb=tuple(float(c) for c in spec.colour), shape=SHAPE_CLASS[spec.shape],
                       container=spec.shape == "tray" or spec.is_container, extents=extents,
-                      height=float(hi[2] - lo[2]), volume=hull_volume(spec), category=spec.category)
+                      height=float(hi[2] - lo[2]), volume=hull_volume(spec), category=spec.category,
+                      centre=tuple(float(c) for c in spec_centre(spec)))
 
 
 def hull_volume(spec: ObjectSpec) -> float:

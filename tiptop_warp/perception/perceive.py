@@ -28,6 +28,7 @@ from tiptop_warp.perception.scene_model import (
     PerceivedObject,
     SceneModel,
     separate,
+    spec_centre,
     spec_from_fit,
     table_spec,
     unique_names,
@@ -139,6 +140,8 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
     grasps = grasp_objects([seg.cloud.points for seg in segments], table, GripperModel.from_robot(robot),
                            config.grasps)
     clock.lap("grasps")
+    attributes = [dataclasses.replace(a, centre=tuple(float(c) for c in spec_centre(spec)))
+                  for a, spec in zip(attributes, specs)]
     objects = tuple(PerceivedObject(n, a, spec, s.cloud.points, s.cloud.pixels, f, g)
                     for n, a, spec, s, f, g in zip(names, attributes, specs, segments, fits, grasps))
     scene = SceneModel(table_spec(table, specs), objects, np.asarray(obs.q0, float))

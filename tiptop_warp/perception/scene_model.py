@@ -55,8 +55,7 @@ class PerceivedObject:
     @property
     def centre(self) -> np.ndarray:
         """Centre of the planner model's world bounding box [m] (3,)."""
-        corners = np.concatenate([p.corners() for p in self.spec.world_parts()])
-        return 0.5 * (corners.min(axis=0) + corners.max(axis=0))
+        return spec_centre(self.spec)
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -87,6 +86,12 @@ class SceneModel:
     def scene_spec(self) -> SceneSpec:
         """The scene the planner plans in (SceneModelError when the perceived layout is inconsistent)."""
         return self._spec
+
+
+def spec_centre(spec: ObjectSpec) -> np.ndarray:
+    """Centre of the object's world bounding box [m] (3,)."""
+    corners = np.concatenate([p.corners() for p in spec.world_parts()])
+    return 0.5 * (corners.min(axis=0) + corners.max(axis=0))
 
 
 # ---------------------------------------------------------------- from fits to the planner's specs

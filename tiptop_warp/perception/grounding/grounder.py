@@ -154,6 +154,7 @@ NOUNS = {
     "box": ("box", "box"), "block": ("box", "block"), "cube": ("box", "block"), "brick": ("box", "block"),
     "crate": ("box", "crate"), "crackerbox": ("box", "cracker"), "cracker": ("box", "cracker"),
     "package": ("box", "package"),
+    "wall": ("box", "wall"), "barrier": ("box", "wall"), "divider": ("box", "wall"), "board": ("box", "wall"),
     "cylinder": ("cylinder", "cylinder"), "can": ("cylinder", "can"), "soda": ("cylinder", "can"),
     "tin": ("cylinder", "can"), "bottle": ("cylinder", "bottle"), "jar": ("cylinder", "jar"),
     "mug": ("cylinder", "mug"), "cup": ("cylinder", "mug"),
@@ -165,6 +166,17 @@ NOUNS = {
     "object": (None, None), "thing": (None, None), "item": (None, None), "one": (None, None),
 }
 CLASS_WORDS = frozenset({"box", "cylinder", "sphere", "container"})
+
+
+def _wall_like(a: Attributes) -> bool:
+    """A wall, barrier or board: a box at least 8 cm high whose thinnest side is under a third of the others."""
+    e = sorted(a.extents, reverse=True)
+    return len(e) == 3 and a.height >= 0.08 and e[2] < e[1] / 3.0
+
+
+# synonym groups that a geometric test decides for objects without a category (other groups match any object
+# of their class)
+SHAPED_GROUPS = {"wall": _wall_like}
 PHRASES = (  # multi-word units, rewritten before tokenizing (longest first)
     ("to the left of", "leftof"), ("on the left of", "leftof"), ("left of", "leftof"),
     ("to the right of", "rightof"), ("on the right of", "rightof"), ("right of", "rightof"),
@@ -450,11 +462,13 @@ class _Matcher:
         if noun not in NOUNS:
             return False
         cls, group = NOUNS[noun]
-        if cls is None:
+        if cls is None or noun in self.cat_words[name]:  # its category says it (a "wall" of any shape)
             return True
         if _object_class(self.objects[name]) != cls:
             return False
         groups = self.cat_groups[name]
+        if group in SHAPED_GROUPS and not groups:  # no category: the geometry must fit the word
+            return SHAPED_GROUPS[group](self.objects[name])
         return not groups or group in CLASS_WORDS or group in groups
 
     def filters(self, np_: _NP) -> list[tuple[str, Callable[[str], bool]]]:
