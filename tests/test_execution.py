@@ -75,7 +75,7 @@ def box_tray_scene():
 def test_scripted_pick_and_place_then_replay(robot_cpu, tmp_path):
     """Known-pose plan: the block is grasped (width reads its 4 cm side), lifted 15 cm, placed: On(block, tray).
     The exported plan, imported again, replays to the same result."""
-    ep = run_scripted_episode(box_tray_scene(), [("block", "tray")], robot=robot_cpu)
+    ep = run_scripted_episode(box_tray_scene(), [("block", "tray")], robot=robot_cpu, perception="known")
     assert ep.outcome.success, ep.outcome
     grasp = next(e for e in ep.report.gripper_events if e.action == "close")
     assert grasp.width == pytest.approx(0.04, abs=2e-3)

@@ -200,3 +200,17 @@ def test_overlapping_fits_are_separated():
 
 def test_unique_names():
     assert unique_names(["red_box", "grey_container", "red_box"]) == ["red_box_1", "grey_container", "red_box_2"]
+
+
+def test_camera_pose_comes_from_the_robots_own_model(shot, results, robot_cpu):
+    """Perception places the camera at FK(q0) @ ee_from_cam of the planning model, as a real robot would: the
+    simulator's pose agrees with it (< 1 mm, < 1 mrad), and an observation whose recorded camera pose is 5 cm off
+    still gives the same objects in the same places."""
+    offset = results["depth"].report.camera_offset
+    assert offset[0] < 1e-3 and offset[1] < 1e-3
+    obs, truth = shot
+    wrong = obs.world_from_cam.copy()
+    wrong[:3, 3] += (0.05, 0.0, 0.0)
+    out = perceive_scene(dataclasses.replace(obs, world_from_cam=wrong), mode="depth", robot=robot_cpu, truth=truth)
+    assert out.report.camera_offset[0] == pytest.approx(0.05, abs=1e-3)
+    assert all(q.centre_error < 0.01 for q in out.report.objects)

@@ -3,7 +3,8 @@ blocks the straight joint-space carry; the planned carry clears it (checked inde
 
 import pytest
 
-from tiptop_warp.pipeline import planning_world, scripted_plan
+from tiptop_warp.pipeline import observed_scene, planning_world
+from tiptop_warp.planning.scripted import scripted_plan
 from tiptop_warp.sim import SceneBuilder, SimWorld
 from tiptop_warp.types import GoalAtom
 
@@ -30,9 +31,10 @@ def carry_clearance(robot, scene, world, plan):
 def test_carry_goes_around_the_wall(robot_cpu, walled):
     scene, world = walled
     goal = (GoalAtom("block", "tray"),)
-    straight = scripted_plan(robot_cpu, scene, world, goal, collision_free=False)
+    known = observed_scene(scene, world)
+    straight = scripted_plan(robot_cpu, known, world.q(), goal, collision_free=False)
     assert carry_clearance(robot_cpu, scene, world, straight) < 0, "the test needs a blocked straight carry"
-    planned = scripted_plan(robot_cpu, scene, world, goal)
+    planned = scripted_plan(robot_cpu, known, world.q(), goal)
     assert carry_clearance(robot_cpu, scene, world, planned) > 0
     labels = [s.label for s in planned.steps]
     assert labels == ["approach", "descend", "grasp", "lift", "carry", "lower", "release", "retreat"]

@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from tiptop_warp.observation import Observation
@@ -40,6 +42,22 @@ def hull_volume(spec: ObjectSpec) -> float:
         mesh.apply_scale(np.asarray(spec.mesh_scale))
         return float(mesh.convex_hull.volume)
     return float(np.prod(spec.size))
+
+
+def settled_scene(scene: SceneSpec, poses: dict, q) -> SceneSpec:
+    """The true scene once settled: each object turned about z and moved in x, y to where `poses` (name ->
+    world_from_object, read from the simulator) has it, keeping its declared height and tilt (it rests as
+    declared); the arm at `q` [rad]. The oracle `known` mode perceives."""
+    objects = []
+    for spec in scene.objects:
+        T0, T = spec.world_from_object, poses[spec.name]
+        turn = np.arctan2(T[1, 0], T[0, 0]) - np.arctan2(T0[1, 0], T0[0, 0])
+        c, s = np.cos(turn), np.sin(turn)
+        pose = T0.copy()
+        pose[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ T0[:3, :3]
+        pose[:2, 3] = T[:2, 3]
+        objects.append(dataclasses.replace(spec, world_from_object=pose))
+    return dataclasses.replace(scene, objects=tuple(objects), robot_q0=np.asarray(q, float))
 
 
 def known_scene(truth: SceneSpec, observation: Observation | None = None) -> SceneModel:

@@ -47,13 +47,15 @@ MODES = ("stereo", "depth", "segmented", "known")
 class PerceptionReport:
     """How perception went: the mode, wall time per stage [s] (in the order they ran), and, where the observation
     carries ground truth, quality figures (depth error, per-object match / IoU / centre error / volume ratio, true
-    objects missed)."""
+    objects missed); camera_offset: (metres, radians) between the observation's camera pose and FK(q0) @
+    ee_from_cam, which perception uses."""
 
     mode: str
     timings: dict = dataclasses.field(default_factory=dict)
     depth: dict = dataclasses.field(default_factory=dict)
     objects: list = dataclasses.field(default_factory=list)
     missed: list = dataclasses.field(default_factory=list)
+    camera_offset: tuple = ()
 
     @property
     def total_seconds(self) -> float:
@@ -67,7 +69,7 @@ class PerceptionReport:
     def to_dict(self) -> dict:
         return {"mode": self.mode, "timings_s": dict(self.timings), "total_s": self.total_seconds,
                 "depth": dict(self.depth), "objects": [dataclasses.asdict(q) for q in self.objects],
-                "missed": list(self.missed)}
+                "missed": list(self.missed), "camera_offset_m_rad": list(self.camera_offset)}
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -122,6 +124,7 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
     depth = stereo_depth(obs, config.stereo) if mode == "stereo" else ground_truth_depth(obs)
     clock.lap("depth")
     robot = _load_robot(robot, config)
+    obs = _camera_from_fk(obs, robot, report)
     cloud = point_cloud(obs, depth, config.cloud, _robot_spheres(robot, obs, config))
     clock.lap("point cloud")
     table = fit_table(cloud, config.table)
@@ -190,6 +193,17 @@ def _load_robot(robot, config: PerceptionConfig):
 
         robot = load_robot(config.robot)
     return robot
+
+
+def _camera_from_fk(obs: Observation, robot, report: PerceptionReport) -> Observation:
+    """`obs` with world_from_cam = FK(q0) @ ee_from_cam of the robot's own model (as a real robot knows where its
+    camera is); the report keeps how far the observation's own pose was from it [m, rad]."""
+    mount = robot.config.camera
+    T = robot.fk(obs.q0, check_limits=False)[0][robot.link_names.index(mount.ee_link)] @ mount.ee_from_cam
+    R = T[:3, :3].T @ obs.world_from_cam[:3, :3]
+    report.camera_offset = (float(np.linalg.norm(T[:3, 3] - obs.world_from_cam[:3, 3])),
+                            float(np.arccos(np.clip(0.5 * (np.trace(R) - 1.0), -1.0, 1.0))))
+    return dataclasses.replace(obs, world_from_cam=T)
 
 
 def _robot_spheres(robot, obs: Observation, config: PerceptionConfig):

@@ -15,12 +15,16 @@ import dataclasses
 import numpy as np
 
 from tiptop_warp.errors import TiptopError
+from tiptop_warp.planning.tamp.goal import GoalError
+from tiptop_warp.planning.tamp.scene_model import obstacles
 from tiptop_warp.planning.timing import time_parameterize
-from tiptop_warp.planning.world import PlanningWorld, SphereSet
+from tiptop_warp.planning.world import PlanningWorld, SphereSet, box_spheres
 from tiptop_warp.robot import Robot
-from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
+from tiptop_warp.scene import ObjectSpec, SceneSpec
+from tiptop_warp.types import GoalAtom, GripperStep, Plan, TrajectoryStep
 
 TOP_DOWN = np.diag([1.0, -1.0, -1.0])  # TCP z axis pointing down, fingers closing along world y
+PLACE_CLEARANCE = 0.005  # [m] gap between the object's bottom and the support when the gripper opens
 
 
 class UnreachableError(TiptopError):
@@ -161,3 +165,63 @@ def pick_and_place_plan(robot: Robot, q0, grasp: np.ndarray, place: np.ndarray,
     p.gripper("open", "release")
     p.line(place, s.approach, "retreat", ignore=support)
     return Plan(np.asarray(q0, dtype=float), tuple(p.steps))
+
+
+# ---------------------------------------------------------------- the baseline over a scene
+def grasp_pose(spec: ObjectSpec, world_from_object: np.ndarray, max_opening: float) -> np.ndarray:
+    """Top-down TCP pose at the object's centre (it at `world_from_object`), fingers closing across its
+    narrower horizontal side."""
+    T = world_from_object
+    lo, hi = spec.local_bounds()
+    width_x, width_y = hi[0] - lo[0], hi[1] - lo[1]
+    yaw = np.arctan2(T[1, 0], T[0, 0])
+    if width_x < width_y:  # close along the object's x: turn the fingers by 90 degrees
+        yaw += np.pi / 2
+    if min(width_x, width_y) >= max_opening:
+        raise GoalError(f"{spec.name!r} is {min(width_x, width_y) * 100:.1f} cm across its narrow side: wider than "
+                        f"the gripper's {max_opening * 100:.0f} cm opening")
+    yaw = (yaw + np.pi / 2) % np.pi - np.pi / 2  # the grasp is symmetric: keep the wrist turn small
+    return top_down_tcp((T @ np.append(0.5 * (lo + hi), 1.0))[:3], yaw)
+
+
+def place_pose(scene: SceneSpec, poses: dict, obj: str, support: str, grasp: np.ndarray) -> np.ndarray:
+    """TCP pose that releases `obj` (held at its centre) just above the centre of `support`'s top face, the
+    objects at `poses` (name -> world_from_object)."""
+    if support == "table":
+        top, xy = scene.table.top_z, poses[obj][:2, 3]
+    else:
+        T = poses[support]
+        top = float((T @ np.array([0, 0, scene.object(support).support().z, 1.0]))[2])
+        xy = T[:2, 3]
+    below = -scene.object(obj).local_bounds()[0][2]
+    yaw = np.arctan2(grasp[1, 0], grasp[0, 0])
+    return top_down_tcp([xy[0], xy[1], top + below + PLACE_CLEARANCE], yaw)
+
+
+def held_spheres(spec: ObjectSpec, world_from_object: np.ndarray, grasp: np.ndarray) -> SphereSet:
+    """The object as spheres in the TCP frame at the grasp (its bounding box, covered)."""
+    lo, hi = spec.local_bounds()
+    centre = np.eye(4)
+    centre[:3, 3] = 0.5 * (lo + hi)
+    return box_spheres(spec.name, hi - lo, np.linalg.solve(grasp, world_from_object @ centre))
+
+
+def scripted_plan(robot: Robot, scene: SceneSpec, q0, goal: tuple[GoalAtom, ...],
+                  settings: PickPlaceSettings = PickPlaceSettings(), *, collision_free: bool = True) -> Plan:
+    """One top-down pick-and-place per goal atom from the scene's object poses (perceived, or known), chained;
+    with `collision_free`, the free-space moves avoid the table and the other objects (where earlier atoms put
+    them) and carry the object."""
+    q, steps = np.asarray(q0, dtype=float), []
+    poses = {o.name: o.world_from_object for o in scene.objects}
+    for atom in goal:
+        spec = scene.object(atom.obj)
+        grasp = grasp_pose(spec, poses[atom.obj], robot.config.gripper_max_opening)
+        place = place_pose(scene, poses, atom.obj, atom.support, grasp)
+        world = obstacles(scene, poses) if collision_free else None
+        held = held_spheres(spec, poses[atom.obj], grasp) if collision_free else None
+        support = () if atom.support == "table" else (atom.support,)
+        sub = pick_and_place_plan(robot, q, grasp, place, settings, world=world, held=held, support=support)
+        steps.extend(sub.steps)
+        q = sub.trajectories[-1].positions[-1]
+        poses[atom.obj] = place @ np.linalg.solve(grasp, poses[atom.obj])  # where the release leaves it
+    return Plan(np.asarray(q0, dtype=float), tuple(steps))
