@@ -99,7 +99,7 @@ def print_perception(rep: dict) -> None:
 
 def _perceive(args) -> int:
     from tiptop_warp.errors import TiptopError
-    from tiptop_warp.perception.grounding.grounder import ground
+    from tiptop_warp.perception.grounding import ground_instruction
     from tiptop_warp.perception.perceive import perceive_scene
     from tiptop_warp.robot import load_robot
     from tiptop_warp.scenario import load_scenario
@@ -115,7 +115,7 @@ def _perceive(args) -> int:
     instruction = obs.instruction if args.instruction is None else args.instruction
     error = ""
     try:
-        grounding = ground(instruction, {o.name: o.attributes for o in perception.scene.objects})
+        grounding = ground_instruction(instruction, {o.name: o.attributes for o in perception.scene.objects})
         perception = dataclasses.replace(perception, grounding=grounding)
     except TiptopError as e:
         error = str(e)

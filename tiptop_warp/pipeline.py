@@ -112,12 +112,12 @@ def perceive_world(scene: SceneSpec, world: SimWorld, robot: Robot, mode: str, i
 def ground_goal(perception: Perception, instruction: str | None, atoms: tuple[GoalAtom, ...]):
     """The goal over the perceived objects: grounded from `instruction`, or (no instruction) the expected `atoms`
     carried over to the perceived objects matching their objects. Returns (perceived atoms, in true names)."""
-    from tiptop_warp.perception.grounding.grounder import ground
+    from tiptop_warp.perception.grounding import ground_instruction
     from tiptop_warp.perception.quality import in_true_names
 
     matches = perception.report.matches if perception.report.mode != "known" else {n: n for n in perception.scene.names}
     if instruction:
-        grounded = ground(instruction, {o.name: o.attributes for o in perception.scene.objects}).atoms
+        grounded = ground_instruction(instruction, {o.name: o.attributes for o in perception.scene.objects}).atoms
     else:
         by_truth = {}
         for name, true in matches.items():

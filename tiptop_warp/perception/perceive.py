@@ -21,8 +21,9 @@ from tiptop_warp.perception.cloud import point_cloud
 from tiptop_warp.perception.config import PerceptionConfig
 from tiptop_warp.perception.depth import ground_truth_depth, stereo_depth
 from tiptop_warp.perception.grasps import grasp_objects
+from tiptop_warp.perception.grounding import ground_instruction
 from tiptop_warp.perception.grounding.attributes import describe
-from tiptop_warp.perception.grounding.grounder import Grounding, ground
+from tiptop_warp.perception.grounding.grounder import Grounding
 from tiptop_warp.perception.known import known_scene
 from tiptop_warp.perception.scene_model import (
     PerceivedObject,
@@ -155,7 +156,8 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
 
 def perceive(obs: Observation, *, instruction: str | None = None, grounder=None, **options) -> Perception:
     """`perceive_scene`, then ground `instruction` (default obs.instruction) over the perceived objects with
-    `grounder(instruction, {name: Attributes}) -> Grounding` (default: the rule-based `grounder.ground`).
+    `grounder(instruction, {name: Attributes}) -> Grounding` (default: `grounding.ground_instruction`, the
+    rule-based grounder unless an LLM endpoint is configured in the environment).
 
     Raises:
         GroundingError subclasses: a referent matched nothing or several objects (the message names the words).
@@ -163,7 +165,7 @@ def perceive(obs: Observation, *, instruction: str | None = None, grounder=None,
     out = perceive_scene(obs, **options)
     t = time.perf_counter()
     text = obs.instruction if instruction is None else instruction
-    grounding = (grounder or ground)(text, {o.name: o.attributes for o in out.scene.objects})
+    grounding = (grounder or ground_instruction)(text, {o.name: o.attributes for o in out.scene.objects})
     out.report.timings["grounding"] = time.perf_counter() - t
     return dataclasses.replace(out, grounding=grounding)
 
