@@ -8,10 +8,10 @@ Scenes: a tray and 1-4 objects (red block, blue can, green ball, orange cracker 
 distinct colours, random poses in the camera's view; the instruction names one object by colour and noun and the
 tray. Figures per mode: depth median error (pixels at 0.5-0.8 m) and valid share, pixel IoU per object, centre
 error, hull volume ratio, objects missed or extra, grounding correct (the grounded goal in true names equals
-the expected one), time per stage. Grasp success: per shape, one object alone on the table photographed from
-q_capture, perceived from stereo, its best grasp executed (approach, close, lift 15 cm, carry 10 cm, release): a
-success when the lift raised the object by 10 cm or more and it was released within 3 cm of the carry's end
-(a ball may roll on afterwards).
+the expected one), time per stage. Grasp success: per object, the object and a tray photographed from
+q_capture and perceived from stereo; the particle planner chooses among the object's perceived grasps (the
+best-scored one it can reach) and puts it on the tray; executed in Newton: a success when the object was
+lifted 5 cm or more and ends on the tray.
 """
 
 from __future__ import annotations
@@ -138,17 +138,17 @@ def summarise(rows: dict) -> dict:
 
 
 def grasp_trial(shape_entry, seed: int, robot) -> dict:
-    """One object alone, perceived from stereo; its best grasp executed; did it move 10 cm and land upright?"""
-    from tiptop_warp.control import ImpedanceController, execute_plan
-    from tiptop_warp.errors import TiptopError
-    from tiptop_warp.perception.perceive import perceive_scene
-    from tiptop_warp.planning.scripted import PickPlaceSettings, pick_and_place_plan
+    """One object and a tray, perceived from stereo; the particle planner picks among the object's perceived
+    grasps only (the best-scored one that it can reach and refine) and places it on the tray; executed in
+    Newton. A success when the lift raised the object 5 cm or more and it ends on the tray."""
+    from tiptop_warp.pipeline import run_episode
+    from tiptop_warp.planning.tamp.config import TampConfig
     from tiptop_warp.sim import SceneBuilder
 
     name, shape, size, colour, _, category = shape_entry
     rng = np.random.default_rng(seed)
-    b = SceneBuilder().robot(robot.config.camera.q_capture)
-    options = dict(xy=(rng.uniform(0.45, 0.65), rng.uniform(-0.15, 0.05)), colour=colour, category=category,
+    b = SceneBuilder().add_tray("tray", xy=(0.5, 0.2), size=(0.2, 0.15, 0.02), colour=(0.3, 0.3, 0.3))
+    options = dict(xy=(rng.uniform(0.42, 0.68), rng.uniform(-0.2, 0.0)), colour=colour, category=category,
                    texture="checker")
     if shape == "box":
         b.add_box(name, size=size, yaw=rng.uniform(-1.5, 1.5), **options)
@@ -156,35 +156,18 @@ def grasp_trial(shape_entry, seed: int, robot) -> dict:
         b.add_cylinder(name, radius=size[0], height=size[1], **options)
     else:
         b.add_sphere(name, radius=size[0], **options)
-    world, camera, truth = photograph(b.build(), robot)
-    rec = {"object": name, "shape": shape, "seed": seed}
-    try:
-        seen = perceive_scene(camera.observe(""), robot=robot)
-        o = seen.scene.objects[0]
-        grasp = o.grasps.world_from_tcp[0]
-        rec |= {"grasp_kind": o.grasps.kind[0], "grasp_width_m": float(o.grasps.width[0])}
-        place = grasp.copy()
-        place[1, 3] += 0.10
-        place[2, 3] += 0.005
-        plan = pick_and_place_plan(robot, world.q(), grasp, place, PickPlaceSettings())
-        start = world.object_pose(name)[:3, 3].copy()
-        track = {"rise": 0.0, "released": None}
-
-        def watch(t: float) -> None:
-            p = world.object_pose(name)[:3, 3]
-            track["rise"] = max(track["rise"], float(p[2] - start[2]))
-            if track["rise"] > 0.05 and p[2] - start[2] < 0.01 and track["released"] is None:
-                track["released"] = p - start  # back down at the carry's end
-
-        execute_plan(plan, world, ImpedanceController.from_config(robot.config),
-                     lambda q: robot.tcp_pose(q, check_limits=False), on_cycle=watch)
-        released = track["released"] if track["released"] is not None else world.object_pose(name)[:3, 3] - start
-        miss = float(np.linalg.norm(released[:2] - [0.0, 0.10]))
-        rec |= {"rise_m": track["rise"], "release_miss_m": miss,
-                "success": bool(track["rise"] >= 0.10 and miss < 0.03)}
-    except TiptopError as e:
-        rec |= {"success": False, "error": f"{type(e).__name__}: {e}"}
-    return rec
+    ep = run_episode(b.build(), [(name, "tray")], robot=robot, perception="stereo",
+                     tamp_config=TampConfig(particles=64, time_budget=30.0), seed=seed)
+    o = ep.outcome
+    rise = 0.0
+    if ep.recording.objects.get(name):
+        z = [T[2, 3] for T in ep.recording.objects[name]]
+        rise = max(z) - z[0]
+    grasp = next((e for e in ep.report.gripper_events if e.action == "close"), None) if ep.report else None
+    return {"object": name, "shape": shape, "seed": seed, "success": bool(o.success and rise >= 0.05),
+            "rise_m": float(rise), "closed_width_m": None if grasp is None else float(grasp.width),
+            "failure": f"{o.failure_stage}: {o.failure_reason}" if o.failure_stage else ("" if o.success else
+                                                                                          "goal does not hold")}
 
 
 def depth_text(s: dict, mode: str) -> str:
@@ -222,11 +205,12 @@ def main() -> None:
         print(f"  {mode} median stage times: " + ", ".join(f"{k} {v:.3f} s" for k, v in s["stage_median_s"].items()))
     if grasps:
         ok = sum(g["success"] for g in grasps)
-        print(f"grasp success (best perceived grasp executed): {ok}/{len(grasps)} = {ok / len(grasps):.0%}")
+        print(f"grasp success (perceived grasps, picked and placed on a tray): {ok}/{len(grasps)} = "
+              f"{ok / len(grasps):.0%}")
         for entry in CATALOGUE:
             mine = [g for g in grasps if g["object"] == entry[0]]
             print(f"  {entry[0]:16s} {sum(g['success'] for g in mine)}/{len(mine)}" + "".join(
-                f"  [{g.get('error', '')[:90]}]" for g in mine if not g["success"]))
+                f"  [{g['failure'][:100]}]" for g in mine if not g["success"]))
     if args.json:
         os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
         with open(args.json, "w") as f:

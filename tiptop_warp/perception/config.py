@@ -14,7 +14,9 @@ from tiptop_warp.perception.table import TableConfig
 
 @dataclasses.dataclass(frozen=True)
 class PerceptionConfig:
-    """Stage settings (see each stage's config) and the robot whose own pixels are masked out."""
+    """Stage settings (see each stage's config), the robot whose own pixels are masked out, and support_margin
+    [m]: how much narrower a perceived container is made a side in the planner's model
+    (scene_model.spec_from_fit), about the outline growth of stereo's block matching at 0.6-0.9 m."""
 
     stereo: StereoConfig = StereoConfig()
     cloud: CloudConfig = CloudConfig()
@@ -23,3 +25,4 @@ class PerceptionConfig:
     shape: ShapeConfig = ShapeConfig()
     grasps: GraspConfig = GraspConfig()
     robot: str = "franka_panda"
+    support_margin: float = 0.008

@@ -34,12 +34,13 @@ from tiptop_warp.perception.scene_model import (
     table_spec,
     unique_names,
 )
-from tiptop_warp.perception.segment import segment_objects, segments_from_instances
+from tiptop_warp.perception.segment import normalised_lab, segment_objects, segments_from_instances
 from tiptop_warp.perception.shapes import fit_shape
 from tiptop_warp.perception.table import fit_table
-from tiptop_warp.perception.types import DepthImage, PointCloud, TablePlane
+from tiptop_warp.perception.types import DepthImage, PointCloud, Segment, TablePlane
 from tiptop_warp.robot.gripper import GripperModel
 from tiptop_warp.scene import SceneSpec
+from tiptop_warp.scene import geometry as geo
 
 MODES = ("stereo", "depth", "segmented", "known")
 
@@ -133,13 +134,14 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
     segments = (segments_from_instances(obs, cloud) if mode == "segmented"
                 else segment_objects(cloud, table, config.segment))
     clock.lap("segmentation")
-    fits = [fit_shape(s, table, config.shape) for s in segments]
+    segments, fits = _merged(cloud, segments, table, config)
     clock.lap("shapes")
     attributes = [describe(s.cloud.points, s.cloud.colours, f.kind, f.container, *_geometry(f)) for s, f in
                   zip(segments, fits)]
     names = unique_names([a.describe().replace(" ", "_") for a in attributes])
     clock.lap("attributes")
-    specs = separate([spec_from_fit(n, f, a, table.height) for n, f, a in zip(names, fits, attributes)])
+    specs = separate([spec_from_fit(n, f, a, table.height, config.support_margin)
+                      for n, f, a in zip(names, fits, attributes)])
     robot = _load_robot(robot, config)
     grasps = grasp_objects([seg.cloud.points for seg in segments], table, GripperModel.from_robot(robot),
                            config.grasps)
@@ -152,6 +154,51 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
     scene.scene_spec()  # SceneModelError now if the layout is inconsistent
     clock.lap("scene model")
     return _measured(Perception(scene, report, depth=depth, cloud=cloud, table=table), obs, truth)
+
+
+MERGE_DEPTH = 0.01  # [m] two fits interpenetrating deeper than this are one object seen as two segments
+
+
+def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, config: PerceptionConfig):
+    """Fit every segment; of two segments whose fitted boxes interpenetrate by more than MERGE_DEPTH, a
+    table-coloured one beside one that is not is the other's margin (the table texture block matching drags to
+    an object's depth) and is dropped; otherwise they are one object whose faces the colour criterion split (a
+    lit top, a shaded side), merged and fitted again."""
+    fits = [fit_shape(s, table, config.shape) for s in segments]
+    table_lab = np.median(normalised_lab(cloud.colours[table.inliers]), axis=0)
+
+    def table_coloured(seg: Segment) -> bool:
+        lab = np.median(normalised_lab(seg.cloud.colours), axis=0)
+        return bool(np.linalg.norm(lab - table_lab) < config.segment.colour_threshold)
+
+    while len(segments) > 1:
+        boxes = [geo.OrientedBox(f.world_from_object[:3, 3], f.world_from_object[:3, :3], 0.5 * _box_size(f))
+                 for f in fits]
+        depth, i, j = max((geo.overlap_depth(boxes[i], boxes[j]), i, j) for i in range(len(boxes))
+                          for j in range(i + 1, len(boxes)))
+        if depth <= MERGE_DEPTH:
+            break
+        plain = (table_coloured(segments[i]), table_coloured(segments[j]))
+        if plain[0] != plain[1]:  # drop the margin
+            keep = j if plain[0] else i
+            segments = [s for k, s in enumerate(segments) if k not in (i, j) or k == keep]
+            fits = [f for k, f in enumerate(fits) if k not in (i, j) or k == keep]
+            continue
+        index = np.union1d(segments[i].index, segments[j].index)
+        merged = Segment(cloud.subset(index), index)
+        segments = [s for k, s in enumerate(segments) if k not in (i, j)] + [merged]
+        fits = [f for k, f in enumerate(fits) if k not in (i, j)] + [fit_shape(merged, table, config.shape)]
+    order = sorted(range(len(segments)), key=lambda k: tuple(segments[k].cloud.points.mean(axis=0)[:2]))
+    return [segments[k] for k in order], [fits[k] for k in order]
+
+
+def _box_size(fit) -> np.ndarray:
+    """Full extents (x, y, z) [m] of a fit's bounding box in its frame."""
+    if fit.kind == "cylinder":
+        return np.array([2 * fit.size[0], 2 * fit.size[0], fit.size[1]])
+    if fit.kind == "sphere":
+        return np.full(3, 2 * fit.size[0])
+    return np.asarray(fit.size[:3], float)
 
 
 def perceive(obs: Observation, *, instruction: str | None = None, grounder=None, **options) -> Perception:

@@ -95,9 +95,12 @@ def spec_centre(spec: ObjectSpec) -> np.ndarray:
 
 
 # ---------------------------------------------------------------- from fits to the planner's specs
-def spec_from_fit(name: str, fit: ShapeFit, attributes: Attributes, table_top: float) -> ObjectSpec:
+def spec_from_fit(name: str, fit: ShapeFit, attributes: Attributes, table_top: float,
+                  support_margin: float = 0.0) -> ObjectSpec:
     """The planner's ObjectSpec of a fitted object: resting on the table top (its bottom at `table_top` [m]),
-    a tray when it is a flat container, a box / cylinder / sphere as fitted, otherwise its hull as a mesh."""
+    a tray when it is a flat container (narrowed by `support_margin` [m] a side: stereo widens an object's
+    outline by the table texture it drags along, and a placement planned near the rim of a too-wide tray lands
+    on the real rim), a box / cylinder / sphere as fitted, otherwise its hull as a mesh."""
     T = np.array(fit.world_from_object, dtype=float)
     options = dict(mass=PERCEIVED_MASS, colour=tuple(float(c) for c in attributes.rgb),
                    category=attributes.category or attributes.describe().split(" ", 1)[1])
@@ -108,7 +111,8 @@ def spec_from_fit(name: str, fit: ShapeFit, attributes: Attributes, table_top: f
         return dataclasses.replace(spec, world_from_object=T)
     size = tuple(float(s) for s in fit.size)
     if fit.container and fit.kind == "box":
-        shape, size = "tray", (max(size[0], 2 * TRAY_WALL + 0.002), max(size[1], 2 * TRAY_WALL + 0.002),
+        inner = 2 * TRAY_WALL + 0.002
+        shape, size = "tray", (max(size[0] - 2 * support_margin, inner), max(size[1] - 2 * support_margin, inner),
                                max(size[2], TRAY_WALL + 0.002))
         options |= dict(static=True, is_container=True)
     else:
