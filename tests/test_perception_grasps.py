@@ -106,7 +106,8 @@ def _box_sdf(p, centre, size, yaw):
 
 def test_top_grasps_on_box_cylinder_sphere(gripper):
     """On a yawed 5 x 4 x 6 cm box, a 2.5 cm radius cylinder and a 2.5 cm radius ball standing near each other,
-    each object's best grasp is a top grasp closing horizontally across it: width within 5 mm of the solid's
+    each object's best grasp is a top grasp closing horizontally across it, scored no higher than its distance
+    from the object's middle allows: width within 5 mm of the solid's
     extent along the closing axis (box: |y.u| a + |y.v| b; cylinder, ball: the diameter, with the TCP within
     8 mm of the axis), both pads within 5 mm of the solid's surface, and no gripper sphere below the table or into any
     object's observed points by more than the clearance."""
@@ -129,9 +130,14 @@ def test_top_grasps_on_box_cylinder_sphere(gripper):
     checks = [(lambda p: _box_sdf(p, box_c, size, yaw), lambda y: np.abs(y[:2] @ R) @ size[:2], None),
               (cyl_sdf, lambda y: 0.05, cyl_c), (lambda p: np.linalg.norm(p - ball_c, axis=1) - 0.025,
                                                  lambda y: 0.05, ball_c[:2])]
-    for grasps, (sdf, true_width, axis) in zip(out, checks):
+    middles = [np.array([*box_c[:2], TABLE_Z + 0.03]), np.array([*cyl_c, TABLE_Z + 0.04]), ball_c]
+    for grasps, (sdf, true_width, axis), middle in zip(out, checks, middles):
         assert len(grasps) >= 3 and grasps.kind[0] == "top"
         assert np.all(np.diff(grasps.score) <= 0) and (grasps.score > 0).all() and (grasps.score <= 1).all()
+        # the score carries the centre factor: never above exp(-r^2 / 2 s^2), r the TCP's distance from the
+        # solid's middle (the points' middle is within a few mm of it: 5 mm of slack)
+        r = np.maximum(np.linalg.norm(grasps.world_from_tcp[:, :3, 3] - middle, axis=1) - 0.005, 0.0)
+        assert np.all(grasps.score <= np.exp(-0.5 * (r / cfg.centre_scale) ** 2) + 1e-9)
         T = grasps.world_from_tcp[0]
         _check_grasp(T, grasps.width[0], scene, gripper, cfg.clearance, sdf, true_width)
         if axis is not None:  # the closing line passes within 8 mm of the axis (one-sided points: chords off it)

@@ -7,10 +7,11 @@ xy bounding-box centre at half its height). The kernels of tiptop_warp.kernels.g
 pairs (friction coefficient `mu`, width <= the opening) and turn each pair and approach angle into a TCP pose
 (TCP +y the closing axis, +z the approach, chosen perpendicular to the closing axis nearest straight down and
 turned by `approach_angles` about it; the TCP pushed along the approach until the pads are `depth` into the
-object, fingertips `clearance` above the table), scored antipodality x depth x top-down preference in (0, 1]
-(see the kernel module). A candidate survives when no gripper sphere penetrates the table or any object's points
-by more than `clearance`; near-duplicates (within 1 cm and 15 degrees of a better one) are dropped, the best
-`max_grasps` kept, best first. Kind "top" when the approach is within 30 degrees of straight down, else "side".
+object, fingertips `clearance` above the table), scored antipodality x depth x top-down preference (see the
+kernel module) x closeness of the TCP to the object's middle, in (0, 1]. A candidate survives when no gripper
+sphere penetrates the table or any object's points by more than `clearance`; near-duplicates (within 1 cm and
+15 degrees of a better one) are dropped, the best `max_grasps` kept, best first. Kind "top" when the approach is
+within 30 degrees of straight down, else "side".
 
 Every grasp is assigned to the object whose points are nearest its pads' middles (mean of the two distances); one
 farther than `assign_distance` from every point of its object is dropped. An object left with none gets the
@@ -49,6 +50,9 @@ class GraspConfig:
             beside the object [m]; voxel: thinning cube [m]; neighbours: PCA neighbourhood size.
         max_grasps: kept per object; assign_distance: farthest [m] a grasp's pads may be from its object's points;
         fallback_score: score of the top-down fallback; extend_down: add the outline columns; seed.
+        centre_scale: [m] scores are multiplied by exp(-0.5 (r / centre_scale)^2), r the TCP's distance from the
+            object's middle: a grasp near the centre of mass holds against the carry's accelerations (a can
+            held by its top 2 cm turns out of the pads when the arm swings).
     """
 
     candidates: int = 192
@@ -64,6 +68,7 @@ class GraspConfig:
     max_grasps: int = 32
     assign_distance: float = 0.01
     fallback_score: float = 0.1
+    centre_scale: float = 0.05
     extend_down: bool = True
     seed: int = 0
 
@@ -71,7 +76,7 @@ class GraspConfig:
         for name in ("candidates", "max_grasps", "neighbours"):
             if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
                 raise InputError(f"GraspConfig.{name} must be a positive int, got {getattr(self, name)!r}")
-        for name in ("mu", "max_width", "depth", "voxel", "assign_distance", "fallback_score"):
+        for name in ("mu", "max_width", "depth", "voxel", "assign_distance", "fallback_score", "centre_scale"):
             if not np.isfinite(getattr(self, name)) or getattr(self, name) <= 0:
                 raise InputError(f"GraspConfig.{name} must be positive, got {getattr(self, name)}")
         if not 0 <= self.min_width < self.max_width or self.clearance < 0 or self.fallback_score > 1:
@@ -128,6 +133,15 @@ def surface_points(points: np.ndarray, table: TablePlane, config: GraspConfig) -
     return thin(p, config.voxel)
 
 
+def object_middle(points: np.ndarray, table: TablePlane) -> np.ndarray:
+    """The object's middle [m] (3,): its xy bounding-box centre over the table at half its height (near its
+    centre of mass for an upright solid)."""
+    local = to_table(np.asarray(points, float), table)
+    mid_local = np.array([*(0.5 * (local[:, :2].min(0) + local[:, :2].max(0))), 0.5 * local[:, 2].max()])
+    T = world_from_table(table)
+    return T[:3, :3] @ mid_local + T[:3, 3]
+
+
 def estimate_normals(points: np.ndarray, table: TablePlane, neighbours: int = 12) -> np.ndarray:
     """Unit normals [N, 3] by PCA over each point's nearest neighbours, pointing away from the object's middle."""
     p = np.asarray(points, float)
@@ -137,11 +151,7 @@ def estimate_normals(points: np.ndarray, table: TablePlane, neighbours: int = 12
     d = nb - nb.mean(1, keepdims=True)
     _, vecs = np.linalg.eigh(np.einsum("nki,nkj->nij", d, d))
     n = vecs[:, :, 0]
-    local = to_table(p, table)
-    mid_local = np.array([*(0.5 * (local[:, :2].min(0) + local[:, :2].max(0))), 0.5 * local[:, 2].max()])
-    T = world_from_table(table)
-    mid = T[:3, :3] @ mid_local + T[:3, 3]
-    flip = np.einsum("ij,ij->i", n, p - mid) < 0
+    flip = np.einsum("ij,ij->i", n, p - object_middle(p, table)) < 0
     n[flip] *= -1
     return n
 
@@ -191,6 +201,8 @@ def object_candidates(points, normals, scene_points, table: TablePlane, gripper:
     clear = gk.gripper_clearance(T, struct, scene_points, table.normal, table.offset, device=device)
     free = clear >= -config.clearance
     T, width, score = T[free], width[free], score[free]
+    offset = np.linalg.norm(T[:, :3, 3] - object_middle(points, table), axis=1)
+    score = score * np.exp(-0.5 * (offset / config.centre_scale) ** 2)
     keep = _suppress(T, score, config.max_grasps)
     return T[keep], width[keep], score[keep]
 
