@@ -10,8 +10,8 @@ tray. Figures per mode: depth median error (pixels at 0.5-0.8 m) and valid share
 error, hull volume ratio, objects missed or extra, grounding correct (the grounded goal in true names equals
 the expected one), time per stage. Grasp success: per object, the object and a tray photographed from
 q_capture and perceived from stereo; the particle planner chooses among the object's perceived grasps (the
-best-scored one it can reach) and puts it on the tray; executed in Newton: a success when the object was
-lifted 5 cm or more and ends on the tray.
+best-scored one it can reach) and puts it on the tray; executed in Newton: a grasp success when the object was
+lifted 5 cm or more and still held when lowered over the tray; placed when it ends resting on the tray.
 """
 
 from __future__ import annotations
@@ -140,7 +140,8 @@ def summarise(rows: dict) -> dict:
 def grasp_trial(shape_entry, seed: int, robot) -> dict:
     """One object and a tray, perceived from stereo; the particle planner picks among the object's perceived
     grasps only (the best-scored one that it can reach and refine) and places it on the tray; executed in
-    Newton. A success when the lift raised the object 5 cm or more and it ends on the tray."""
+    Newton. A grasp success when the lift raised the object 5 cm or more and it was still in the hand (its centre
+    within 6 cm of the TCP) when the arm had lowered it over the tray; `placed` when it ends on the tray."""
     from tiptop_warp.pipeline import run_episode
     from tiptop_warp.planning.tamp.config import TampConfig
     from tiptop_warp.sim import SceneBuilder
@@ -159,13 +160,21 @@ def grasp_trial(shape_entry, seed: int, robot) -> dict:
     ep = run_episode(b.build(), [(name, "tray")], robot=robot, perception="stereo",
                      tamp_config=TampConfig(particles=64, time_budget=30.0), seed=seed)
     o = ep.outcome
-    rise = 0.0
+    rise, held = 0.0, False
     if ep.recording.objects.get(name):
         z = [T[2, 3] for T in ep.recording.objects[name]]
         rise = max(z) - z[0]
+        lower = [st for st in ep.plan.trajectories if st.label.startswith("lower")]
+        if lower:  # the frame where the arm is at the end of its lowering: is the object still between the pads?
+            q_end = lower[-1].positions[-1]
+            k = int(np.argmin([np.linalg.norm(q - q_end) for q in ep.recording.q]))
+            tcp = robot.tcp_pose(q_end, check_limits=False)[0][:3, 3]
+            held = bool(np.linalg.norm(ep.recording.objects[name][k][:3, 3] - tcp) < 0.06)
     grasp = next((e for e in ep.report.gripper_events if e.action == "close"), None) if ep.report else None
-    return {"object": name, "shape": shape, "seed": seed, "success": bool(o.success and rise >= 0.05),
-            "rise_m": float(rise), "closed_width_m": None if grasp is None else float(grasp.width),
+    final = ep.recording.objects[name][-1][:3, 3].tolist() if ep.recording.objects.get(name) else None
+    return {"object": name, "shape": shape, "seed": seed, "success": bool(rise >= 0.05 and held),
+            "placed": bool(o.success), "rise_m": float(rise), "held_at_release": held, "final_position_m": final,
+            "closed_width_m": None if grasp is None else float(grasp.width),
             "failure": f"{o.failure_stage}: {o.failure_reason}" if o.failure_stage else ("" if o.success else
                                                                                           "goal does not hold")}
 
@@ -204,13 +213,14 @@ def main() -> None:
     for mode, s in summary.items():
         print(f"  {mode} median stage times: " + ", ".join(f"{k} {v:.3f} s" for k, v in s["stage_median_s"].items()))
     if grasps:
-        ok = sum(g["success"] for g in grasps)
-        print(f"grasp success (perceived grasps, picked and placed on a tray): {ok}/{len(grasps)} = "
-              f"{ok / len(grasps):.0%}")
+        ok, placed = sum(g["success"] for g in grasps), sum(g["placed"] for g in grasps)
+        print(f"grasp success (perceived grasps: lifted and held to the tray): {ok}/{len(grasps)} = "
+              f"{ok / len(grasps):.0%}; placed on the tray {placed}/{len(grasps)}")
         for entry in CATALOGUE:
             mine = [g for g in grasps if g["object"] == entry[0]]
-            print(f"  {entry[0]:16s} {sum(g['success'] for g in mine)}/{len(mine)}" + "".join(
-                f"  [{g['failure'][:100]}]" for g in mine if not g["success"]))
+            print(f"  {entry[0]:16s} grasp {sum(g['success'] for g in mine)}/{len(mine)}, placed "
+                  f"{sum(g['placed'] for g in mine)}/{len(mine)}" + "".join(
+                      f"  [{g['failure'][:100]}]" for g in mine if not g["placed"]))
     if args.json:
         os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
         with open(args.json, "w") as f:

@@ -44,7 +44,8 @@ class GraspConfig:
     Attributes:
         candidates: antipodal pairs drawn per object; mu: friction coefficient of the cones.
         max_width: widest pair [m] (and the opening used); min_width: narrowest pair [m].
-        depth: how deep [m] the TCP (the pads' middles) goes behind the object's near surface.
+        depth: how deep [m] the TCP (the pads' middles) goes behind the object's near surface (2.5 cm: at 2 cm
+            below a stereo-seen top a 10 cm can held top-down slipped out of the pads in 2 of 3 carries).
         approach_angles: turns [rad] of the approach about the closing axis from the most downward one.
         clearance: how far [m] a gripper sphere may penetrate the table or points; min_grip: least finger length
             beside the object [m]; voxel: thinning cube [m]; neighbours: PCA neighbourhood size.
@@ -59,7 +60,7 @@ class GraspConfig:
     mu: float = 0.5
     max_width: float = 0.08
     min_width: float = 0.005
-    depth: float = 0.02
+    depth: float = 0.025
     approach_angles: tuple[float, ...] = (0.0, 0.5236, -0.5236, 1.0472, -1.0472)
     clearance: float = 0.002
     min_grip: float = 0.008
