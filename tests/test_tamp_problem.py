@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from tiptop_warp.planning.tamp.problem import (
+    GoalError,
     ProblemFileError,
     TampProblem,
     check_goal,
@@ -319,7 +320,7 @@ def test_check_goal_takes_pairs_and_atoms_and_is_the_pipelines():
     assert check_goal(scene, [("block", "tray"), GoalAtom("ball", "table")]) == (GoalAtom("block", "tray"),
                                                                                   GoalAtom("ball", "table"))
     assert pipeline.check_goal is check_goal
-    with pytest.raises(pipeline.GoalError, match="names unknown object 'x'") as info:
+    with pytest.raises(GoalError, match="names unknown object 'x'") as info:
         check_goal(scene, [("block", "tray"), ("x", "tray")])
     assert info.value.index == 1
 

@@ -42,7 +42,9 @@ class GraspConfig:
     """Options of `grasp_objects`.
 
     Attributes:
-        candidates: antipodal pairs drawn per object; mu: friction coefficient of the cones.
+        candidates: antipodal pairs drawn per object; mu: friction coefficient of the cones (0.3, narrower than
+            the simulated 1.0: with 0.5, pairs up to 27 degrees off a box's face normals closed on its edges and
+            the box turned out of the pads during a carry over a wall).
         max_width: widest pair [m] (and the opening used); min_width: narrowest pair [m].
         depth: how deep [m] the TCP (the pads' middles) goes behind the object's near surface (2.5 cm: at 2 cm
             below a stereo-seen top a 10 cm can held top-down slipped out of the pads in 2 of 3 carries).
@@ -57,7 +59,7 @@ class GraspConfig:
     """
 
     candidates: int = 192
-    mu: float = 0.5
+    mu: float = 0.3
     max_width: float = 0.08
     min_width: float = 0.005
     depth: float = 0.025
