@@ -54,9 +54,8 @@ def results(shot, robot_cpu):
 @pytest.mark.parametrize("mode", MODES)
 def test_every_object_is_found_where_it_is(results, shot, mode):
     """Each true object is matched by exactly one perceived object (the most-overlapped ground-truth instance);
-    pixel IoU >= 0.85 (the tray, whose floor is 6 mm above the table, within stereo's table noise: >= 0.75) and
-    centre error <= 1 cm against the true solid's bounding-box centre; the hull's volume is within a factor
-    0.5-1.6 of the true convex hull's."""
+    pixel IoU >= 0.85 and centre error <= 1 cm against the true solid's bounding-box centre; the hull's volume is
+    within a factor 0.5-1.6 of the true convex hull's."""
     out = results[mode]
     truth = shot[1]
     if mode == "known":
@@ -66,7 +65,7 @@ def test_every_object_is_found_where_it_is(results, shot, mode):
         return
     assert sorted(out.report.matches.values()) == sorted(truth.names) and not out.report.missed
     for q in out.report.objects:
-        assert q.iou >= (0.75 if q.truth == "tray" else 0.85), q
+        assert q.iou >= 0.85, q
         assert q.centre_error <= 0.01, q
         assert 0.5 <= q.volume_ratio <= 1.6, q
     shapes = {out.report.matches[o.name]: (o.attributes.shape, o.attributes.container, o.attributes.colour)

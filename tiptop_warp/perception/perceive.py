@@ -13,6 +13,7 @@ import dataclasses
 import time
 
 import numpy as np
+from scipy import ndimage
 
 from tiptop_warp.errors import InputError, short
 from tiptop_warp.observation import Observation
@@ -148,8 +149,9 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
     clock.lap("grasps")
     attributes = [dataclasses.replace(a, centre=tuple(float(c) for c in spec_centre(spec)))
                   for a, spec in zip(attributes, specs)]
-    objects = tuple(PerceivedObject(n, a, spec, s.cloud.points, s.cloud.pixels, f, g)
-                    for n, a, spec, s, f, g in zip(names, attributes, specs, segments, fits, grasps))
+    masks = _image_masks(segments, obs.height, obs.width)
+    objects = tuple(PerceivedObject(n, a, spec, s.cloud.points, m, f, g)
+                    for n, a, spec, s, m, f, g in zip(names, attributes, specs, segments, masks, fits, grasps))
     scene = SceneModel(table_spec(table, specs), objects, np.asarray(obs.q0, float))
     scene.scene_spec()  # SceneModelError now if the layout is inconsistent
     clock.lap("scene model")
@@ -190,6 +192,22 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
         fits = [f for k, f in enumerate(fits) if k not in (i, j)] + [fit_shape(merged, table, config.shape)]
     order = sorted(range(len(segments)), key=lambda k: tuple(segments[k].cloud.points.mean(axis=0)[:2]))
     return [segments[k] for k in order], [fits[k] for k in order]
+
+
+def _image_masks(segments: list[Segment], height: int, width: int) -> list[np.ndarray]:
+    """Each object's pixels in the left image: its points' pixels and the pixels they enclose that no other
+    object has (stretches of a tray's floor that depth noise put within the table's height, or where stereo
+    found no match), flat indices [N]."""
+    taken = np.zeros(height * width, bool)
+    for s in segments:
+        taken[s.cloud.pixels] = True
+    out = []
+    for s in segments:
+        mask = np.zeros(height * width, bool)
+        mask[s.cloud.pixels] = True
+        filled = ndimage.binary_fill_holes(ndimage.binary_closing(mask.reshape(height, width), np.ones((3, 3))))
+        out.append(np.union1d(s.cloud.pixels, np.flatnonzero(filled.ravel() & ~taken)))
+    return out
 
 
 def _box_size(fit) -> np.ndarray:
