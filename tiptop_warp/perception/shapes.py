@@ -22,7 +22,7 @@ Classification, all in the table frame (z = the plane's normal, height above the
   container: the median-height map (robust to depth noise) has a raised border and an interior whose median is
       lower than the rim by more than `container_depth`, and the rim height is below `container_flatness` times
       the narrower horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim
-      height), centred on its floor cells (stereo widens the outline unevenly, most on the near side).
+      height).
 """
 
 from __future__ import annotations
@@ -322,18 +322,6 @@ def footprint_area(h: np.ndarray, cell: float) -> float:
     return float(occ.sum() * cell ** 2 - 0.5 * edges * cell ** 2)
 
 
-def container_floor(h: np.ndarray, origin: np.ndarray, config: ShapeConfig) -> np.ndarray:
-    """Table-frame xy [m] of the centres of a container's floor cells (interior cells lower than the rim by more
-    than container_depth), [K, 2]."""
-    foot = np.isfinite(h)
-    interior = ndimage.binary_erosion(foot, iterations=max(1, int(np.ceil(0.012 / config.cell))))
-    if interior.sum() == 0:
-        return np.zeros((0, 2))
-    rim = np.percentile(h[foot & ~interior], 97.0)
-    i, j = np.nonzero(interior & (np.nan_to_num(h, nan=np.inf) < rim - config.container_depth))
-    return origin + (np.column_stack([i, j]) + 0.5) * config.cell
-
-
 def is_container(h: np.ndarray, cell: float, config: ShapeConfig) -> bool:
     """Whether a filled height map [nx, ny] has a raised border around a floor lower than the rim (see the module
     docstring); flatness is checked by the caller."""
@@ -391,17 +379,11 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
     for k in fill:
         if fill[k] < config.min_fill:
             fits[k] = (np.inf, *fits[k][1:])
-    median_map, median_origin = height_map(local, config.cell, "median")
+    median_map, _ = height_map(local, config.cell, "median")
     flat = top < config.container_flatness * min(box_size[:2])
     container = bool(flat and is_container(fill_footprint(median_map), config.cell, config))
     best = "box" if container else min(fits, key=lambda k: fits[k][0])
     rms, centre, yaw, size = fits[best]
-    if container:  # centred on its floor: stereo widens the outline unevenly (most on the near side), not the floor
-        floor = container_floor(fill_footprint(median_map), median_origin, config)
-        if len(floor) >= 6:
-            R = _rot2(yaw)
-            u = floor @ R
-            centre = np.array([*(R @ (0.5 * (u.min(0) + u.max(0)))), centre[2]])
     if not container and rms > config.fit_tolerance:
         best, rms = "other", min(box_rms, cyl_rms, sph_rms)
         R = _rot2(fits["box"][2])
