@@ -38,6 +38,18 @@ COLOUR_WORD = {"red_block": "red", "blue_can": "blue", "green_ball": "green", "o
                "yellow_block": "yellow", "purple_can": "purple"}
 
 
+def add_object(builder, entry, xy, yaw: float) -> None:
+    """Add a CATALOGUE entry to the SceneBuilder at xy [m] (a box turned by yaw [rad]), checker-textured."""
+    name, shape, size, colour, _, category = entry
+    options = dict(xy=xy, colour=colour, category=category, texture="checker")
+    if shape == "box":
+        builder.add_box(name, size=size, yaw=yaw, **options)
+    elif shape == "cylinder":
+        builder.add_cylinder(name, radius=size[0], height=size[1], **options)
+    else:
+        builder.add_sphere(name, radius=size[0], **options)
+
+
 def random_scene(seed: int, robot_q0):
     """(SceneSpec, instruction, expected goal) of a random scene."""
     from tiptop_warp.sim import SceneBuilder
@@ -59,13 +71,7 @@ def random_scene(seed: int, robot_q0):
         else:
             continue
         placed.append((xy, radius))
-        options = dict(xy=tuple(xy), colour=colour, category=category, texture="checker")
-        if shape == "box":
-            b.add_box(name, size=size, yaw=rng.uniform(-1.5, 1.5), **options)
-        elif shape == "cylinder":
-            b.add_cylinder(name, radius=size[0], height=size[1], **options)
-        else:
-            b.add_sphere(name, radius=size[0], **options)
+        add_object(b, CATALOGUE[k], tuple(xy), rng.uniform(-1.5, 1.5) if shape == "box" else 0.0)
         names.append(name)
     target = names[rng.integers(len(names))]
     noun = next(c[4] for c in CATALOGUE if c[0] == target)
@@ -146,17 +152,11 @@ def grasp_trial(shape_entry, seed: int, robot) -> dict:
     from tiptop_warp.planning.tamp.config import TampConfig
     from tiptop_warp.sim import SceneBuilder
 
-    name, shape, size, colour, _, category = shape_entry
+    name, shape = shape_entry[:2]
     rng = np.random.default_rng(seed)
     b = SceneBuilder().add_tray("tray", xy=(0.5, 0.2), size=(0.2, 0.15, 0.02), colour=(0.3, 0.3, 0.3))
-    options = dict(xy=(rng.uniform(0.42, 0.68), rng.uniform(-0.2, 0.0)), colour=colour, category=category,
-                   texture="checker")
-    if shape == "box":
-        b.add_box(name, size=size, yaw=rng.uniform(-1.5, 1.5), **options)
-    elif shape == "cylinder":
-        b.add_cylinder(name, radius=size[0], height=size[1], **options)
-    else:
-        b.add_sphere(name, radius=size[0], **options)
+    xy = (rng.uniform(0.42, 0.68), rng.uniform(-0.2, 0.0))
+    add_object(b, shape_entry, xy, rng.uniform(-1.5, 1.5) if shape == "box" else 0.0)
     ep = run_episode(b.build(), [(name, "tray")], robot=robot, perception="stereo",
                      tamp_config=TampConfig(particles=64, time_budget=30.0), seed=seed)
     o = ep.outcome

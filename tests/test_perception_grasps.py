@@ -18,10 +18,10 @@ from tiptop_warp.perception import grasps as G
 
 @pytest.fixture(scope="module")
 def gripper():
-    from tiptop_warp.planning.tamp.grasps import GripperModel
     from tiptop_warp.robot import load_robot
+    from tiptop_warp.robot.gripper import GripperModel
 
-    return G.GripperSpheres.of(GripperModel.from_robot(load_robot("franka_panda")))
+    return GripperModel.from_robot(load_robot("franka_panda"))
 
 
 def _struct(g, device="cpu"):

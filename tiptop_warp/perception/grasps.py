@@ -33,6 +33,7 @@ from tiptop_warp.errors import InputError
 from tiptop_warp.kernels import grasp_sampling as gk
 from tiptop_warp.perception.shapes import to_table, wall_points, world_from_table
 from tiptop_warp.perception.types import Grasps, TablePlane
+from tiptop_warp.robot.gripper import GripperModel
 
 TOP_ANGLE = np.radians(30.0)  # approach within this of straight down: a "top" grasp
 
@@ -84,40 +85,6 @@ class GraspConfig:
                 raise InputError(f"GraspConfig.{name} must be positive, got {getattr(self, name)}")
         if not 0 <= self.min_width < self.max_width or self.clearance < 0 or self.fallback_score > 1:
             raise InputError("GraspConfig: need 0 <= min_width < max_width, clearance >= 0, fallback_score <= 1")
-
-
-@dataclasses.dataclass(frozen=True)
-class GripperSpheres:
-    """The open gripper in the TCP frame, as perception needs it (planning's GripperModel has the same fields).
-
-    Attributes:
-        centres: sphere centres [m] [S, 3]; radii [m] [S]; max_opening [m]; finger_depth: how far the fingers
-            reach past the palm along +z [m].
-    """
-
-    centres: np.ndarray
-    radii: np.ndarray
-    max_opening: float
-    finger_depth: float
-
-    @classmethod
-    def of(cls, model) -> GripperSpheres:
-        """From any object with centres, radii, max_opening and finger_depth (e.g. planning's GripperModel)."""
-        return cls(np.asarray(model.centres, float), np.asarray(model.radii, float), float(model.max_opening),
-                   float(model.finger_depth))
-
-    @property
-    def tip(self) -> float:
-        return float(np.max(self.centres[:, 2] + self.radii))
-
-    @property
-    def palm_depth(self) -> float:
-        return self.finger_depth - self.tip
-
-    @property
-    def pad_half_width(self) -> float:
-        past_palm = self.centres[:, 2] + self.radii > -self.palm_depth + 1e-9
-        return float(np.max(np.abs(self.centres[past_palm, 0]) + self.radii[past_palm]))
 
 
 # ---------------------------------------------------------------------------- points and normals
@@ -182,7 +149,7 @@ def _suppress(T: np.ndarray, score: np.ndarray, keep_max: int) -> np.ndarray:
     return np.asarray(kept, int)
 
 
-def object_candidates(points, normals, scene_points, table: TablePlane, gripper: GripperSpheres, struct,
+def object_candidates(points, normals, scene_points, table: TablePlane, gripper: GripperModel, struct,
                       config: GraspConfig, seed: int, device="cpu"):
     """Collision-free antipodal grasps of one object: (world_from_tcp [G, 4, 4], width [G], score [G]), best
     first, near-duplicates removed."""
@@ -210,7 +177,7 @@ def object_candidates(points, normals, scene_points, table: TablePlane, gripper:
     return T[keep], width[keep], score[keep]
 
 
-def top_down_fallback(points, table: TablePlane, gripper: GripperSpheres, config: GraspConfig):
+def top_down_fallback(points, table: TablePlane, gripper: GripperModel, config: GraspConfig):
     """The fallback grasp of one object (module docstring): (world_from_tcp [1, 4, 4], width [1]) or None when the
     narrower side is wider than the opening."""
     local = to_table(points, table)
@@ -252,8 +219,8 @@ def grasp_objects(objects_points: Sequence[np.ndarray], table: TablePlane, gripp
 
     Args:
         objects_points: each object's observed world points [N_o, 3] [m].
-        table: the support plane. gripper: a GripperSpheres, or any object with centres [S, 3], radii [S],
-            max_opening and finger_depth in the TCP frame (planning's GripperModel.from_robot).
+        table: the support plane. gripper: the robot's GripperModel (hand and finger spheres in the TCP frame,
+            tiptop_warp.robot.gripper).
         config: options. normals: per object, unit outward normals of its points [N_o, 3]; given, the points are
             used as they are (no outline columns, no thinning). device: the Warp device of the kernels.
 
@@ -262,7 +229,9 @@ def grasp_objects(objects_points: Sequence[np.ndarray], table: TablePlane, gripp
     """
     if normals is not None and len(normals) != len(objects_points):
         raise InputError(f"{len(normals)} normal arrays for {len(objects_points)} objects")
-    g = gripper if isinstance(gripper, GripperSpheres) else GripperSpheres.of(gripper)
+    g = gripper
+    if not isinstance(g, GripperModel):
+        raise InputError(f"grasp_objects needs the robot's GripperModel, got {type(g).__name__}")
     struct = gk.make_gripper(g.centres, g.radii, tip=g.tip, palm_depth=g.palm_depth, pad_half_width=g.pad_half_width,
                              max_opening=g.max_opening, device=device)
     if normals is None:
