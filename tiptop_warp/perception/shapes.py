@@ -22,7 +22,8 @@ Classification, all in the table frame (z = the plane's normal, height above the
   container: the median-height map (robust to depth noise) has a raised border and an interior whose median is
       lower than the rim by more than `container_depth`, and the rim height is below `container_flatness` times
       the narrower horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim
-      height).
+      height); its box fitted again to the points of its footprint opened by a 1 cm disc (without the thin
+      streaks of table texture stereo drags to the rim's depth), its rim height from the median map's border.
 """
 
 from __future__ import annotations
@@ -322,6 +323,30 @@ def footprint_area(h: np.ndarray, cell: float) -> float:
     return float(occ.sum() * cell ** 2 - 0.5 * edges * cell ** 2)
 
 
+def opened_footprint_points(local: np.ndarray, h: np.ndarray, origin: np.ndarray, config: ShapeConfig,
+                            radius: float = 0.01) -> np.ndarray:
+    """The table-frame points [M, 3] whose height-map cell survives a morphological opening of the footprint by
+    a disc of `radius` [m]: the footprint less its protrusions thinner than 2 * radius."""
+    foot = np.isfinite(fill_footprint(h))
+    k = max(1, int(round(radius / config.cell)))
+    disc = np.hypot(*np.mgrid[-k:k + 1, -k:k + 1]) <= k
+    kept = ndimage.binary_opening(foot, structure=disc)
+    ij = np.floor((local[:, :2] - origin) / config.cell).astype(int)
+    inside = np.all((ij >= 0) & (ij < kept.shape), axis=1)
+    sel = np.zeros(len(local), bool)
+    sel[inside] = kept[ij[inside, 0], ij[inside, 1]]
+    return local[sel]
+
+
+def rim_height(h: np.ndarray, config: ShapeConfig) -> float:
+    """Height [m] of a container's rim: the 97th percentile of the median-height map's border ring (the ring
+    is wider than a wall: its top few cells are the rim)."""
+    foot = np.isfinite(h)
+    interior = ndimage.binary_erosion(foot, iterations=max(1, int(np.ceil(0.012 / config.cell))))
+    ring = foot & ~interior
+    return float(np.percentile(h[ring], 97.0)) if ring.any() else 0.0
+
+
 def is_container(h: np.ndarray, cell: float, config: ShapeConfig) -> bool:
     """Whether a filled height map [nx, ny] has a raised border around a floor lower than the rim (see the module
     docstring); flatness is checked by the caller."""
@@ -379,11 +404,19 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
     for k in fill:
         if fill[k] < config.min_fill:
             fits[k] = (np.inf, *fits[k][1:])
-    median_map, _ = height_map(local, config.cell, "median")
+    median_map, median_origin = height_map(local, config.cell, "median")
     flat = top < config.container_flatness * min(box_size[:2])
     container = bool(flat and is_container(fill_footprint(median_map), config.cell, config))
     best = "box" if container else min(fits, key=lambda k: fits[k][0])
     rms, centre, yaw, size = fits[best]
+    if container:
+        # its outline without thin protrusions (table texture that stereo dragged to the rim's depth)
+        kept = opened_footprint_points(local, median_map, median_origin, config)
+        if len(kept) >= MIN_POINTS:
+            centre, yaw, size, rms = fit_box(kept, top)
+        # a rim is thin: few points reach its top, so the top band's median sits below it
+        rim = max(float(size[2]), rim_height(fill_footprint(median_map), config))
+        centre, size = np.array([centre[0], centre[1], 0.5 * rim]), (size[0], size[1], rim)
     if not container and rms > config.fit_tolerance:
         best, rms = "other", min(box_rms, cyl_rms, sph_rms)
         R = _rot2(fits["box"][2])
