@@ -62,3 +62,16 @@ def test_perceive_command_bad_input(capsys):
     assert main(["perceive", "no_such_scene"]) == 2
     err = capsys.readouterr().err
     assert "unknown scenario 'no_such_scene'" in err and "Traceback" not in err
+
+
+def test_an_instruction_of_its_own_is_checked_on_its_grounded_goal(box_to_tray, robot_cpu):
+    """With no expected goal, an episode checks the goal grounded from its instruction (in true names): "put the
+    blue can on the tray" moves the can, and On(can, tray) is what succeeds; no goal and no instruction is a
+    named error."""
+    ep = run_episode(box_to_tray.build_scene(0), None, robot=robot_cpu, perception="known",
+                     instruction="put the blue can on the tray", tamp_config=TampConfig(particles=32))
+    assert ep.outcome.goal == (GoalAtom("can", "tray"),) and ep.outcome.success, ep.outcome.failure_reason
+    from tiptop_warp.errors import InputError
+
+    with pytest.raises(InputError, match="instruction"):
+        run_episode(box_to_tray.build_scene(0), None, robot=robot_cpu)

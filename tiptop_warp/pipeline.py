@@ -152,7 +152,8 @@ def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: 
     """Build and settle the world, perceive and plan (unless `plan` is given), execute, check the goal atoms.
 
     Args:
-        goal: the expected goal, (object, support) pairs over the scene's objects: what success is checked on.
+        goal: the expected goal, (object, support) pairs over the scene's objects: what success is checked on;
+            None (with an instruction): the grounded goal, in the true objects' names, is checked instead.
         planner: "tamp" (the particle planner, with `tamp_config` and `seed`) or "scripted" (the baseline: one
             top-down grasp per atom, with `settings`), each planning in what `perception` reports.
         perception: one of perception.perceive.MODES ("stereo" from the rendered pair; "known" the oracle).
@@ -163,7 +164,11 @@ def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: 
         raise InputError(f"unknown planner {short(planner)}; planners: {', '.join(PLANNERS)}")
     if perception not in PERCEPTION_MODES:
         raise InputError(f"unknown perception mode {short(perception)}; modes: {', '.join(PERCEPTION_MODES)}")
-    atoms = check_goal(scene, goal) if plan is None or len(goal) else ()  # replaying a plan needs no goal
+    if goal is None and not instruction:
+        raise InputError("an episode needs a goal to check, or an instruction to ground one from")
+    goal = () if goal is None else goal
+    # replaying a plan needs no goal; with an instruction and no goal, success is checked on the grounded one
+    atoms = check_goal(scene, goal) if len(goal) or (plan is None and not instruction) else ()
     robot = robot or load_robot("franka_panda")
     say = progress or (lambda message: None)
     outcome, timings, recording = Outcome(atoms), {}, Recording()
@@ -181,9 +186,11 @@ def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: 
             say(f"perceiving the scene ({perception})")
             seen = perceive_world(scene, world, robot, perception, instruction or "", perception_config)
             timings["perception_s"] = time.perf_counter() - t
-            outcome.perception = seen.report.to_dict()
+            outcome.perception = seen.report.to_dict() | {"perceived": list(seen.scene.names)}
             stage, t = "grounding", time.perf_counter()
             grounded, outcome.grounded = ground_goal(seen, instruction, atoms)
+            if not atoms:
+                atoms = outcome.goal = check_goal(scene, outcome.grounded)
             timings["grounding_s"] = time.perf_counter() - t
             stage, t = "planning", time.perf_counter()
             say(f"planning {len(grounded)} goal atom(s) with the {planner} planner")

@@ -119,7 +119,8 @@ def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, j
 
     Args:
         perception: how the planner's scene is obtained (perception.perceive.MODES; "stereo" from pixels).
-        instruction: grounded into the goal (default: the scenario's INSTRUCTION; "" plans its GOAL as given).
+        instruction: grounded into the goal (default: the scenario's INSTRUCTION, checked on its GOAL; "" plans
+            the GOAL as given). Another instruction is checked on the goal grounded from it.
     """
     from tiptop_warp.perception.perceive import MODES as PERCEPTION_MODES
     from tiptop_warp.pipeline import PLANNERS, run_episode
@@ -140,7 +141,8 @@ def run_scenario(name_or_path: str, *, seed: int = 0, html: str | None = None, j
     scene = build_scenario_scene(module, seed)
     robot = load_robot("franka_panda")
     text = (getattr(module, "INSTRUCTION", "") or "") if instruction is None else instruction
-    episode = run_episode(scene, module.GOAL, robot=robot, planner=planner, seed=seed, progress=_progress,
+    goal = module.GOAL if not instruction else None  # a task given in words is checked on its grounded goal
+    episode = run_episode(scene, goal, robot=robot, planner=planner, seed=seed, progress=_progress,
                           tamp_config=TampConfig() if particles is None else TampConfig(particles=particles),
                           perception=perception, instruction=text or None)
     report = episode_report(episode, name_or_path, seed)
@@ -217,9 +219,9 @@ def print_report(rep: dict, html: str | None) -> None:
         print(f"  instruction: {rep['instruction']!r}")
     if rep.get("perception"):
         p = rep["perception"]
-        print(f"  perception ({p['mode']}, {p['total_s']:.2f} s): " + ", ".join(
-            f"{q['name']} = {q['truth'] or '?'}" for q in p["objects"]) + (f"; missed {', '.join(p['missed'])}"
-                                                                           if p["missed"] else ""))
+        seen = [f"{q['name']} = {q['truth'] or '?'}" for q in p["objects"]] or p.get("perceived", [])
+        print(f"  perception ({p['mode']}, {p['total_s']:.2f} s): " + ", ".join(seen)
+              + (f"; missed {', '.join(p['missed'])}" if p["missed"] else ""))
     if rep.get("grounded_goal"):
         print(f"  grounded goal: {', '.join(rep['grounded_goal'])}")
     for atom, ok in rep["goal"].items():
