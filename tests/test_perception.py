@@ -213,3 +213,22 @@ def test_camera_pose_comes_from_the_robots_own_model(shot, results, robot_cpu):
     out = perceive_scene(dataclasses.replace(obs, world_from_cam=wrong), mode="depth", robot=robot_cpu, truth=truth)
     assert out.report.camera_offset[0] == pytest.approx(0.05, abs=1e-3)
     assert all(q.centre_error < 0.01 for q in out.report.objects)
+
+
+def test_container_far_side_is_pulled_in_by_half_a_window(shot):
+    """Stereo extends a surface half a matching window past an occluding edge: a container fit, straight ahead
+    of the camera along world +x, comes back narrowed along x by block/2 * depth / fx and moved that half towards
+    the camera (closed form); y, its height and boxes that are not containers stay as they were."""
+    from tiptop_warp.perception.perceive import _without_far_fattening
+
+    obs = shot[0]
+    cam = obs.world_from_cam[:3, 3]
+    T = pose_xyz_yaw(cam[0] + 0.3, cam[1], 0.01, 0.0)
+    tray = ShapeFit("box", True, T, (0.2, 0.15, 0.02), 0.001, trimesh.creation.box((0.2, 0.15, 0.02)))
+    out = _without_far_fattening(tray, obs, 9)
+    depth = (T[:3, 3] - cam) @ obs.world_from_cam[:3, 2]
+    grow = 4.5 * depth / obs.K[0, 0]
+    assert out.size == pytest.approx((0.2 - grow, 0.15, 0.02), abs=1e-9)
+    assert out.world_from_object[:3, 3] == pytest.approx(T[:3, 3] - [0.5 * grow, 0.0, 0.0], abs=1e-9)
+    box = dataclasses.replace(tray, container=False)
+    assert _without_far_fattening(box, obs, 9) is box

@@ -136,6 +136,8 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
                 else segment_objects(cloud, table, config.segment))
     clock.lap("segmentation")
     segments, fits = _merged(cloud, segments, table, config)
+    if mode == "stereo":
+        fits = [_without_far_fattening(f, obs, config.stereo.block_size) for f in fits]
     clock.lap("shapes")
     attributes = [describe(s.cloud.points, s.cloud.colours, f.kind, f.container, *_geometry(f)) for s, f in
                   zip(segments, fits)]
@@ -208,6 +210,24 @@ def _image_masks(segments: list[Segment], height: int, width: int) -> list[np.nd
         filled = ndimage.binary_fill_holes(ndimage.binary_closing(mask.reshape(height, width), np.ones((3, 3))))
         out.append(np.union1d(s.cloud.pixels, np.flatnonzero(filled.ravel() & ~taken)))
     return out
+
+
+def _without_far_fattening(fit, obs: Observation, block_size: int):
+    """A container's fit with its far side (from the camera) pulled in by half a matching window at its depth:
+    block matching extends a surface that far past an occluding edge, and a tray's far rim occludes the table
+    behind it (measured: tray centres 4 mm too far on average, up to 12 mm). Boxes and cylinders are fitted from
+    the side faces the camera sees and do not need it (pulling them in doubled their median centre error)."""
+    if not (fit.container and fit.kind == "box"):
+        return fit
+    T = np.array(fit.world_from_object, float)
+    to_object = T[:3, 3] - obs.world_from_cam[:3, 3]
+    z = float(to_object @ obs.world_from_cam[:3, 2])  # depth along the optical axis [m]
+    grow = 0.5 * block_size * z / obs.K[0, 0]  # [m]
+    away = to_object - (to_object @ T[:3, 2]) * T[:3, 2]
+    away /= max(np.linalg.norm(away), 1e-9)  # horizontal direction from the camera through the object
+    T[:3, 3] -= 0.5 * grow * away
+    size = tuple(float(s - grow * abs(away @ T[:3, i])) if i < 2 else float(s) for i, s in enumerate(fit.size))
+    return dataclasses.replace(fit, world_from_object=T, size=size)
 
 
 def _box_size(fit) -> np.ndarray:
