@@ -78,26 +78,16 @@ def random_scene(seed: int, robot_q0):
     return b.build(), f"put the {COLOUR_WORD[target]} {noun} on the tray", {f"On({target}, tray)"}
 
 
-def photograph(scene, robot):
-    from tiptop_warp.pipeline import observed_scene
-    from tiptop_warp.sim import SimWorld
-    from tiptop_warp.sim.camera import StereoCamera
-
-    world = SimWorld(scene, robot.config)
-    world.settle(0.5)
-    return world, StereoCamera(world), observed_scene(scene, world)
-
-
 def quality_run(args, robot) -> dict:
     from tiptop_warp.errors import TiptopError
     from tiptop_warp.perception.perceive import perceive
     from tiptop_warp.perception.quality import in_true_names
+    from tiptop_warp.pipeline import photograph
 
     rows = {m: [] for m in args.modes}
     for k in range(args.scenes):
         scene, instruction, expected = random_scene(args.seed + k, robot.config.camera.q_capture)
-        world, camera, truth = photograph(scene, robot)
-        obs = camera.observe(instruction)
+        _, obs, truth = photograph(scene, robot, instruction)
         for mode in args.modes:
             rec = {"scene": args.seed + k, "instruction": instruction, "objects": len(scene.objects)}
             try:

@@ -19,23 +19,6 @@ from tiptop_warp import cli_checks as chk
 FAILURES = {"perceive": "the instruction could not be grounded, or the grounded goal differs from the scenario's"}
 
 
-def photograph(module, seed: int, robot):
-    """Build and settle the scenario's scene with the arm at q_capture (unless the scene sets robot_q0) and
-    render the stereo pair; returns (observation, the true scene at the photograph)."""
-    from tiptop_warp.pipeline import observed_scene
-    from tiptop_warp.scenario import build_scenario_scene
-    from tiptop_warp.sim import SimWorld
-    from tiptop_warp.sim.camera import StereoCamera
-
-    scene = build_scenario_scene(module, seed)
-    if scene.robot_q0 is None:
-        scene = dataclasses.replace(scene, robot_q0=robot.config.camera.q_capture)
-    world = SimWorld(scene, robot.config)
-    world.settle(0.5)
-    obs = StereoCamera(world).observe(getattr(module, "INSTRUCTION", "") or "")
-    return obs, observed_scene(scene, world)
-
-
 def perceive_report(perception, expected, grounding_error: str) -> dict:
     """The JSON-ready record of one perception."""
     from tiptop_warp.perception.quality import in_true_names
@@ -101,8 +84,9 @@ def _perceive(args) -> int:
     from tiptop_warp.errors import TiptopError
     from tiptop_warp.perception.grounding import ground_instruction
     from tiptop_warp.perception.perceive import perceive_scene
+    from tiptop_warp.pipeline import photograph
     from tiptop_warp.robot import load_robot
-    from tiptop_warp.scenario import load_scenario
+    from tiptop_warp.scenario import build_scenario_scene, load_scenario
 
     chk.check_seed(args.seed)
     for option in ("json", "html"):
@@ -110,7 +94,8 @@ def _perceive(args) -> int:
             chk.check_writable(getattr(args, option), "--" + option)
     module = load_scenario(args.scene)
     robot = load_robot("franka_panda")
-    obs, truth = photograph(module, args.seed, robot)
+    _, obs, truth = photograph(build_scenario_scene(module, args.seed), robot,
+                               getattr(module, "INSTRUCTION", "") or "")
     perception = perceive_scene(obs, mode=args.mode, robot=robot, truth=truth)
     instruction = obs.instruction if args.instruction is None else args.instruction
     error = ""

@@ -96,6 +96,21 @@ def perceived_grasps(perception: Perception) -> dict[str, GraspCandidates]:
     return out
 
 
+def capture_scene(scene: SceneSpec, robot: Robot) -> SceneSpec:
+    """The scene with the arm at the robot config's q_capture (the photograph's pose) unless it sets robot_q0."""
+    return scene if scene.robot_q0 is not None else dataclasses.replace(scene, robot_q0=robot.config.camera.q_capture)
+
+
+def photograph(scene: SceneSpec, robot: Robot, instruction: str = ""):
+    """Build and settle the scene with the arm at capture_scene's pose and render the wrist stereo pair (with
+    ground truth); returns (world, observation, the true settled scene)."""
+    from tiptop_warp.sim.camera import StereoCamera
+
+    world = SimWorld(capture_scene(scene, robot), robot.config)
+    world.settle(0.5)
+    return world, StereoCamera(world).observe(instruction), observed_scene(world.scene, world)
+
+
 def perceive_world(scene: SceneSpec, world: SimWorld, robot: Robot, mode: str, instruction: str,
                    config=None) -> Perception:
     """Photograph the world with the wrist camera (ground truth kept for measuring) and perceive it in `mode`;
@@ -172,8 +187,8 @@ def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: 
     robot = robot or load_robot("franka_panda")
     say = progress or (lambda message: None)
     outcome, timings, recording = Outcome(atoms), {}, Recording()
-    if plan is None and perception != "known" and scene.robot_q0 is None:
-        scene = dataclasses.replace(scene, robot_q0=robot.config.camera.q_capture)  # photographed from there
+    if plan is None and perception != "known":
+        scene = capture_scene(scene, robot)  # photographed from there
     say(f"building and settling the scene ({len(scene.objects)} objects)")
     t = time.perf_counter()
     world = SimWorld(scene, robot.config)

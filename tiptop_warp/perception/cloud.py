@@ -12,6 +12,7 @@ import dataclasses
 
 import numpy as np
 
+from tiptop_warp.errors import InputError
 from tiptop_warp.kernels import perception as kp
 from tiptop_warp.observation import Observation
 from tiptop_warp.perception.types import DepthImage, EmptyPointCloudError, PointCloud
@@ -29,9 +30,9 @@ class CloudConfig:
 
     def __post_init__(self):
         if not 0 <= self.min_depth < self.max_depth:
-            raise ValueError(f"need 0 <= min_depth < max_depth [m], got {self.min_depth}, {self.max_depth}")
+            raise InputError(f"need 0 <= min_depth < max_depth [m], got {self.min_depth}, {self.max_depth}")
         if self.robot_margin < 0:
-            raise ValueError(f"robot_margin must be >= 0 [m], got {self.robot_margin}")
+            raise InputError(f"robot_margin must be >= 0 [m], got {self.robot_margin}")
 
 
 def point_cloud(obs: Observation, depth: DepthImage, config: CloudConfig | None = None,
@@ -51,7 +52,7 @@ def point_cloud(obs: Observation, depth: DepthImage, config: CloudConfig | None 
     config = CloudConfig() if config is None else config
     d = np.asarray(depth.depth)
     if d.shape != (obs.height, obs.width):
-        raise ValueError(f"depth image of shape {d.shape} for an observation of {obs.height}x{obs.width} px")
+        raise InputError(f"depth image of shape {d.shape} for an observation of {obs.height}x{obs.width} px")
     centres, radii = (None, None) if robot_spheres is None else robot_spheres
     points, flags = kp.unproject(d, obs.K, obs.world_from_cam, min_depth=config.min_depth,
                                  max_depth=config.max_depth, sphere_centres=centres, sphere_radii=radii,

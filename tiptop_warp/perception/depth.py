@@ -15,6 +15,7 @@ import dataclasses
 import cv2
 import numpy as np
 
+from tiptop_warp.errors import InputError
 from tiptop_warp.observation import Observation
 from tiptop_warp.perception.types import DepthError, DepthImage
 
@@ -58,15 +59,15 @@ class StereoConfig:
 
     def __post_init__(self):
         if self.num_disparities <= 0 or self.num_disparities % 16:
-            raise ValueError(f"num_disparities must be a positive multiple of 16, got {self.num_disparities}")
+            raise InputError(f"num_disparities must be a positive multiple of 16, got {self.num_disparities}")
         if self.block_size < 1 or self.block_size % 2 == 0:
-            raise ValueError(f"block_size must be odd and >= 1, got {self.block_size}")
+            raise InputError(f"block_size must be odd and >= 1, got {self.block_size}")
         if not 0 <= self.p1_factor < self.p2_factor:
-            raise ValueError(f"need 0 <= p1_factor < p2_factor, got {self.p1_factor}, {self.p2_factor}")
+            raise InputError(f"need 0 <= p1_factor < p2_factor, got {self.p1_factor}, {self.p2_factor}")
         if not 0 < self.min_depth < self.max_depth:
-            raise ValueError(f"need 0 < min_depth < max_depth [m], got {self.min_depth}, {self.max_depth}")
+            raise InputError(f"need 0 < min_depth < max_depth [m], got {self.min_depth}, {self.max_depth}")
         if self.mode not in MODES:
-            raise ValueError(f"unknown SGBM mode {self.mode!r}; modes: {', '.join(MODES)}")
+            raise InputError(f"unknown SGBM mode {self.mode!r}; modes: {', '.join(MODES)}")
 
     def matcher(self, min_disparity: int | None = None) -> cv2.StereoSGBM:
         b2 = self.block_size * self.block_size

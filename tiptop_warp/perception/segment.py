@@ -21,6 +21,7 @@ import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
+from tiptop_warp.errors import InputError
 from tiptop_warp.kernels import perception as kp
 from tiptop_warp.observation import Observation
 from tiptop_warp.perception.types import NoObjectsError, PointCloud, Segment, TablePlane
@@ -66,7 +67,7 @@ class SegmentConfig:
 
     def __post_init__(self):
         if not 0 < self.voxel_size <= self.cluster_radius:
-            raise ValueError(f"need 0 < voxel_size <= cluster_radius [m], got {self.voxel_size}, "
+            raise InputError(f"need 0 < voxel_size <= cluster_radius [m], got {self.voxel_size}, "
                              f"{self.cluster_radius}")
 
 
