@@ -220,3 +220,23 @@ def test_steps_per_second(world):
     elapsed = time.perf_counter() - start
     print(f"\nSolverMuJoCo CPU, Franka + {len(world.objects)} objects, dt {world.dt * 1e3:.0f} ms: "
           f"{n / elapsed:.0f} steps/s with PD + bias readout ({n * world.dt / elapsed:.2f}x real time)")
+
+
+def test_a_rolling_ball_decelerates_at_its_rolling_resistance(config):
+    """A ball rolling on the table slows at the closed form of rolling resistance: a torque crr * r * m g about the
+    contact against the moment of inertia (7/5) m r^2 there gives a = (5/7) crr g (assembly.ROLLING_RESISTANCE)."""
+    from tiptop_warp.sim.assembly import ROLLING_RESISTANCE
+
+    world = SimWorld(SceneBuilder().add_sphere("ball", radius=0.03, xy=(0.5, 0.2), mass=0.05).build(), config)
+    world.settle(0.3)
+    qd = world._state.joint_qd.numpy()
+    qd[-6:] = (0.1, 0.0, 0.0, 0.0, 0.0, 0.0)  # the ball's free joint: pushed along x, slipping until it rolls
+    world._state.joint_qd.assign(qd)
+    world._invalidate()
+    speeds = []
+    for _ in range(2):
+        for _ in range(int(round(0.1 / world.dt))):
+            world.step(world.hold_torque(world.q()))
+        speeds.append(np.linalg.norm(world.object_velocity("ball")[:2]))
+    assert speeds[1] > 0.01, "the ball stopped before the measurement window"
+    assert (speeds[0] - speeds[1]) / 0.1 == pytest.approx(5.0 / 7.0 * ROLLING_RESISTANCE * 9.81, rel=0.1)

@@ -39,6 +39,7 @@ from tiptop_warp.timeline import Timeline
 from tiptop_warp.types import GoalAtom, Outcome, Plan
 
 REPLAY_FPS = 30.0
+REST_WAIT = 2.0  # [s] longest the arm holds still after the plan for the scene to come to rest
 
 
 @dataclasses.dataclass
@@ -233,6 +234,9 @@ def run_episode(scene: SceneSpec, goal, *, robot: Robot | None = None, planner: 
                     tick(tt, plan.duration)
 
             report = execute_plan(plan, world, controller, tcp_fk, on_cycle=on_cycle)
+            # the goal is judged on the scene at rest: a released ball may still roll, a tall can rock
+            world.come_to_rest(world.q(), max_seconds=REST_WAIT,
+                               on_step=lambda tt: recording.sample(world, report.duration + tt))
             timeline.end("execution_wall_s")
             outcome.tracking = report.summary()
         except TiptopError as e:

@@ -14,6 +14,14 @@ from tiptop_warp.scene import geometry as geo
 from tiptop_warp.scene import meshes
 from tiptop_warp.scene.specs import CONCAVE, ObjectSpec, TableSpec
 
+# A ball's rolling resistance coefficient (rolling-resistance torque / (normal force * radius)): about 0.02 for a
+# soft ball or fruit on a hard surface (a tennis ball on a hard court measures 0.02-0.03; rubber on concrete
+# 0.01-0.03). MuJoCo's rolling friction is a length (torque = mu_rolling * normal force), so a ball of radius r
+# gets mu_rolling = ROLLING_RESISTANCE * r, with condim 6 contacts (sliding, torsional and rolling friction).
+# Without it a ball keeps rolling on a flat floor until a wall stops it, which no real fruit does.
+ROLLING_RESISTANCE = 0.02
+TORSIONAL_FRICTION = 0.005  # [m] resistance to spinning about the contact normal (Newton's default)
+
 
 @dataclasses.dataclass(frozen=True)
 class ObjectHandles:
@@ -120,8 +128,11 @@ def add_object(builder: newton.ModelBuilder, spec: ObjectSpec) -> ObjectHandles:
                                                  half_height=0.5 * spec.size[1], cfg=cfg, color=colour,
                                                  label=spec.name))
     elif spec.shape == "sphere":
-        shapes.append(builder.add_shape_sphere(body, xform=_transform(base), radius=spec.size[0], cfg=cfg,
-                                               color=colour, label=spec.name))
+        rolling = dataclasses.replace(cfg, mu_rolling=ROLLING_RESISTANCE * spec.size[0],
+                                      mu_torsional=TORSIONAL_FRICTION)
+        shapes.append(builder.add_shape_sphere(body, xform=_transform(base), radius=spec.size[0], cfg=rolling,
+                                               color=colour, label=spec.name,
+                                               custom_attributes={"mujoco:condim": 6}))
     else:
         shapes += _add_pieces(builder, body, spec, base, cfg, colour)
     if body >= 0:

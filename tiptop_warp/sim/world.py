@@ -166,6 +166,18 @@ class SimWorld(WorldReadout):
         self._snapshot = self._take_snapshot()
         return self.time - start
 
+    def come_to_rest(self, q_hold: np.ndarray, *, max_seconds: float = 2.0, on_step=None) -> float:
+        """Hold the arm at q_hold [rad] until every free object moves slower than SETTLE_SPEED (at most
+        `max_seconds` [s]): a released object may still roll or rock when the plan ends, and a goal is judged
+        on the scene at rest. `on_step(t)` is called after each step. Returns the simulated time waited [s]."""
+        start, q_hold = self.time, np.asarray(q_hold, float)
+        while self.time - start < max_seconds and not all(
+                np.linalg.norm(self.object_velocity(n)[:3]) < SETTLE_SPEED for n in self.objects):
+            self.step(self.hold_torque(q_hold))
+            if on_step is not None:
+                on_step(self.time - start)
+        return self.time - start
+
     def reset(self) -> None:
         """Return to the settled state (or the initial one before `settle`): poses, velocities, gripper, time."""
         snap = self._snapshot
