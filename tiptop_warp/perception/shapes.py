@@ -22,8 +22,9 @@ Classification, all in the table frame (z = the plane's normal, height above the
   container: the median-height map (robust to depth noise) has a raised border and an interior whose median is
       lower than the rim by more than `container_depth`, and the rim height is below `container_flatness` times
       the narrower horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim
-      height); its box fitted again to the points of its footprint opened by a 1 cm disc (without the thin
-      streaks of table texture stereo drags to the rim's depth), its rim height from the median map's border;
+      height); its box fitted again to the points of the cells its rim encloses (in its footprint opened by a
+      1 cm disc: without the streaks of table texture stereo drags to the rim's depth, which stay low), its rim
+      height from the median map's border;
       a deep container (a mug, a bin: not flat) must show a floor under its rim by DEEP_DEPTH and DEEP_SHARE of
       its height; a round one (its footprint fills its circle better than its rectangle: bowl, mug) is kind
       "cylinder", size (radius, rim height), its circle fitted to the opened footprint (without the handle).
@@ -50,7 +51,6 @@ DEEP_DEPTH = 0.02  # [m] a container taller than it is flat shows a floor at lea
 DEEP_SHARE = 0.25  # ... and at least this share of its height
 RIM_BAND = 0.01  # [m] points this far under a round container's rim are its rim ring (its circle's points)
 RIM_WALL = 0.005  # [m] the wall thickness assumed for a rim ring (the ring is the wall's middle)
-DEEP_RIM = 0.035  # [m] a container whose rim is higher than this is outlined by the cells its rim encloses
 
 
 class ShapeFitError(PerceptionError):
@@ -344,8 +344,10 @@ def rim_footprint(h: np.ndarray, rim: float) -> np.ndarray:
     """The cells a deep container's rim encloses (bool mask [nx, ny]): those at least half the rim's height, closed
     and with their holes (the floor) filled. Table texture that stereo drags along the outside stays low and is
     left out, however wide it is."""
-    high = np.nan_to_num(h, nan=-1.0) >= 0.5 * rim
-    return ndimage.binary_fill_holes(ndimage.binary_closing(high, iterations=2))
+    pad = 3  # closing erodes cells at the array's border: a wall along the grid's edge must stay
+    high = np.pad(np.nan_to_num(h, nan=-1.0) >= 0.5 * rim, pad)
+    closed = ndimage.binary_fill_holes(ndimage.binary_closing(high, iterations=2))
+    return closed[pad:-pad, pad:-pad]
 
 
 def footprint_points(local: np.ndarray, mask: np.ndarray, origin: np.ndarray, cell: float) -> np.ndarray:
@@ -407,15 +409,14 @@ def _hull_filled(mask: np.ndarray) -> np.ndarray:
 
 def _fit_container(local, top, median_map, origin, config: ShapeConfig):
     """A container's outline: (kind "box" or "cylinder", centre [3], yaw, size, rms) fitted to its footprint
-    without the table texture stereo drags to its rim (thin streaks removed by an opening; for one deeper than
-    DEEP_RIM every cell its rim does not enclose); round ("cylinder", size (radius, top)) when the footprint fills its
-    circle better than its rectangle (a bowl, a mug less its handle)."""
+    without the table texture stereo drags to its rim (thin streaks removed by an opening, then every cell its
+    rim does not enclose: streaks as wide as the opening stay low); round ("cylinder", size (radius, top)) when
+    the footprint fills its circle better than its rectangle (a bowl, a mug less its handle)."""
     mask = opened_footprint(median_map, config)
-    if top > DEEP_RIM:  # the top map: a wall's cell holds points of all its heights, its median is half the rim's
-        top_map, _ = height_map(local, config.cell, "top")  # the same grid as the median map's
-        enclosed = rim_footprint(top_map, rim_height(fill_footprint(median_map), config)) & mask
-        mask = enclosed if enclosed.sum() >= 0.3 * mask.sum() else mask
-    mask = _hull_filled(mask)
+    # the top map: a wall's cell holds points of all its heights, its median is half the rim's
+    top_map, _ = height_map(local, config.cell, "top")  # the same grid as the median map's
+    enclosed = _hull_filled(rim_footprint(top_map, rim_height(fill_footprint(median_map), config)) & mask)
+    mask = enclosed if enclosed.sum() >= 0.3 * mask.sum() else _hull_filled(mask)
     kept = footprint_points(local, mask, origin, config.cell)
     kept = kept if len(kept) >= MIN_POINTS else local
     centre, yaw, size, rms = fit_box(kept, top)
