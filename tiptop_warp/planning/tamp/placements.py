@@ -23,27 +23,41 @@ def yaw_pose(x: float, y: float, z: float, yaw: float, R0: np.ndarray) -> np.nda
     return T
 
 
-def _polygon(foot: np.ndarray, T: np.ndarray) -> np.ndarray:
-    """World xy [F, 2] of footprint points (object frame [F, 3]) at pose T, in convex order about their centre."""
-    xy = (foot @ T[:3, :3].T + T[:3, 3])[:, :2]
+def _outline(foot: np.ndarray, R0: np.ndarray) -> np.ndarray:
+    """Footprint points (object frame [F, 3]) turned by R0 to world xy [F, 2] about the origin, in convex order
+    about their centre (a turn about world z and a shift keep that order)."""
+    xy = (foot @ R0.T)[:, :2]
     c = xy.mean(axis=0)
     return xy[np.argsort(np.arctan2(xy[:, 1] - c[1], xy[:, 0] - c[0]))]
 
 
-def polygons_overlap(a: np.ndarray, b: np.ndarray, margin: float = 0.0) -> bool:
-    """Whether convex polygons a [A, 2] and b [B, 2] come closer than `margin` along every edge normal
-    (separating-axis theorem; single points and segments work too)."""
-    for poly in (a, b):
-        edges = np.roll(poly, -1, axis=0) - poly
-        normals = np.c_[-edges[:, 1], edges[:, 0]]
-        for nrm in normals[np.linalg.norm(normals, axis=1) > 1e-12]:
-            nrm = nrm / np.linalg.norm(nrm)
-            pa, pb = a @ nrm, b @ nrm
-            if pa.max() + margin <= pb.min() or pb.max() + margin <= pa.min():
-                return False
-    if len(a) < 3 and len(b) < 3:  # no edge normal separated two points: compare the points
-        return bool(np.linalg.norm(a[:, None] - b[None], axis=2).min() < margin)
-    return True
+def _placed(outline: np.ndarray, xy: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+    """The outline [F, 2] turned by yaw [...] [rad] and moved to xy [..., 2]: polygons [..., F, 2]."""
+    c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
+    x, y = outline[:, 0], outline[:, 1]
+    return np.stack([c * x - s * y, s * x + c * y], axis=-1) + xy[..., None, :]
+
+
+def _separated_along(a: np.ndarray, b: np.ndarray, margin: float) -> np.ndarray:
+    """Whether an edge normal of polygons a [..., A, 2] separates them from b [..., B, 2] by at least `margin`
+    (bool [...]; degenerate edges separate nothing)."""
+    edges = np.roll(a, -1, axis=-2) - a
+    normals = np.stack([-edges[..., 1], edges[..., 0]], axis=-1)
+    length = np.linalg.norm(normals, axis=-1, keepdims=True)
+    unit = normals / np.maximum(length, 1e-12)
+    pa = np.einsum("...kd,...pd->...kp", unit, a)  # [..., axes, A]
+    pb = np.einsum("...kd,...pd->...kp", unit, b)
+    gap = (pa.max(-1) + margin <= pb.min(-1)) | (pb.max(-1) + margin <= pa.min(-1))
+    return np.any(gap & (length[..., 0] > 1e-12), axis=-1)
+
+
+def footprints_overlap(a: np.ndarray, b: np.ndarray, margin: float = 0.0) -> np.ndarray:
+    """Whether convex polygons a [..., A, 2] and b [..., B, 2] (convex order, at least 3 vertices, broadcast
+    over the leading axes) come closer than `margin` [m]: no edge normal of either separates them by that much
+    (separating-axis theorem). Returns bool [...]."""
+    a, b = np.broadcast_arrays(a[..., :, None, :], b[..., None, :, :])  # align the leading axes only
+    a, b = a[..., :, 0, :], b[..., 0, :, :]
+    return ~(_separated_along(a, b, margin) | _separated_along(b, a, margin))
 
 
 def _aligned_yaws(face_yaw: np.ndarray, R0: np.ndarray, shape, rng: np.random.Generator) -> np.ndarray:
@@ -58,6 +72,7 @@ def sample_placements(scene: TampScene, skeleton: Skeleton, n: int, rng: np.rand
     M = len(skeleton.moves)
     out = np.zeros((n, M, 4))
     where = {m.spec.name: np.repeat(m.spec.world_from_object[None], n, 0) for m in scene.movable}
+    turn = {m.spec.name: np.zeros(n) for m in scene.movable}  # [rad] about world z from the scene's pose
     for k, mv in enumerate(skeleton.moves):
         obj = scene.movable[scene.index(mv.obj)]
         face = scene.support(mv.support)
@@ -71,13 +86,17 @@ def sample_placements(scene: TampScene, skeleton: Skeleton, n: int, rng: np.rand
         p = np.einsum("nij,ntj->nti", frames, local)[..., :3]
         yaw = _aligned_yaws(np.arctan2(frames[:, 1, 0], frames[:, 0, 0])[:, None], R0, (n, TRIES), rng)
         others = [m for m in scene.movable if m.spec.name not in (mv.obj, face.movable)]
+        mine = _placed(_outline(obj.foot, R0), p[..., :2], yaw)  # [n, TRIES, F, 2]
+        free = np.ones((n, TRIES), bool)
+        for m in others:  # their footprints where this particle has them so far
+            outline = _outline(m.foot, m.spec.world_from_object[:3, :3])
+            theirs = _placed(outline, where[m.spec.name][:, :2, 3], turn[m.spec.name])
+            free &= ~footprints_overlap(mine, theirs[:, None], OVERLAP_MARGIN)
+        t = np.where(free.any(axis=1), free.argmax(axis=1), TRIES - 1)  # the first free draw, else the last
+        rows = np.arange(n)
+        z = p[rows, t, 2] + obj.below + config.release_gap
+        out[:, k] = np.column_stack([p[rows, t, 0], p[rows, t, 1], z, yaw[rows, t]])
+        turn[mv.obj] = out[:, k, 3]
         for i in range(n):
-            blockers = [_polygon(m.foot, where[m.spec.name][i]) for m in others]
-            for t in range(TRIES):
-                T = yaw_pose(p[i, t, 0], p[i, t, 1], p[i, t, 2] + obj.below + config.release_gap, yaw[i, t], R0)
-                mine = _polygon(obj.foot, T)
-                if not any(polygons_overlap(mine, b, OVERLAP_MARGIN) for b in blockers):
-                    break
-            out[i, k] = (*T[:3, 3], yaw[i, t])
-            where[mv.obj][i] = T
+            where[mv.obj][i] = yaw_pose(*out[i, k], R0)
     return out

@@ -22,6 +22,8 @@ from tiptop_warp.planning.tamp.scene_model import TampScene, held_sphere_set
 from tiptop_warp.planning.tamp.skeleton import Skeleton
 from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
 
+TRANSIT_CLEARANCE = 0.02  # [m] kept by transits and carries where they can (a tracked arm strays 1-3 cm)
+
 
 class RefinementError(MotionPlanningError):
     """A satisfying particle could not be turned into collision-free motions; the message says where."""
@@ -38,8 +40,16 @@ class _Refiner:
         return {"speed_scale": self.cfg.speed_scale, "dt": self.cfg.dt}
 
     def transit(self, world, q_goal: np.ndarray, label: str) -> None:
-        res = plan_motion(self.robot, world, self.q, q_goal, planner="auto", seed=self.seed, label=label,
-                          time_budget=5.0, **self._timing())
+        """A collision-free motion to q_goal keeping TRANSIT_CLEARANCE from everything where one exists (the
+        executed arm lags its plan by up to a few centimetres in fast motions), else any collision-free one."""
+        for margin in (TRANSIT_CLEARANCE, 0.0):
+            try:
+                res = plan_motion(self.robot, world, self.q, q_goal, planner="auto", seed=self.seed, label=label,
+                                  time_budget=5.0 if margin == 0.0 else 2.0, margin=margin, **self._timing())
+                break
+            except MotionPlanningError:
+                if margin == 0.0:
+                    raise
         self._append(res.trajectory)
 
     def line(self, world, q: np.ndarray, distance: float, direction: str, label: str, *,
