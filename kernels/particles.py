@@ -46,6 +46,7 @@ from .collision import (
 )
 from .kinematics import LinkTree, fk_link_tree
 from .rollout import SelfGroups, link_bounds_gap
+from .sdf_grad import primitive_clearance_grad
 
 TERM_POSITION = wp.constant(0)
 TERM_ROTATION = wp.constant(1)
@@ -288,16 +289,23 @@ def robot_world_kernel(
     world: Primitives,
     C: int,
     settings: Settings,
+    weights: wp.array(dtype=float),              # [TERM_COUNT]
     # Out:
     terms: wp.array2d(dtype=float),
+    centres_grad: wp.array2d(dtype=wp.vec3),     # [N * C, S] d loss / d centre, added to
 ):
     """Robot link l's spheres against the fixed world, each primitive visited only where the link's bounding
-    sphere comes within the buffer of it (no sphere of the link can cost anything otherwise); dim (N * C, L)."""
+    sphere comes within the buffer of it (no sphere of the link can cost anything otherwise); dim (N * C, L).
+
+    Not taped: it adds its own gradient, weight * d term / d centre, to centres_grad as it goes, for the
+    penetrating spheres only (the tape's replay of this loop nest for every sphere near a primitive cost four
+    times the forward pass); link l's thread owns its spheres' rows, so no two threads add to one."""
     row, l = wp.tid()
     n_s = spheres.link_count[l]
     if n_s == 0:
         return
     buffer = settings.robot_buffer
+    w = weights[TERM_ROBOT_WORLD]
     cb = wp.transform_point(link_pose[row, l], spheres.bound_local[l])
     rb = spheres.bound_radius[l]
     s0 = spheres.link_start[l]
@@ -306,8 +314,10 @@ def robot_world_kernel(
         for k in range(primitive_count(world, kind)):
             if primitive_clearance(cb, rb, world, kind, k) < buffer:
                 for s in range(s0, s0 + n_s):
-                    d = primitive_clearance(centres[row, s], spheres.radius[s], world, kind, k)
-                    total += wp.max(buffer - d, 0.0)
+                    d, g = primitive_clearance_grad(centres[row, s], spheres.radius[s], world, kind, k)
+                    if d < buffer:
+                        total += buffer - d
+                        centres_grad[row, s] = centres_grad[row, s] - w * g
     wp.atomic_add(terms, TERM_ROBOT_WORLD, row / C, total)
 
 
@@ -353,17 +363,16 @@ def robot_movable_kernel(
 
 
 @wp.kernel
-def object_world_kernel(
+def object_centres_kernel(
     # In:
     pose: wp.array2d(dtype=wp.transform),        # [N, (M + 1) * J]
     objects: MovableObjects,
     skeleton: SkeletonTables,
-    world: Primitives,
-    settings: Settings,
     # Out:
-    terms: wp.array2d(dtype=float),
+    centres: wp.array2d(dtype=wp.vec3),          # [N * M, max spheres]
 ):
-    """Sphere s of the object released by move m against the fixed world; dim (N * M, max spheres)."""
+    """World centre of sphere s of the object released by move m, where it is released; dim (N * M, max
+    spheres) (rows past the object's sphere count are left as they are)."""
     r, s = wp.tid()
     M = skeleton.move_object.shape[0]
     J = objects.initial.shape[0]
@@ -372,12 +381,40 @@ def object_world_kernel(
     j = skeleton.move_object[m]
     if s >= objects.sphere_count[j]:
         return
+    centres[r, s] = wp.transform_point(pose[i, (m + 1) * J + j], objects.local[objects.sphere_start[j] + s])
+
+
+@wp.kernel
+def object_world_kernel(
+    # In:
+    centres: wp.array2d(dtype=wp.vec3),          # [N * M, max spheres] (object_centres_kernel)
+    objects: MovableObjects,
+    skeleton: SkeletonTables,
+    world: Primitives,
+    settings: Settings,
+    weights: wp.array(dtype=float),              # [TERM_COUNT]
+    # Out:
+    terms: wp.array2d(dtype=float),
+    centres_grad: wp.array2d(dtype=wp.vec3),     # [N * M, max spheres] d loss / d centre, added to
+):
+    """Sphere s of the object released by move m against the fixed world; dim (N * M, max spheres). Not taped:
+    it adds weight * d term / d centre to centres_grad for the penetrating pairs (as robot_world_kernel)."""
+    r, s = wp.tid()
+    M = skeleton.move_object.shape[0]
+    i = r / M
+    j = skeleton.move_object[r - i * M]
+    if s >= objects.sphere_count[j]:
+        return
     k = objects.sphere_start[j] + s
-    c = wp.transform_point(pose[i, (m + 1) * J + j], objects.local[k])
+    buffer = settings.object_buffer
+    w = weights[TERM_OBJECT_WORLD]
     total = float(0.0)
     for kind in range(PRIMITIVE_KINDS):
         for p in range(primitive_count(world, kind)):
-            total += wp.max(settings.object_buffer - primitive_clearance(c, objects.radius[k], world, kind, p), 0.0)
+            d, g = primitive_clearance_grad(centres[r, s], objects.radius[k], world, kind, p)
+            if d < buffer:
+                total += buffer - d
+                centres_grad[r, s] = centres_grad[r, s] - w * g
     wp.atomic_add(terms, TERM_OBJECT_WORLD, i, total)
 
 
@@ -501,8 +538,8 @@ class ParticleModel:
 class ParticleData:
     """One batch of N particles (MuJoCo-Warp's Data): the optimized variables q [N * C, dof] [rad] and place
     [N * M, 4] (x, y, z [m], yaw [rad]), the grasp index of every move [N * M], and what
-    `planning.tamp.costs.evaluate` computes from them: object poses, link poses, robot sphere centres, terms
-    [TERM_COUNT, N] and the loss [1]."""
+    `planning.tamp.costs.evaluate` computes from them: object poses, link poses, robot and released-object sphere
+    centres, terms [TERM_COUNT, N] and the loss [1]."""
 
     q: wp.array
     place: wp.array
@@ -510,6 +547,7 @@ class ParticleData:
     pose: wp.array
     link_pose: wp.array
     centres: wp.array
+    object_centres: wp.array
     terms: wp.array
     worst: wp.array
     loss: wp.array
@@ -528,11 +566,14 @@ class ParticleData:
         return cls(q=grad_zeros((n * C, dof)), place=grad_zeros((n * M, 4)),
                    grasp=wp.zeros(n * M, dtype=int, device=d), pose=grad_zeros((n, (M + 1) * J), wp.transform),
                    link_pose=grad_zeros((n * C, model.link_count), wp.transform),
-                   centres=grad_zeros((n * C, spheres), wp.vec3), terms=grad_zeros((TERM_COUNT, n)),
+                   centres=grad_zeros((n * C, spheres), wp.vec3),
+                   object_centres=grad_zeros((n * M, max(1, model.max_object_spheres)), wp.vec3),
+                   terms=grad_zeros((TERM_COUNT, n)),
                    worst=wp.zeros((TERM_COUNT, n), dtype=float, device=d), loss=grad_zeros(1))
 
     def zero_grads(self) -> None:
-        for a in (self.q, self.place, self.pose, self.link_pose, self.centres, self.terms, self.loss):
+        for a in (self.q, self.place, self.pose, self.link_pose, self.centres, self.object_centres, self.terms,
+                  self.loss):
             a.grad.zero_()
 
 
@@ -567,10 +608,10 @@ def self_collision(model: ParticleModel, data: ParticleData) -> None:
 
 
 def robot_world(model: ParticleModel, data: ParticleData) -> None:
-    """Term ROBOT_WORLD."""
+    """Term ROBOT_WORLD, and its gradient into data.centres.grad (robot_world_kernel; not taped)."""
     wp.launch(robot_world_kernel, dim=(data.count * 2 * model.moves, model.link_count),
-              inputs=[data.centres, data.link_pose, model.spheres, model.world, 2 * model.moves, model.settings],
-              outputs=[data.terms], device=model.device)
+              inputs=[data.centres, data.link_pose, model.spheres, model.world, 2 * model.moves, model.settings,
+                      model.weights], outputs=[data.terms, data.centres.grad], device=model.device, record_tape=False)
 
 
 def robot_movable(model: ParticleModel, data: ParticleData) -> None:
@@ -581,10 +622,13 @@ def robot_movable(model: ParticleModel, data: ParticleData) -> None:
 
 
 def object_world(model: ParticleModel, data: ParticleData) -> None:
-    """Term OBJECT_WORLD."""
-    wp.launch(object_world_kernel, dim=(data.count * model.moves, model.max_object_spheres),
-              inputs=[data.pose, model.objects, model.skeleton, model.world, model.settings], outputs=[data.terms],
-              device=model.device)
+    """Term OBJECT_WORLD, its gradient through the released objects' sphere centres (object_world_kernel)."""
+    dim = (data.count * model.moves, model.max_object_spheres)
+    wp.launch(object_centres_kernel, dim=dim, inputs=[data.pose, model.objects, model.skeleton],
+              outputs=[data.object_centres], device=model.device)
+    wp.launch(object_world_kernel, dim=dim,
+              inputs=[data.object_centres, model.objects, model.skeleton, model.world, model.settings, model.weights],
+              outputs=[data.terms, data.object_centres.grad], device=model.device, record_tape=False)
 
 
 def object_object(model: ParticleModel, data: ParticleData) -> None:
