@@ -22,7 +22,9 @@ _CLEARANCE_INIT = wp.constant(CLEARANCE_INIT)
 @wp.func
 def sdf_box(p: wp.vec3, world_from_box: wp.transform, half_extents: wp.vec3):
     """Signed distance [m] from point `p` [m] to an oriented box with `half_extents` [m]."""
-    d = wp.abs(wp.transform_point(wp.transform_inverse(world_from_box), p)) - half_extents
+    # p - t rotated back: one quaternion rotation (transform_inverse then transform_point take two)
+    rot = wp.transform_get_rotation(world_from_box)
+    d = wp.abs(wp.quat_rotate_inv(rot, p - wp.transform_get_translation(world_from_box))) - half_extents
     outside = wp.length(wp.max(d, wp.vec3(0.0)))
     inside = wp.min(wp.max(d), 0.0)
     return outside + inside
@@ -60,7 +62,8 @@ def sdf_capsule(p: wp.vec3, a: wp.vec3, b: wp.vec3, radius: float):
 @wp.func
 def sdf_cylinder(p: wp.vec3, world_from_cylinder: wp.transform, radius: float, half_height: float):
     """Signed distance [m] from `p` to a solid cylinder along its local z axis, centred on its frame origin."""
-    local = wp.transform_point(wp.transform_inverse(world_from_cylinder), p)
+    rot = wp.transform_get_rotation(world_from_cylinder)
+    local = wp.quat_rotate_inv(rot, p - wp.transform_get_translation(world_from_cylinder))
     radial = wp.sqrt(local[0] * local[0] + local[1] * local[1]) - radius
     axial = wp.abs(local[2]) - half_height
     outside = wp.sqrt(wp.max(radial, 0.0) * wp.max(radial, 0.0) + wp.max(axial, 0.0) * wp.max(axial, 0.0))
