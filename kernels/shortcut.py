@@ -7,6 +7,11 @@ replaces the stretch between them: path[..ia], pa, pb, path[ib + 1..] (so the pa
 triangle inequality). Then every interior waypoint whose neighbours see each other is dropped, in one pass
 along the path. The certified radii of the waypoints are kept beside them, so each edge check evaluates
 only its interior configurations.
+
+Before anything is checked, waypoints that lie on the straight segment between their kept neighbours (within
+COLLINEAR_TOL [rad] in every joint, as the timing's drop_collinear) are dropped without a check: the segment
+is the checked edges themselves. RRT-Connect's connect steps leave such chains (a third of the waypoints of
+the raw paths of the published set), and bypassing them with edge checks took about 40 % of a bypass pass.
 """
 
 from __future__ import annotations
@@ -14,6 +19,8 @@ from __future__ import annotations
 import warp as wp
 
 from .certify import CheckModel, edge_free, row_radius
+
+COLLINEAR_TOL = wp.constant(1.0e-6)  # [rad] (planning/timing.py's COLLINEAR_TOL)
 
 
 @wp.func
@@ -58,6 +65,45 @@ def _segment(path: wp.array2d(dtype=float), n: int, u: float, pts: wp.array2d(dt
 
 
 @wp.func
+def _off_segment(path: wp.array2d(dtype=float), a: int, c: int, b: int):
+    """Largest joint distance [rad] of waypoint b from the segment path[a] -> path[c]."""
+    dd = float(0.0)
+    dx = float(0.0)
+    for j in range(path.shape[1]):
+        d = path[c, j] - path[a, j]
+        dd += d * d
+        dx += (path[b, j] - path[a, j]) * d
+    t = float(0.0)
+    if dd > 0.0:
+        t = wp.clamp(dx / dd, 0.0, 1.0)
+    gap = float(0.0)
+    for j in range(path.shape[1]):
+        gap = wp.max(gap, wp.abs(path[a, j] + t * (path[c, j] - path[a, j]) - path[b, j]))
+    return gap
+
+
+@wp.func
+def _drop_collinear(path: wp.array2d(dtype=float), n: int):
+    """Drops, in place, the interior waypoints of path[:n] that lie within COLLINEAR_TOL of the segment
+    joining the kept waypoints around them (every dropped one is tested against the final segment); the new
+    n. Rows below the returned count are final; rows from it on still hold the input's rows of that index."""
+    kept = int(1)  # rows [0, kept) are placed; row kept - 1 is input waypoint `last`
+    last = int(0)
+    for k in range(1, n):
+        drop = k < n - 1
+        if drop:
+            for b in range(last + 1, k + 1):  # every waypoint after `last` up to k, against kept - 1 -> k + 1
+                if _off_segment(path, kept - 1, k + 1, b) > COLLINEAR_TOL:
+                    drop = False
+        if not drop:
+            for j in range(path.shape[1]):
+                path[kept, j] = path[k, j]
+            kept += 1
+            last = k
+    return kept
+
+
+@wp.func
 def _bypass(m: CheckModel, path: wp.array2d(dtype=float), radius: wp.array(dtype=float), n: int,
             q: wp.array2d(dtype=float), link_pose: wp.array2d(dtype=wp.transform)):
     """Drops, in one pass along path[:n], every interior waypoint whose neighbours see each other; the new n."""
@@ -86,7 +132,7 @@ def shortcut_kernel(
     q: wp.array2d(dtype=float),                    # [1, dof]
     link_pose: wp.array2d(dtype=wp.transform),     # [1, L]
 ):
-    n = length[0]
+    n = _drop_collinear(path, length[0])
     state = wp.rand_init(seed, 0)
     for k in range(n):
         radius[k] = row_radius(m, path, k, q, 0, link_pose)

@@ -12,11 +12,13 @@ from conftest import random_configurations
 
 from tiptop_warp.errors import NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify
+from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion import CollisionChecker, plan_motion
 from tiptop_warp.planning.motion.problem import MotionProblem, path_length
 from tiptop_warp.planning.motion.reference import reference_clearance
 from tiptop_warp.planning.motion.rrt_kernel import check_model, rrt_connect_kernel, shortcut_path
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
+from tiptop_warp.planning.timing import drop_collinear
 from tiptop_warp.planning.world import Box, PlanningWorld, SphereSet
 
 PROBLEMS = os.path.join(os.path.dirname(__file__), "..", "benchmarks", "motion_problems")
@@ -215,3 +217,32 @@ def test_several_tree_pairs_race_and_one_wins(robot_cpu):
     np.testing.assert_array_equal(a.path, b.path)
     np.testing.assert_array_equal(a.path[[0, -1]], np.stack([qs, qg]))
     assert reference_clearance(robot_cpu, world, dense_polyline(a.path), rigid_with_tcp=rigid(robot_cpu)).min() > 0
+
+
+
+@wp.kernel
+def _drop_collinear_test_kernel(path: wp.array2d(dtype=float), length: wp.array(dtype=int)):
+    length[0] = kshortcut._drop_collinear(path, length[0])
+
+
+def test_shortcut_drops_collinear_waypoints_like_the_timing(robot_cpu):
+    """The shortcut kernel's check-free first pass keeps what planning/timing.py's drop_collinear keeps:
+    random polylines with chains of points on their segments (as RRT-Connect's connect steps leave) and
+    points just off them (1e-3 rad)."""
+    rng = np.random.default_rng(3)
+    for trial in range(20):
+        corners = rng.uniform(-2.0, 2.0, (rng.integers(2, 6), 7))
+        pts = [corners[:1]]
+        for a, b in zip(corners[:-1], corners[1:]):
+            t = np.sort(rng.uniform(0.05, 0.95, rng.integers(0, 4)))
+            inner = a + t[:, None] * (b - a)
+            if len(inner) and trial % 3 == 0:
+                inner[0] += 1e-3 * rng.choice([-1.0, 1.0], 7)  # off the segment: kept
+            pts += [inner, b[None]]
+        path = np.concatenate(pts).astype(np.float32)
+        d_path = wp.array(path, dtype=float, device="cpu")
+        length = wp.array([len(path)], dtype=int, device="cpu")
+        wp.launch(_drop_collinear_test_kernel, dim=1, inputs=[d_path, length], device="cpu")
+        out = d_path.numpy()[:int(length.numpy()[0])]
+        np.testing.assert_allclose(out, drop_collinear(path.astype(np.float64)), atol=1e-6)
+
