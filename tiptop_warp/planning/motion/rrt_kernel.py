@@ -46,6 +46,7 @@ _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(p
 MODEL_CACHE = 4
 _MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker.held) -> (held, CheckModel)
 _BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
+_ARRAYS: dict = {}  # the same key and the Lipschitz bound -> (model, (lipschitz, term_bounds, kappa_scale) arrays)
 
 
 def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
@@ -73,14 +74,29 @@ def _build_model(checker) -> certify.CheckModel:
     m = certify.CheckModel()
     m.tree, m.spheres = checker.tables.tree, checker.tables.spheres
     m.self_link_pairs, m.held, m.world = checker.self_link_pairs, checker.held, checker.primitives
-    m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
-    bounds = _cached_term_bounds(checker)
-    kappa = (bounds / np.asarray(checker.lipschitz)).max(axis=1)
-    m.term_bounds = wp.array(bounds.astype(np.float32), dtype=float, device=checker.device)
-    m.kappa_scale = wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float,
-                             device=checker.device)
+    m.lipschitz, m.term_bounds, m.kappa_scale = _bound_arrays(checker)
     m.evaluations = None
     return m
+
+
+def _bound_arrays(checker) -> tuple[wp.array, wp.array, wp.array]:
+    """The device arrays of CheckModel.lipschitz, term_bounds and kappa_scale, uploaded once per collision
+    model, gripper opening, held-object reach, pair lists and Lipschitz bound (a new checker of another
+    world reuses them: uploading them took most of building a model)."""
+    key = (*_bounds_key(checker), tuple(np.asarray(checker.lipschitz, np.float64)))
+    hit = _ARRAYS.get(key)
+    if hit is None or hit[0] is not checker.tables.model:
+        lipschitz = np.asarray(checker.lipschitz)
+        bounds = _cached_term_bounds(checker)
+        kappa = (bounds / lipschitz).max(axis=1)
+        device = checker.device
+        hit = _ARRAYS[key] = (checker.tables.model, (
+            wp.array(lipschitz.astype(np.float32), dtype=float, device=device),
+            wp.array(bounds.astype(np.float32), dtype=float, device=device),
+            wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float, device=device)))
+        while len(_ARRAYS) > 4 * MODEL_CACHE:
+            _ARRAYS.pop(next(iter(_ARRAYS)))
+    return hit[1]
 
 
 def _held_reach(checker) -> float:
@@ -89,11 +105,16 @@ def _held_reach(checker) -> float:
     return 0.0 if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
 
 
+def _bounds_key(checker) -> tuple:
+    """What term_bounds depends on: the collision model, gripper opening, held-object reach and pair lists."""
+    return (id(checker.tables.model), checker.robot.gripper_opening, _held_reach(checker),
+            checker.self_link_pairs.shape[0], checker.held.vs_links.shape[0])
+
+
 def _cached_term_bounds(checker) -> np.ndarray:
     """term_bounds, computed once per collision model, gripper opening, held-object reach and pair lists."""
     model = checker.tables.model
-    key = (id(model), checker.robot.gripper_opening, _held_reach(checker), checker.self_link_pairs.shape[0],
-           checker.held.vs_links.shape[0])
+    key = _bounds_key(checker)
     hit = _BOUNDS.get(key)
     if hit is None or hit[0] is not model:
         hit = _BOUNDS[key] = (model, term_bounds(checker))
