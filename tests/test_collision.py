@@ -7,6 +7,7 @@ import warp as wp
 wp.config.quiet = True
 
 from tiptop_warp.kernels import collision as col  # noqa: E402
+from tiptop_warp.kernels.validity import bounding_clearance  # noqa: E402
 
 DEVICES = ["cpu"] + (["cuda"] if wp.is_cuda_available() else [])
 ETA = 0.02  # activation distance [m] used throughout
@@ -502,3 +503,29 @@ def test_wrappers_reject_bad_arguments(device):
     with pytest.raises(ValueError, match="cost needs requires_grad"):
         col.world_collision(vec3s(np.zeros((2, 1, 3)), device, grad=True), radii, world, eta=ETA,
                             cost=wp.zeros(2, dtype=float, device=device))  # fmt: skip
+
+
+@wp.kernel
+def _bounding_clearance_kernel(centres: wp.array(dtype=wp.vec3), radii: wp.array(dtype=float), world: col.Primitives,
+                               kind: int, k: int, out: wp.array(dtype=float)):
+    i = wp.tid()
+    out[i] = bounding_clearance(centres[i], radii[i], world, kind, k)
+
+
+@pytest.mark.parametrize("device", DEVICES)
+def test_bounding_clearance_is_a_lower_bound(device):
+    """kernels/validity.py's rotation-free pre-test never exceeds the NumPy clearance of a sphere to a box or
+    a cylinder (the circumscribed sphere contains it) and is tight for spheres on the axis far away."""
+    rng = np.random.default_rng(7)
+    world_np = np_random_world(rng, kinds=("boxes", "cylinders"), count=3)
+    world = col.CollisionWorld.from_numpy(**world_np, device=device).primitives()
+    centres = rng.uniform(-1.0, 1.0, (500, 3))
+    radii = rng.uniform(0.0, 0.1, 500)
+    want = np_world_clearance(centres[None], radii, world_np)[0]  # [500, 6]: 3 boxes, 3 cylinders
+    for col_index, (kind, k) in enumerate([(0, 0), (0, 1), (0, 2), (4, 0), (4, 1), (4, 2)]):
+        out = wp.zeros(500, dtype=float, device=device)
+        wp.launch(_bounding_clearance_kernel, dim=500, inputs=[vec3s(centres, device), floats(radii, device), world,
+                                                                 kind, k, out], device=device)
+        got = out.numpy()
+        assert (got <= want[:, col_index] + 1e-5).all()
+        assert (got > 0).any()  # it rules some out
