@@ -384,6 +384,32 @@ def test_rest_to_rest_samples_lie_on_the_polyline(robot_cpu):
             assert not on_polyline(time_parameterize(path, lim, dt=0.002, blend=True).positions, path)
 
 
+def test_on_polyline_agrees_with_a_per_segment_loop():
+    """on_polyline (nearest segment by a matrix product, then the max norm) says what a plain loop over every
+    sample and segment in the max norm says, for points on, near and off the segments and at the corners."""
+    from tiptop_warp.planning.motion.api import on_polyline
+
+    def loop(samples, path, tol=1e-6):
+        for x in samples:
+            best = np.inf
+            for a, b in zip(path[:-1], path[1:]):
+                d = b - a
+                u = np.clip(np.dot(x - a, d) / max(np.dot(d, d), 1e-300), 0.0, 1.0)
+                best = min(best, np.abs(x - (a + u * d)).max())
+            if best > tol:
+                return False
+        return True
+
+    rng = np.random.default_rng(9)
+    for _ in range(60):
+        path = rng.uniform(-2.0, 2.0, (rng.integers(2, 6), 7))
+        k = rng.integers(0, len(path) - 1, 50)
+        t = rng.choice([0.0, 1.0, 0.5, rng.uniform()], 50)
+        samples = path[k] + t[:, None] * (path[k + 1] - path[k])
+        samples[rng.integers(0, 50)] += rng.choice([0.0, 5e-7, 3e-6, 1e-3]) * rng.choice([-1.0, 1.0], 7)
+        assert on_polyline(samples, path) == loop(samples, path)
+
+
 @pytest.mark.parametrize("obstacles, message", [(("wall",), "obstacle 0 is a str"), ("wall", "tuple of Box"),
                                                 ((TABLE, 3), "obstacle 1 is a int"), (None, "tuple of Box")])
 def test_a_world_of_non_obstacles_is_named(obstacles, message):

@@ -300,8 +300,25 @@ ON_PATH_TOL = 1e-6  # [rad] largest distance (per joint) of a rest-to-rest sampl
 
 def on_polyline(samples: np.ndarray, path: np.ndarray, tol: float = ON_PATH_TOL) -> bool:
     """Whether every configuration of `samples` [T, dof] lies within `tol` [rad] (max norm) of one of the straight
-    segments of `path` [M, dof]; the samples of a rest-to-rest timing do (they only move along the segments)."""
+    segments of `path` [M, dof]; the samples of a rest-to-rest timing do (they only move along the segments).
+
+    Each sample is first measured against its nearest segment in the Euclidean norm (projections from one
+    matrix product); if that segment is within `tol` in the max norm for every sample the answer is True, else
+    every segment is measured in the max norm (`_on_polyline_exact`)."""
     a, d = path[:-1], np.diff(path, axis=0)  # [S, dof] segment starts and directions
+    dd = np.maximum(np.einsum("sd,sd->s", d, d), 1e-300)
+    xd = samples @ d.T - np.einsum("sd,sd->s", a, d)  # [T, S] (x - a_s) . d_s
+    u = np.clip(xd / dd, 0.0, 1.0)
+    xa = (samples * samples).sum(axis=1)[:, None] - 2.0 * samples @ a.T + (a * a).sum(axis=1)  # |x - a_s|^2
+    nearest = np.argmin(xa - 2.0 * u * xd + u * u * dd, axis=1)  # |x - a_s - u d_s|^2 [T, S]
+    rows = np.arange(len(samples))
+    gap = np.abs(samples - (a[nearest] + u[rows, nearest, None] * d[nearest])).max(axis=1)
+    return bool(gap.max() <= tol) or _on_polyline_exact(samples, path, tol)
+
+
+def _on_polyline_exact(samples: np.ndarray, path: np.ndarray, tol: float) -> bool:
+    """on_polyline with every sample measured against every segment in the max norm."""
+    a, d = path[:-1], np.diff(path, axis=0)
     dd = np.maximum(np.einsum("sd,sd->s", d, d), 1e-300)
     u = np.clip(np.einsum("tsd,sd->ts", samples[:, None, :] - a[None], d) / dd, 0.0, 1.0)  # [T, S]
     gap = np.abs(samples[:, None, :] - (a[None] + u[..., None] * d[None])).max(axis=2)  # [T, S]

@@ -31,7 +31,18 @@ def tcp_positions(robot, q) -> np.ndarray:
 
 
 def _rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Points v [N, 3] rotated about a unit axis through the origin by angles [N] [rad] (Rodrigues)."""
-    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
+    """Points v [N, 3] rotated about a unit axis through the origin by angles [N] [rad] (Rodrigues; about a
+    coordinate axis, as every Panda joint turns, two coordinates mixed by cos and sin)."""
+    c, s = np.cos(angle), np.sin(angle)
+    principal = np.flatnonzero(np.abs(axis) == 1.0)
+    if len(principal) == 1:
+        k = int(principal[0])
+        i, j = (k + 1) % 3, (k + 2) % 3
+        s = s * axis[k]  # about -e_k: the opposite turn
+        out = v.copy()
+        out[:, i] = c * v[:, i] - s * v[:, j]
+        out[:, j] = s * v[:, i] + c * v[:, j]
+        return out
+    c, s = c[:, None], s[:, None]
     K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
     return v * c + (v @ K.T) * s + np.outer(v @ axis, axis) * (1.0 - c)
