@@ -139,16 +139,21 @@ def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), sphe
     """Smallest of `best` and the scaled self-collision clearance excesses of configuration row m, link pair by
     link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound)."""
     n_l = spheres.link_count.shape[0]
+    prev = int(-1)  # pairs come sorted by their first link: its pose and bound centre are reused
+    Ta = wp.transform_identity()
+    ca = wp.vec3()
     for kp in range(self_link_pairs.shape[0]):
         la = self_link_pairs[kp][0]
         lb = self_link_pairs[kp][1]
-        Ta = link_pose[m, la]
+        if la != prev:
+            Ta = link_pose[m, la]
+            ca = wp.transform_point(Ta, spheres.bound_local[la])
+            prev = la
         Tb = link_pose[m, lb]
         best = spheres_pair(Ta, spheres.local, spheres.radius, spheres.link_start[la], spheres.link_count[la],
-                            wp.transform_point(Ta, spheres.bound_local[la]), spheres.bound_radius[la], Tb,
-                            spheres.local, spheres.radius, spheres.link_start[lb], spheres.link_count[lb],
-                            wp.transform_point(Tb, spheres.bound_local[lb]), spheres.bound_radius[lb], best, stop,
-                            cutoff, offset, term_scale(scales, srow, n_l + kp))
+                            ca, spheres.bound_radius[la], Tb, spheres.local, spheres.radius, spheres.link_start[lb],
+                            spheres.link_count[lb], wp.transform_point(Tb, spheres.bound_local[lb]),
+                            spheres.bound_radius[lb], best, stop, cutoff, offset, term_scale(scales, srow, n_l + kp))
     return best
 
 
