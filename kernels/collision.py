@@ -20,14 +20,18 @@ _CLEARANCE_INIT = wp.constant(CLEARANCE_INIT)
 
 
 @wp.func
+def sdf_box_local(local: wp.vec3, half_extents: wp.vec3):
+    """Signed distance [m] from `local` [m], in a box's frame, to the box of `half_extents` [m] about its origin."""
+    d = wp.abs(local) - half_extents
+    return wp.length(wp.max(d, wp.vec3(0.0))) + wp.min(wp.max(d), 0.0)
+
+
+@wp.func
 def sdf_box(p: wp.vec3, world_from_box: wp.transform, half_extents: wp.vec3):
     """Signed distance [m] from point `p` [m] to an oriented box with `half_extents` [m]."""
     # p - t rotated back: one quaternion rotation (transform_inverse then transform_point take two)
     rot = wp.transform_get_rotation(world_from_box)
-    d = wp.abs(wp.quat_rotate_inv(rot, p - wp.transform_get_translation(world_from_box))) - half_extents
-    outside = wp.length(wp.max(d, wp.vec3(0.0)))
-    inside = wp.min(wp.max(d), 0.0)
-    return outside + inside
+    return sdf_box_local(wp.quat_rotate_inv(rot, p - wp.transform_get_translation(world_from_box)), half_extents)
 
 
 @wp.func

@@ -37,7 +37,15 @@ from typing import Any
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .collision import (
+    PRIMITIVE_KINDS,
+    HeldObject,
+    Primitives,
+    RobotSpheres,
+    primitive_clearance,
+    primitive_count,
+    sdf_box_local,
+)
 from .kinematics import LinkTree, fk_link_tree
 
 NO_FAILURE = wp.constant(2147483647)
@@ -80,16 +88,27 @@ def spheres_world(T: wp.transform, local: wp.array(dtype=wp.vec3), radius: wp.ar
     """`best` lowered by scale * (d - offset) for the clearance d [m] of spheres s0 .. s0 + n (centres `local`
     in frame T) to each world primitive whose clearance to their bound (world centre cb, radius rb) gives a
     value below min(best, cutoff) (tested after `bounding_clearance`, which rules out most far primitives
-    without a rotation: 15 % of a validity check on the published set); stops once best <= stop."""
+    without a rotation: 15 % of a validity check on the published set); stops once best <= stop. The spheres
+    of a bound opened to a box go straight from frame T into the box frame (one matrix per link and box, one
+    product per sphere: 12 % of a certified check)."""
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
             if best > stop:
                 level = wp.min(best, cutoff)
                 if scale * (bounding_clearance(cb, rb, world, kind, k) - offset) < level:
                     if scale * (primitive_clearance(cb, rb, world, kind, k) - offset) < level:
-                        for s in range(s0, s0 + n):
-                            d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], world, kind, k)
-                            best = wp.min(best, scale * (d - offset))
+                        if kind == 0:  # a box: the spheres straight into its frame, one matrix product each
+                            rel = wp.transform_inverse(world.box_world_from_box[k]) * T
+                            rot = wp.quat_to_matrix(wp.transform_get_rotation(rel))
+                            pos = wp.transform_get_translation(rel)
+                            half = world.box_half_extents[k]
+                            for s in range(s0, s0 + n):
+                                d = sdf_box_local(rot * local[s] + pos, half) - radius[s]
+                                best = wp.min(best, scale * (d - offset))
+                        else:
+                            for s in range(s0, s0 + n):
+                                d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], world, kind, k)
+                                best = wp.min(best, scale * (d - offset))
     return best
 
 
