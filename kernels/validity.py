@@ -119,16 +119,19 @@ def spheres_pair(Ta: wp.transform, local_a: wp.array(dtype=wp.vec3), radius_a: w
                  stop: float, cutoff: float, offset: float, scale: float):
     """`best` lowered by scale * (d - offset) for the clearances d [m] between two moving sphere sets (a0 ..
     a0 + n_a of a in frame Ta, b0 .. of b in frame Tb) behind their bounds (world centres ca, cb, radii ra,
-    rb): the two bounds, then each sphere of a against b's bound, then against b's spheres (in b's frame: one
-    transform per sphere of a instead of one per sphere pair); values not below min(best, cutoff) are
-    skipped; nothing is done once best <= stop."""
+    rb): the two bounds, then each sphere of a against b's bound, then against b's spheres, all in b's frame
+    (one matrix product per sphere of a); values not below min(best, cutoff) are skipped; nothing is done
+    once best <= stop."""
     if best <= stop or scale * (wp.length(ca - cb) - ra - rb - offset) >= wp.min(best, cutoff):
         return best
     b_from_a = wp.transform_inverse(Tb) * Ta
+    rot = wp.quat_to_matrix(wp.transform_get_rotation(b_from_a))
+    pos = wp.transform_get_translation(b_from_a)
+    cb_b = wp.transform_point(wp.transform_inverse(Tb), cb)  # b's bound centre in b's frame
     for u in range(a0, a0 + n_a):
         ru = radius_a[u]
-        if scale * (wp.length(wp.transform_point(Ta, local_a[u]) - cb) - ru - rb - offset) < wp.min(best, cutoff):
-            cu = wp.transform_point(b_from_a, local_a[u])
+        cu = rot * local_a[u] + pos
+        if scale * (wp.length(cu - cb_b) - ru - rb - offset) < wp.min(best, cutoff):
             for v in range(b0, b0 + n_b):
                 d = wp.length(cu - local_b[v]) - ru - radius_b[v]
                 best = wp.min(best, scale * (d - offset))
