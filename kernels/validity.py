@@ -18,6 +18,13 @@ or just itself); once an edge fails, the group's first failing edge index is rec
 edge or of a later edge of its group returns at once. On the CPU (threads in order) this is early termination;
 on the GPU it only saves work, the answer is the same.
 
+Running minimum (mode 2, configurations): the smallest clearance of a set (a path's samples) is exact with
+`cutoff` lowered, per configuration, to the smallest clearance found so far (`running`, lowered atomically):
+a link that cannot come closer than that cannot change the minimum, so it is not opened. Each configuration's
+own value is then exact only below the running minimum it saw (a lower bound of nothing above it), the
+minimum over the set is exact below `cutoff`. On the CPU the samples of a path near an obstacle soon set a
+low running minimum and the rest cost about a validity check; on the GPU it only saves work.
+
 Clearance terms. The per-configuration functions (`clearance_terms` and the three it calls) are the one
 collision traversal of the robot model: this kernel and the certified checks of kernels/certify.py (the
 in-kernel planners) both call them. They lower a running value `best` by scale_t * (d - offset) over the
@@ -228,8 +235,9 @@ def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, 
 
 @wp.kernel(enable_backward=False)
 def check_configurations_kernel(
-    # In: configurations (mode 0) or straight edges (mode 1)
-    mode: int,                                           # 0: check q; 1: interpolate the edges into q, check
+    # In: configurations (mode 0, 2) or straight edges (mode 1)
+    mode: int,                                           # 0: check q; 1: interpolate the edges into q, check;
+                                                         # 2: as 0, pruned at the running minimum
     q: wp.array2d(dtype=float),                          # [>= M, dof] mode 0: input; mode 1: written here
     edge_qa: wp.array2d(dtype=float),                    # [E, dof] edge starts
     edge_qb: wp.array2d(dtype=float),                    # [E, dof] edge ends
@@ -252,8 +260,12 @@ def check_configurations_kernel(
     # Out:
     clearance: wp.array(dtype=float),                    # [M] [m] (see the module docstring); BIG if skipped
     group_fail: wp.array(dtype=int),                     # [G] first failing edge per group, preset NO_FAILURE
+    running: wp.array(dtype=float),                      # [1] mode 2: smallest clearance so far, preset cutoff
 ):
     m = wp.tid()
+    level = cutoff
+    if mode == 2:
+        level = wp.min(cutoff, running[0])
     e = int(-1)
     g = int(-1)
     if mode == 1:
@@ -275,10 +287,12 @@ def check_configurations_kernel(
         t = float(k) / float(wp.max(n - 1, 1))
         for j in range(q.shape[1]):
             q[m, j] = edge_qa[e, j] + t * (edge_qb[e, j] - edge_qa[e, j])
-    best = configuration_clearance(q, m, tree, spheres, self_link_pairs, held, world, threshold, cutoff, link_pose)
+    best = configuration_clearance(q, m, tree, spheres, self_link_pairs, held, world, threshold, level, link_pose)
     clearance[m] = best
     if best <= threshold and mode == 1:
         wp.atomic_min(group_fail, g, e)
+    if mode == 2 and best < level:
+        wp.atomic_min(running, 0, best)
 
 
 class RecordedCheck:

@@ -231,3 +231,27 @@ def test_exact_below_is_exact_under_its_cutoff_and_a_lower_bound_above(robot_cpu
         assert near.any() and (~near).any()  # both cases occur
         np.testing.assert_allclose(fast.clearance[near], full.clearance[near], atol=1e-6)
         np.testing.assert_allclose(fast.clearance[~near], 0.002 + cut, atol=1e-6)
+
+
+def test_one_path_with_a_running_minimum_is_exact(robot_cpu):
+    """A single polyline's exact check prunes links at the smallest clearance found so far (mode 2); its
+    minimum still equals the minimum of the per-configuration exact clearances of its samples (capped at
+    margin + exact_below), near and far from the obstacle."""
+    from tiptop_warp.planning.world import Box
+
+    pose = np.eye(4)
+    pose[:3, 3] = (0.5, 0.0, 0.3)
+    world = PlanningWorld((Box("post", pose, (0.1, 0.1, 0.6)),))
+    checker = CollisionChecker(robot_cpu, world, margin=0.002)
+    rng = np.random.default_rng(6)
+    lim = robot_cpu.joint_limits
+    seen = []
+    for _ in range(40):
+        path = rng.uniform(lim.lower, lim.upper, (rng.integers(2, 4), 7))
+        per_sample = checker.clearance(checker.dense_samples(path))  # mode 0, exact everywhere
+        for below in (None, 0.05):
+            got = checker.check_paths([path], exact=True, exact_below=below).clearance[0]
+            want = per_sample.min() if below is None else min(per_sample.min(), np.float32(0.002 + below))
+            assert got == pytest.approx(want, abs=1e-7)
+        seen.append(per_sample.min())
+    assert min(seen) < 0.002 < max(seen)  # colliding and free paths both occur

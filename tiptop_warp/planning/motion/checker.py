@@ -223,16 +223,20 @@ class CollisionChecker:
             ok[ok] = self._check(q[ok], threshold=self.margin, cutoff=self.margin) > np.float32(self.margin)
         return ok
 
-    def _check(self, q: np.ndarray, threshold: float, cutoff: float) -> np.ndarray:
-        """Clearances [m] of configurations [N, dof]: one upload, launch and download per MAX_BATCH."""
+    def _check(self, q: np.ndarray, threshold: float, cutoff: float, running: bool = False) -> np.ndarray:
+        """Clearances [m] of configurations [N, dof]: one upload, launch and download per MAX_BATCH. With
+        `running`, only their minimum is exact (below `cutoff`): each one is pruned at the smallest clearance
+        found before it (kernels/validity.py, mode 2)."""
         out = np.empty(len(q))
+        if running:
+            self._buffers(min(len(q), MAX_BATCH), 1).running.fill_(float(cutoff))
         for s in range(0, len(q), MAX_BATCH):
             chunk = q[s:s + MAX_BATCH]
             m = len(chunk)
             buf = self._buffers(m, 1)
             buf.host_q[:m] = chunk
             buf.put("q", m)
-            self._run(m, 0, threshold, cutoff)
+            self._run(m, 2 if running else 0, threshold, cutoff)
             out[s:s + m] = buf.get("clearance", m)
             self.counts.transfers += 2
         return out
@@ -307,9 +311,10 @@ class CollisionChecker:
 
         Args:
             paths: a sequence of polylines [M_i, dof] (M_i = 1: one configuration).
-            exact: exact minimum clearances (about a third more work per sample on the CPU); otherwise
-                the kernel skips links that cannot come closer than the margin and stops a configuration at
-                its first clearance <= margin.
+            exact: exact minimum clearances; otherwise the kernel skips links that cannot come closer than
+                the margin and stops a configuration at its first clearance <= margin. One polyline alone is
+                checked with a running minimum (links that cannot come closer than the smallest clearance
+                found so far are skipped: on the CPU about the work of a validity check).
             exact_below: with `exact`, clearances are exact only below margin + exact_below [m] and reported
                 as that value where they are larger (a lower bound): links farther than that are not opened,
                 which on the published problems halves the work per sample. None: exact everywhere.
@@ -319,7 +324,8 @@ class CollisionChecker:
         inside = np.array([self.robot.within_limits(self._configurations(p)).all() for p in paths])
         big = float(kv.BIG)
         cutoff = (big if exact_below is None else self.margin + float(exact_below)) if exact else self.margin
-        c = self._check(np.concatenate(dense), threshold=-big if exact else self.margin, cutoff=cutoff)
+        c = self._check(np.concatenate(dense), threshold=-big if exact else self.margin, cutoff=cutoff,
+                        running=exact and len(dense) == 1)
         if exact and exact_below is not None:  # unopened bounds leave best above the cutoff: a lower bound
             c = np.minimum(c, np.float32(cutoff))
         clearance = np.minimum.reduceat(c, np.concatenate([[0], np.cumsum(counts)[:-1]]))

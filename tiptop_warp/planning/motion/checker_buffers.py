@@ -42,6 +42,7 @@ class Buffers:
         self.q = wp.zeros((samples, dof), dtype=float, device=device)
         self.clearance = wp.zeros(samples, dtype=float, device=device)
         self.link_pose = wp.empty((samples, n_links), dtype=wp.transform, device=device)
+        self.running = wp.zeros(1, dtype=float, device=device)  # the kernel's running minimum (mode 2)
         self.fields = {arg: self._field(name) for arg, name in _FIELDS.items()}
         self.staged = not self.device.is_cpu
         self.stream = self.device.stream if self.staged else None
@@ -96,5 +97,7 @@ def shared_buffers(robot, samples: int, edges: int) -> Buffers:
 
 
 def kernel_buffers(buffers: Buffers) -> dict:
-    """The fused kernel's buffer arguments by name: configurations, scratch poses, clearances, edge records."""
-    return dict(q=buffers.q, link_pose=buffers.link_pose, clearance=buffers.clearance, **buffers.fields)
+    """The fused kernel's buffer arguments by name: configurations, scratch poses, clearances, running minimum,
+    edge records."""
+    return dict(q=buffers.q, link_pose=buffers.link_pose, clearance=buffers.clearance, running=buffers.running,
+                **buffers.fields)
