@@ -179,6 +179,7 @@ class RRTConnectState:
     found: wp.array
     q: wp.array
     link_pose: wp.array
+    ends: wp.array = None  # [2, dof] start and goal of the current search (reset)
 
     @classmethod
     def allocate(cls, *, pairs: int, capacity: int, dof: int, links: int, device) -> RRTConnectState:
@@ -206,9 +207,11 @@ def set_roots_kernel(
 def reset(state: RRTConnectState, q_start: np.ndarray, q_goal: np.ndarray) -> None:
     """Trees of one root each (start, goal) in every pair, nothing searched yet."""
     dof = len(q_start)
-    ends = wp.array(np.stack([q_start, q_goal]).astype(np.float32), dtype=float, device=state.nodes.device)
-    wp.launch(set_roots_kernel, dim=(state.pairs, 2, dof), device=state.nodes.device, inputs=[ends, state.capacity],
-              outputs=[state.nodes])
+    if state.ends is None:
+        state.ends = wp.empty((2, dof), dtype=float, device=state.nodes.device)
+    state.ends.assign(np.stack([q_start, q_goal]).astype(np.float32))
+    wp.launch(set_roots_kernel, dim=(state.pairs, 2, dof), device=state.nodes.device,
+              inputs=[state.ends, state.capacity], outputs=[state.nodes])
     state.count.fill_(1)
     state.iteration.zero_()
     state.status.zero_()
@@ -218,8 +221,27 @@ def reset(state: RRTConnectState, q_start: np.ndarray, q_goal: np.ndarray) -> No
 def run(state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int, step: float,
         iterations: int, local: float = 0.0, sigma: float = 0.3) -> None:
     """Launch `iterations` more iterations of every running pair (one kernel launch)."""
-    wp.launch(rrt_connect_kernel, dim=state.pairs, device=state.nodes.device,
-              inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), float(local),
-                      float(sigma), state.capacity, int(iterations)],
-              outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration, state.rng,
-                       state.status, state.found, state.q, state.link_pose])
+    RecordedSearch(state, model, lower, upper, seed=seed, step=step, local=local, sigma=sigma)(iterations)
+
+
+class RecordedSearch:
+    """rrt_connect_kernel recorded once for a search (wp.launch record_cmd): later launches set only the
+    iteration count, so the CheckModel struct and the state arrays are packed once per search, not per launch.
+
+    Args: as `run`, less the iteration count; calling it with `iterations` launches them."""
+
+    def __init__(self, state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int,
+                 step: float, local: float = 0.0, sigma: float = 0.3):
+        self.iterations = 1
+        self.cmd = wp.launch(rrt_connect_kernel, dim=state.pairs, device=state.nodes.device, record_cmd=True,
+                             inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), float(local),
+                                     float(sigma), state.capacity, self.iterations],
+                             outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration,
+                                      state.rng, state.status, state.found, state.q, state.link_pose])
+        self.index = [a.label for a in rrt_connect_kernel.adj.args].index("iterations")
+
+    def __call__(self, iterations: int) -> None:
+        if int(iterations) != self.iterations:
+            self.iterations = int(iterations)
+            self.cmd.set_param_at_index(self.index, self.iterations)
+        self.cmd.launch()

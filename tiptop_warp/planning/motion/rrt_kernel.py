@@ -43,6 +43,8 @@ LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
+_LIMITS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> (limits, (lower, upper) arrays)
+_SCRATCH: dict = {}  # (device, dof, links) -> the shortcut kernel's arrays
 MODEL_CACHE = 4
 _MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker.held) -> (held, CheckModel)
 _BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
@@ -171,6 +173,17 @@ def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
     return per_robot[key]
 
 
+def _limits(robot) -> tuple[wp.array, wp.array]:
+    """The robot's joint limits [rad] as device arrays (lower, upper), uploaded once per robot and limits."""
+    lim = robot.joint_limits
+    key = (tuple(lim.lower), tuple(lim.upper))
+    hit = _LIMITS.get(robot)
+    if hit is None or hit[0] != key:
+        hit = _LIMITS[robot] = (key, tuple(wp.array(np.asarray(x, np.float32), dtype=float, device=robot.device)
+                                           for x in (lim.lower, lim.upper)))
+    return hit[1]
+
+
 def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     """RRT-Connect in one kernel launch per batch of iterations, then shortcutting in one launch (module
     docstring). Raises PlanningTimeoutError at the deadline, NoPathError when every tree pair is full."""
@@ -196,11 +209,12 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
 def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
     """Launches search iterations until a tree pair connects: (the winning pair, launches). Each launch runs
     at most as many iterations as the time left allows at the rate measured so far (and 8, 16, ... 1024)."""
-    lim, device, t0 = problem.robot.joint_limits, problem.robot.device, time.perf_counter()
-    lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=device)
-    upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=device)
-    options = dict(seed=problem.seed, step=float(problem.option("range", RANGE)),
-                   local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
+    t0 = time.perf_counter()
+    lower, upper = _limits(problem.robot)
+    search = rrt_connect.RecordedSearch(state, model, lower, upper, seed=problem.seed,
+                                        step=float(problem.option("range", RANGE)),
+                                        local=float(problem.option("local", LOCAL)),
+                                        sigma=float(problem.option("sigma", SIGMA)))
     rrt_connect.reset(state, problem.q_start, problem.q_goal)
     per_launch, done, launches = FIRST_LAUNCH, 0, 0
     while True:
@@ -211,7 +225,7 @@ def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connec
         if done:
             rate = (time.perf_counter() - t0) / done
             per_launch = int(max(1, min(per_launch, left / max(rate, 1e-9))))
-        rrt_connect.run(state, model, lower, upper, iterations=per_launch, **options)
+        search(per_launch)
         launches += 1
         done += per_launch
         per_launch = min(2 * per_launch, MAX_LAUNCH)
@@ -253,18 +267,33 @@ def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem)
 def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int) -> np.ndarray:
     """`path` [M, dof] shortened by kernels/shortcut.py (`attempts` random shortcuts, then bypasses); endpoints
     kept exact (float64)."""
-    device = model.lipschitz.device
     dof = path.shape[1]
+    n_links = model.tree.parent.shape[0]
+    s = _shortcut_scratch(model.lipschitz.device, len(path) + attempts + 1, dof, n_links)
     buf = np.zeros((len(path) + attempts + 1, dof), np.float32)
     buf[:len(path)] = path
-    d_path = wp.array(buf, dtype=float, device=device)
-    length = wp.array([len(path)], dtype=int, device=device)
-    n_links = model.tree.parent.shape[0]
-    kshortcut.shortcut(model, d_path, length, wp.zeros(len(buf), dtype=float, device=device),
-                       wp.zeros((2, dof), dtype=float, device=device), wp.zeros((1, dof), dtype=float, device=device),
-                       wp.zeros((1, n_links), dtype=wp.transform, device=device), seed=seed, attempts=attempts)
-    out = d_path.numpy()[:int(length.numpy()[0])].astype(np.float64)
+    d_path = s["path"][:len(buf)]
+    d_path.assign(buf)
+    s["length"].assign(np.array([len(path)], np.int32))
+    kshortcut.shortcut(model, d_path, s["length"], s["radius"][:len(buf)], s["pts"], s["q"], s["link_pose"],
+                       seed=seed, attempts=attempts)
+    out = d_path.numpy()[:int(s["length"].numpy()[0])].astype(np.float64)
     out[0], out[-1] = path[0], path[-1]
     out = out[np.concatenate([[True], np.abs(np.diff(out, axis=0)).max(axis=1) > 1e-9])]
     out[-1] = path[-1]  # a last waypoint equal to the goal was dropped: the one before it is the goal
     return out
+
+
+def _shortcut_scratch(device, rows: int, dof: int, n_links: int) -> dict:
+    """The shortcut kernel's arrays (path and radius rows, ends, configuration and pose scratch, length) for
+    at least `rows` waypoints, allocated once per device and grown by doubling (not for several threads)."""
+    key = (str(device), dof, n_links)
+    s = _SCRATCH.get(key)
+    if s is None or s["path"].shape[0] < rows:
+        cap = 1 << int(np.ceil(np.log2(max(rows, 64))))
+        s = _SCRATCH[key] = dict(
+            path=wp.zeros((cap, dof), dtype=float, device=device), radius=wp.zeros(cap, dtype=float, device=device),
+            pts=wp.zeros((2, dof), dtype=float, device=device), q=wp.zeros((1, dof), dtype=float, device=device),
+            link_pose=wp.zeros((1, n_links), dtype=wp.transform, device=device),
+            length=wp.zeros(1, dtype=int, device=device))
+    return s
