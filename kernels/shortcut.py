@@ -2,11 +2,11 @@
 
 A path of `length[0]` waypoints [rad] in `path` [capacity, dof] is shortened in place. Each of `attempts`
 random attempts draws two arc-length positions u0 < u1 (Warp's RNG, stream (seed, 0)); when they lie on
-different segments ia < ib, the straight edge between their points pa, pb (checked by kernels/certify.py)
-replaces the stretch between them: path[..ia], pa, pb, path[ib + 1..] (so the path never gets longer, by the
-triangle inequality). Then every interior waypoint whose neighbours see each other is dropped, in one pass
-along the path. The certified radii of the waypoints are kept beside them, so each edge check evaluates
-only its interior configurations.
+different segments ia < ib and the straight edge between their points pa, pb is shorter than the stretch
+between them by more than `min_gain` [rad], that edge (checked by kernels/certify.py) replaces the stretch:
+path[..ia], pa, pb, path[ib + 1..] (so the path never gets longer, by the triangle inequality). Then every
+interior waypoint whose neighbours see each other is dropped, in one pass along the path. The certified
+radii of the waypoints are kept beside them, so each edge check evaluates only its interior configurations.
 
 Before anything is checked, waypoints that lie on the straight segment between their kept neighbours (within
 COLLINEAR_TOL [rad] in every joint, as the timing's drop_collinear) are dropped without a check: the segment
@@ -123,6 +123,7 @@ def shortcut_kernel(
     m: CheckModel,
     seed: int,
     attempts: int,                                 # random shortcut attempts
+    min_gain: float,                               # [rad] shortest length gain an attempt is checked for
     # In/out:
     path: wp.array2d(dtype=float),                 # [capacity, dof] waypoints [rad]
     length: wp.array(dtype=int),                   # [1] waypoint count
@@ -152,7 +153,7 @@ def shortcut_kernel(
         ia = _segment(path, n, u0, pts, 0)
         ib = _segment(path, n, u1, pts, 1)
         grows = ib == ia + 1  # the new path has one waypoint more
-        if ib > ia and (u1 - u0) - _distance(pts, 0, pts, 1) > 1.0e-6 and (not grows or n < path.shape[0]):
+        if ib > ia and (u1 - u0) - _distance(pts, 0, pts, 1) > min_gain and (not grows or n < path.shape[0]):
             r0 = row_radius(m, pts, 0, q, 0, link_pose)
             r1 = row_radius(m, pts, 1, q, 0, link_pose)
             if r0 > 0.0 and r1 > 0.0 and edge_free(m, pts, 0, 1, r0, r1, q, 0, link_pose):
@@ -168,8 +169,8 @@ def shortcut_kernel(
 
 
 def shortcut(model: CheckModel, path: wp.array, length: wp.array, radius: wp.array, pts: wp.array, q: wp.array,
-             link_pose: wp.array, *, seed: int, attempts: int) -> None:
+             link_pose: wp.array, *, seed: int, attempts: int, min_gain: float = 1.0e-6) -> None:
     """Launch `shortcut_kernel` on one thread (see it for the arguments)."""
     wp.launch(shortcut_kernel, dim=1, device=path.device,
-              inputs=[model, int(seed) & 0x7FFFFFFF, int(attempts)],
+              inputs=[model, int(seed) & 0x7FFFFFFF, int(attempts), float(min_gain)],
               outputs=[path, length, radius, pts, q, link_pose])

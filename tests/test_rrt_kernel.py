@@ -246,3 +246,20 @@ def test_shortcut_drops_collinear_waypoints_like_the_timing(robot_cpu):
         out = d_path.numpy()[:int(length.numpy()[0])]
         np.testing.assert_allclose(out, drop_collinear(path.astype(np.float64)), atol=1e-6)
 
+
+
+def test_shortcut_gain_skips_attempts_that_would_gain_less(robot_cpu):
+    """An attempt is checked only when it would shorten the path by more than min_gain [rad]: with a gain no
+    attempt can reach, the random shortcuts leave the path as the bypass passes alone do, and the default
+    gain gives a path no longer than that and at most a few percent longer than with every attempt checked."""
+    world, qs, qg = load(robot_cpu, "shelf/0001")
+    prob = problem(robot_cpu, world, qs, qg, shortcut=0)
+    path = rrt_connect_kernel(prob).path
+    model = check_model(prob.checker)
+    bypass_only = shortcut_path(model, path, seed=0, attempts=0)
+    np.testing.assert_array_equal(shortcut_path(model, path, seed=0, attempts=32, min_gain=1e3), bypass_only)
+    every = shortcut_path(model, path, seed=0, attempts=32, min_gain=1e-6)
+    some = shortcut_path(model, path, seed=0, attempts=32, min_gain=0.01)
+    assert path_length(some) <= path_length(bypass_only) + 1e-6
+    assert path_length(some) <= 1.05 * path_length(every)
+    assert prob.checker.path_valid(some)

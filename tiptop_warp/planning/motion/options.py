@@ -160,7 +160,8 @@ _RANGE = OptionRule("float", positive=True, unit="rad")  # longest tree edge
 _SAMPLING_RULES = {
     "rrtc": {"range": _RANGE, "pairs": _int(1), "max_nodes": _int(2), "shortcut": _int(0),
              "certify": OptionRule("float", positive=True, unit="m"), "local": OptionRule("float", least=0.0),
-             "sigma": OptionRule("float", positive=True, unit="rad")},
+             "sigma": OptionRule("float", positive=True, unit="rad"),
+             "shortcut_gain": OptionRule("float", least=0.0, unit="rad")},
     "rrtc_host": {"range": _RANGE, "batch": _int(1), "max_nodes": _int(2)},
     "rrtstar": {"range": _RANGE, "k_max": _int(1), "refine_iterations": _int(0), "max_nodes": _int(2)},
     "prm": {"samples": _int(1), "grow": _int(1), "k": _int(1), "batch": _int(1), "max_samples": _int(1),

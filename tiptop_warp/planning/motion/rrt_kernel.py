@@ -16,9 +16,12 @@ Sampling: a fraction `local` of the samples is drawn around the root of the tree
 
 Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
 racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 32768
-on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), certify [m] (the largest
-certified radius looked for, 0.2: larger steps in free space against less pruning of the checks), local
-(0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
+on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), shortcut_gain [rad] (an
+attempt that would shorten the path by less is not checked, 0.01: such attempts, certified near obstacles at
+the full resolution, took a quarter of the shortcut's evaluations on the published set for 0.2 % of its
+length), certify [m] (the largest certified radius looked for, 0.2: larger steps in free space against less
+pruning of the checks), local (0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a
+planner: pass shortcut=0.
 """
 
 from __future__ import annotations
@@ -35,9 +38,10 @@ from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
 
-RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify", "local", "sigma")
+RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "certify", "local", "sigma")
 RANGE = 0.6  # [rad]
 SHORTCUT_ATTEMPTS = 32
+SHORTCUT_GAIN = 0.01  # [rad] a random shortcut that would shorten the path by less is not checked
 CERTIFY = 0.2  # [m]
 LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
@@ -198,7 +202,8 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
     raw, searched = len(path), int(model.evaluations.numpy().sum())
     if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
-        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
+        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts,
+                             min_gain=float(problem.option("shortcut_gain", SHORTCUT_GAIN)))
     stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
              "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
              "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
@@ -264,7 +269,8 @@ def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem)
     return path, int(count.sum())
 
 
-def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int) -> np.ndarray:
+def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int,
+                  min_gain: float = 1.0e-6) -> np.ndarray:
     """`path` [M, dof] shortened by kernels/shortcut.py (`attempts` random shortcuts, then bypasses); endpoints
     kept exact (float64)."""
     dof = path.shape[1]
@@ -276,7 +282,7 @@ def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, att
     d_path.assign(buf)
     s["length"].assign(np.array([len(path)], np.int32))
     kshortcut.shortcut(model, d_path, s["length"], s["radius"][:len(buf)], s["pts"], s["q"], s["link_pose"],
-                       seed=seed, attempts=attempts)
+                       seed=seed, attempts=attempts, min_gain=min_gain)
     out = d_path.numpy()[:int(s["length"].numpy()[0])].astype(np.float64)
     out[0], out[-1] = path[0], path[-1]
     out = out[np.concatenate([[True], np.abs(np.diff(out, axis=0)).max(axis=1) > 1e-9])]

@@ -1,0 +1,138 @@
+"""Where plan_motion's time goes on the CPU, stage by stage, and what one collision check costs.
+
+Part 1: plan_motion over the first problems of each family of a problem set, with the pieces of a query timed
+by CPU thread time (time.thread_time: on a shared machine it moves less with the other processes' load than
+wall time): the search kernel launches, the shortcut kernel, the collision checker's passes (endpoint
+clearances and the final exact check of the path), Ruckig timing, the on-polyline test, the TCP path length,
+the CheckModel build and the rest (Python and host work), with medians and means per query and the kernels'
+evaluation counts (deterministic for a seed: they compare versions without timing noise).
+
+Part 2: the CPU cost of one configuration of the final paths' dense samples in each check mode: validity
+(stop at the margin), exact clearance below margin + 10 cm (plan_motion's final check, per configuration and
+with the running minimum of a single path) and the certified radius of kernels/certify.py (the in-kernel
+planners' check), the least of `--repeats` passes.
+
+    .venv/bin/python benchmarks/motion_stages.py /tmp/mb/problems --per-family 5 --planner rrtc
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import functools
+import os
+import time
+
+import numpy as np
+import warp as wp
+
+from tiptop_warp.kernels import certify, rrt_connect
+from tiptop_warp.kernels import shortcut as kshortcut
+from tiptop_warp.kernels.warmup import compile_all
+from tiptop_warp.planning.motion import CollisionChecker, api, bench, plan_motion, rrt_kernel
+from tiptop_warp.robot import load_robot
+
+STAGES = ("check_model", "search_kernel", "shortcut_kernel", "checker_passes", "ruckig", "on_polyline",
+          "tcp_length")
+
+
+def _timed(acc: dict, owner, name: str, key: str) -> None:
+    """Wrap owner.name so that its CPU thread time adds up in acc[key]."""
+    fn = getattr(owner, name)
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        t = time.thread_time()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            acc[key] += time.thread_time() - t
+
+    setattr(owner, name, wrapper)
+
+
+def _problems(folder: str, per_family: int) -> list[dict]:
+    families = sorted(d for d in os.listdir(folder) if os.path.isdir(os.path.join(folder, d)))
+    if not families:
+        return bench.find_problems(folder)[:per_family]
+    return [p for f in families for p in bench.find_problems(os.path.join(folder, f))[:per_family]]
+
+
+def stages(robot, problems: list[dict], planner: str) -> list:
+    """Part 1: per solved problem, its (name, checker, final path, {stage: s}, stats)."""
+    acc: dict = collections.defaultdict(float)
+    _timed(acc, rrt_kernel, "check_model", "check_model")
+    _timed(acc, rrt_connect.RecordedSearch, "__call__", "search_kernel")
+    _timed(acc, kshortcut, "shortcut", "shortcut_kernel")
+    _timed(acc, CollisionChecker, "_check", "checker_passes")
+    _timed(acc, api, "time_parameterize", "ruckig")
+    _timed(acc, api, "on_polyline", "on_polyline")
+    _timed(acc, api, "tcp_length", "tcp_length")
+    bench.run_problem(robot, problems[0], planner=planner, time_budget=5.0, seed=0, margin=0.0)  # warm-up
+    out = []
+    for p in problems:
+        world, qs, qg = bench.load_problem(robot, p)
+        checker = CollisionChecker(robot, world, margin=0.0)
+        acc.clear()
+        t = time.thread_time()
+        try:
+            res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=5.0, seed=0, checker=checker)
+        except Exception as e:  # noqa: BLE001 - a failed problem is reported and skipped
+            print(f"  {p['name']}: {type(e).__name__}")
+            continue
+        row = {k: acc[k] for k in STAGES}
+        row["total"] = time.thread_time() - t
+        row["rest"] = row["total"] - sum(row[k] for k in STAGES)
+        out.append((p["name"], checker, res.path, robot.gripper_opening, row, res.stats))
+    return out
+
+
+def check_costs(robot, solved: list, repeats: int) -> dict:
+    """Part 2: least CPU time per configuration [s] of each check mode over the final paths' dense samples."""
+    cases = [(checker, checker.dense_samples(path), opening) for _, checker, path, opening, _, _ in solved]
+    best: dict = {}
+    for _ in range(repeats):
+        times: dict = collections.defaultdict(float)
+        for checker, q, opening in cases:
+            robot.set_gripper_opening(opening)
+            model = rrt_kernel.check_model(checker, rows=len(q))
+            dq = wp.array(q.astype(np.float32), dtype=float, device=robot.device)
+            runs = (("validity", checker._check, dict(q=q, threshold=0.0, cutoff=0.0)),
+                    ("exact below 10 cm", checker._check, dict(q=q, threshold=-1e30, cutoff=0.1)),
+                    ("exact below 10 cm, running minimum", checker._check,
+                     dict(q=q, threshold=-1e30, cutoff=0.1, running=True)),
+                    ("certified radius", certify.certified_radii, dict(model=model, q=dq)))
+            for name, fn, kwargs in runs:
+                t = time.thread_time()
+                np.asarray(fn(**kwargs).numpy() if fn is certify.certified_radii else fn(**kwargs))
+                times[name] += time.thread_time() - t
+        n = sum(len(q) for _, q, _ in cases)
+        for k, v in times.items():
+            best[k] = min(best.get(k, np.inf), v / n)
+    return best
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("folder")
+    ap.add_argument("--per-family", type=int, default=5)
+    ap.add_argument("--planner", default="rrtc")
+    ap.add_argument("--repeats", type=int, default=5)
+    args = ap.parse_args()
+    robot = load_robot("franka_panda", device="cpu")
+    compile_all(robot.device)
+    solved = stages(robot, _problems(args.folder, args.per_family), args.planner)
+    rows = np.array([[r[k] for k in ("total", *STAGES, "rest")] for *_, r, _ in solved]) * 1e3
+    print(f"{args.planner}: {len(solved)} problems solved; CPU thread time per query [ms]")
+    for k, med, mean in zip(("total", *STAGES, "rest"), np.median(rows, 0), rows.mean(0)):
+        print(f"  {k:16s} median {med:7.2f}  mean {mean:7.2f}")
+    for key in ("search_evaluations", "shortcut_evaluations", "configurations_checked"):
+        v = [s.get(key, 0) for *_, s in solved]
+        print(f"  {key:24s} median {np.median(v):7.0f}  mean {np.mean(v):7.0f}")
+    print("CPU time per configuration of the final paths' dense samples [us]:")
+    for k, v in check_costs(robot, solved, args.repeats).items():
+        print(f"  {k:36s} {v * 1e6:6.2f}")
+
+
+if __name__ == "__main__":
+    main()
