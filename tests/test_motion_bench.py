@@ -84,7 +84,7 @@ def test_motion_bench_passes_planner_options(tmp_path, capsys):
 
 @pytest.mark.parametrize("planner,option,message", [
     ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: certify, local, max_nodes, pairs, "
-                          "range, shortcut, sigma"),
+                          "range, shortcut, shortcut_gain, sigma"),
     ("trajopt", "iteration=5", "planner 'trajopt' has no option 'iteration'"),
     ("auto", "bogus=1", "no planner that 'auto' tries"),
     ("rrtc", "range", "--option wants NAME=VALUE, got 'range'"),
