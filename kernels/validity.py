@@ -18,6 +18,13 @@ or just itself); once an edge fails, the group's first failing edge index is rec
 edge or of a later edge of its group returns at once. On the CPU (threads in order) this is early termination;
 on the GPU it only saves work, the answer is the same.
 
+Running minimum (mode 2, configurations): the smallest clearance of a set (a path's samples) is exact with
+`cutoff` lowered, per configuration, to the smallest clearance found so far (`running`, lowered atomically):
+a link that cannot come closer than that cannot change the minimum, so it is not opened. Each configuration's
+own value is then exact only below the running minimum it saw (a lower bound of nothing above it), the
+minimum over the set is exact below `cutoff`. On the CPU the samples of a path near an obstacle soon set a
+low running minimum and the rest cost about a validity check; on the GPU it only saves work.
+
 Clearance terms. The per-configuration functions (`clearance_terms` and the three it calls) are the one
 collision traversal of the robot model: this kernel and the certified checks of kernels/certify.py (the
 in-kernel planners) both call them. They lower a running value `best` by scale_t * (d - offset) over the
@@ -37,7 +44,15 @@ from typing import Any
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .collision import (
+    PRIMITIVE_KINDS,
+    HeldObject,
+    Primitives,
+    RobotSpheres,
+    primitive_clearance,
+    primitive_count,
+    sdf_box_local,
+)
 from .kinematics import LinkTree, fk_link_tree
 
 NO_FAILURE = wp.constant(2147483647)
@@ -58,19 +73,49 @@ def term_scale(scales: float, row: int, t: int):  # noqa: F811 - a Warp overload
 
 
 @wp.func
+def bounding_clearance(c: wp.vec3, r: float, world: Primitives, kind: int, k: int):
+    """A lower bound [m] of primitive_clearance(c, r, world, kind, k) without a rotation: for a box or a
+    cylinder the clearance of sphere (c, r) to the primitive's circumscribed sphere, -BIG for the other kinds
+    (their own test is as cheap)."""
+    if kind == 0:
+        centre = wp.transform_get_translation(world.box_world_from_box[k])
+        return wp.length(c - centre) - wp.length(world.box_half_extents[k]) - r
+    if kind == 4:
+        centre = wp.transform_get_translation(world.cylinder_world_from_cylinder[k])
+        rc = world.cylinder_radii[k]
+        hh = world.cylinder_half_heights[k]
+        return wp.length(c - centre) - wp.sqrt(rc * rc + hh * hh) - r
+    return -BIG
+
+
+@wp.func
 def spheres_world(T: wp.transform, local: wp.array(dtype=wp.vec3), radius: wp.array(dtype=float), s0: int, n: int,
                   cb: wp.vec3, rb: float, world: Primitives, best: float, stop: float, cutoff: float, offset: float,
                   scale: float):
     """`best` lowered by scale * (d - offset) for the clearance d [m] of spheres s0 .. s0 + n (centres `local`
     in frame T) to each world primitive whose clearance to their bound (world centre cb, radius rb) gives a
-    value below min(best, cutoff); stops once best <= stop."""
+    value below min(best, cutoff) (tested after `bounding_clearance`, which rules out most far primitives
+    without a rotation: 15 % of a validity check on the published set); stops once best <= stop. The spheres
+    of a bound opened to a box go straight from frame T into the box frame (one matrix per link and box, one
+    product per sphere: 12 % of a certified check)."""
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
             if best > stop:
-                if scale * (primitive_clearance(cb, rb, world, kind, k) - offset) < wp.min(best, cutoff):
-                    for s in range(s0, s0 + n):
-                        d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], world, kind, k)
-                        best = wp.min(best, scale * (d - offset))
+                level = wp.min(best, cutoff)
+                if scale * (bounding_clearance(cb, rb, world, kind, k) - offset) < level:
+                    if scale * (primitive_clearance(cb, rb, world, kind, k) - offset) < level:
+                        if kind == 0:  # a box: the spheres straight into its frame, one matrix product each
+                            rel = wp.transform_inverse(world.box_world_from_box[k]) * T
+                            rot = wp.quat_to_matrix(wp.transform_get_rotation(rel))
+                            pos = wp.transform_get_translation(rel)
+                            half = world.box_half_extents[k]
+                            for s in range(s0, s0 + n):
+                                d = sdf_box_local(rot * local[s] + pos, half) - radius[s]
+                                best = wp.min(best, scale * (d - offset))
+                        else:
+                            for s in range(s0, s0 + n):
+                                d = primitive_clearance(wp.transform_point(T, local[s]), radius[s], world, kind, k)
+                                best = wp.min(best, scale * (d - offset))
     return best
 
 
@@ -81,16 +126,19 @@ def spheres_pair(Ta: wp.transform, local_a: wp.array(dtype=wp.vec3), radius_a: w
                  stop: float, cutoff: float, offset: float, scale: float):
     """`best` lowered by scale * (d - offset) for the clearances d [m] between two moving sphere sets (a0 ..
     a0 + n_a of a in frame Ta, b0 .. of b in frame Tb) behind their bounds (world centres ca, cb, radii ra,
-    rb): the two bounds, then each sphere of a against b's bound, then against b's spheres (in b's frame: one
-    transform per sphere of a instead of one per sphere pair); values not below min(best, cutoff) are
-    skipped; nothing is done once best <= stop."""
+    rb): the two bounds, then each sphere of a against b's bound, then against b's spheres, all in b's frame
+    (one matrix product per sphere of a); values not below min(best, cutoff) are skipped; nothing is done
+    once best <= stop."""
     if best <= stop or scale * (wp.length(ca - cb) - ra - rb - offset) >= wp.min(best, cutoff):
         return best
     b_from_a = wp.transform_inverse(Tb) * Ta
+    rot = wp.quat_to_matrix(wp.transform_get_rotation(b_from_a))
+    pos = wp.transform_get_translation(b_from_a)
+    cb_b = wp.transform_point(wp.transform_inverse(Tb), cb)  # b's bound centre in b's frame
     for u in range(a0, a0 + n_a):
         ru = radius_a[u]
-        if scale * (wp.length(wp.transform_point(Ta, local_a[u]) - cb) - ru - rb - offset) < wp.min(best, cutoff):
-            cu = wp.transform_point(b_from_a, local_a[u])
+        cu = rot * local_a[u] + pos
+        if scale * (wp.length(cu - cb_b) - ru - rb - offset) < wp.min(best, cutoff):
             for v in range(b0, b0 + n_b):
                 d = wp.length(cu - local_b[v]) - ru - radius_b[v]
                 best = wp.min(best, scale * (d - offset))
@@ -120,16 +168,21 @@ def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), sphe
     """Smallest of `best` and the scaled self-collision clearance excesses of configuration row m, link pair by
     link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound)."""
     n_l = spheres.link_count.shape[0]
+    prev = int(-1)  # pairs come sorted by their first link: its pose and bound centre are reused
+    Ta = wp.transform_identity()
+    ca = wp.vec3()
     for kp in range(self_link_pairs.shape[0]):
         la = self_link_pairs[kp][0]
         lb = self_link_pairs[kp][1]
-        Ta = link_pose[m, la]
+        if la != prev:
+            Ta = link_pose[m, la]
+            ca = wp.transform_point(Ta, spheres.bound_local[la])
+            prev = la
         Tb = link_pose[m, lb]
         best = spheres_pair(Ta, spheres.local, spheres.radius, spheres.link_start[la], spheres.link_count[la],
-                            wp.transform_point(Ta, spheres.bound_local[la]), spheres.bound_radius[la], Tb,
-                            spheres.local, spheres.radius, spheres.link_start[lb], spheres.link_count[lb],
-                            wp.transform_point(Tb, spheres.bound_local[lb]), spheres.bound_radius[lb], best, stop,
-                            cutoff, offset, term_scale(scales, srow, n_l + kp))
+                            ca, spheres.bound_radius[la], Tb, spheres.local, spheres.radius, spheres.link_start[lb],
+                            spheres.link_count[lb], wp.transform_point(Tb, spheres.bound_local[lb]),
+                            spheres.bound_radius[lb], best, stop, cutoff, offset, term_scale(scales, srow, n_l + kp))
     return best
 
 
@@ -182,8 +235,9 @@ def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, 
 
 @wp.kernel(enable_backward=False)
 def check_configurations_kernel(
-    # In: configurations (mode 0) or straight edges (mode 1)
-    mode: int,                                           # 0: check q; 1: interpolate the edges into q, check
+    # In: configurations (mode 0, 2) or straight edges (mode 1)
+    mode: int,                                           # 0: check q; 1: interpolate the edges into q, check;
+                                                         # 2: as 0, pruned at the running minimum
     q: wp.array2d(dtype=float),                          # [>= M, dof] mode 0: input; mode 1: written here
     edge_qa: wp.array2d(dtype=float),                    # [E, dof] edge starts
     edge_qb: wp.array2d(dtype=float),                    # [E, dof] edge ends
@@ -206,8 +260,12 @@ def check_configurations_kernel(
     # Out:
     clearance: wp.array(dtype=float),                    # [M] [m] (see the module docstring); BIG if skipped
     group_fail: wp.array(dtype=int),                     # [G] first failing edge per group, preset NO_FAILURE
+    running: wp.array(dtype=float),                      # [1] mode 2: smallest clearance so far, preset cutoff
 ):
     m = wp.tid()
+    level = cutoff
+    if mode == 2:
+        level = wp.min(cutoff, running[0])
     e = int(-1)
     g = int(-1)
     if mode == 1:
@@ -229,10 +287,12 @@ def check_configurations_kernel(
         t = float(k) / float(wp.max(n - 1, 1))
         for j in range(q.shape[1]):
             q[m, j] = edge_qa[e, j] + t * (edge_qb[e, j] - edge_qa[e, j])
-    best = configuration_clearance(q, m, tree, spheres, self_link_pairs, held, world, threshold, cutoff, link_pose)
+    best = configuration_clearance(q, m, tree, spheres, self_link_pairs, held, world, threshold, level, link_pose)
     clearance[m] = best
     if best <= threshold and mode == 1:
         wp.atomic_min(group_fail, g, e)
+    if mode == 2 and best < level:
+        wp.atomic_min(running, 0, best)
 
 
 class RecordedCheck:

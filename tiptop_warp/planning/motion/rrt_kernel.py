@@ -16,9 +16,12 @@ Sampling: a fraction `local` of the samples is drawn around the root of the tree
 
 Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
 racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 32768
-on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), certify [m] (the largest
-certified radius looked for, 0.2: larger steps in free space against less pruning of the checks), local
-(0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
+on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), shortcut_gain [rad] (an
+attempt that would shorten the path by less is not checked, 0.01: such attempts, certified near obstacles at
+the full resolution, took a quarter of the shortcut's evaluations on the published set for 0.2 % of its
+length), certify [m] (the largest certified radius looked for, 0.2: larger steps in free space against less
+pruning of the checks), local (0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a
+planner: pass shortcut=0.
 """
 
 from __future__ import annotations
@@ -35,17 +38,21 @@ from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
 
-RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "certify", "local", "sigma")
+RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "certify", "local", "sigma")
 RANGE = 0.6  # [rad]
 SHORTCUT_ATTEMPTS = 32
+SHORTCUT_GAIN = 0.01  # [rad] a random shortcut that would shorten the path by less is not checked
 CERTIFY = 0.2  # [m]
 LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
+_LIMITS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> (limits, (lower, upper) arrays)
+_SCRATCH: dict = {}  # (device, dof, links) -> the shortcut kernel's arrays
 MODEL_CACHE = 4
 _MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker.held) -> (held, CheckModel)
 _BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
+_ARRAYS: dict = {}  # the same key and the Lipschitz bound -> (model, (lipschitz, term_bounds, kappa_scale) arrays)
 
 
 def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
@@ -73,14 +80,29 @@ def _build_model(checker) -> certify.CheckModel:
     m = certify.CheckModel()
     m.tree, m.spheres = checker.tables.tree, checker.tables.spheres
     m.self_link_pairs, m.held, m.world = checker.self_link_pairs, checker.held, checker.primitives
-    m.lipschitz = wp.array(np.asarray(checker.lipschitz, np.float32), dtype=float, device=checker.device)
-    bounds = _cached_term_bounds(checker)
-    kappa = (bounds / np.asarray(checker.lipschitz)).max(axis=1)
-    m.term_bounds = wp.array(bounds.astype(np.float32), dtype=float, device=checker.device)
-    m.kappa_scale = wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float,
-                             device=checker.device)
+    m.lipschitz, m.term_bounds, m.kappa_scale = _bound_arrays(checker)
     m.evaluations = None
     return m
+
+
+def _bound_arrays(checker) -> tuple[wp.array, wp.array, wp.array]:
+    """The device arrays of CheckModel.lipschitz, term_bounds and kappa_scale, uploaded once per collision
+    model, gripper opening, held-object reach, pair lists and Lipschitz bound (a new checker of another
+    world reuses them: uploading them took most of building a model)."""
+    key = (*_bounds_key(checker), tuple(np.asarray(checker.lipschitz, np.float64)))
+    hit = _ARRAYS.get(key)
+    if hit is None or hit[0] is not checker.tables.model:
+        lipschitz = np.asarray(checker.lipschitz)
+        bounds = _cached_term_bounds(checker)
+        kappa = (bounds / lipschitz).max(axis=1)
+        device = checker.device
+        hit = _ARRAYS[key] = (checker.tables.model, (
+            wp.array(lipschitz.astype(np.float32), dtype=float, device=device),
+            wp.array(bounds.astype(np.float32), dtype=float, device=device),
+            wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float, device=device)))
+        while len(_ARRAYS) > 4 * MODEL_CACHE:
+            _ARRAYS.pop(next(iter(_ARRAYS)))
+    return hit[1]
 
 
 def _held_reach(checker) -> float:
@@ -89,11 +111,16 @@ def _held_reach(checker) -> float:
     return 0.0 if att is None else float((np.linalg.norm(att.centres, axis=1) + att.radii).max())
 
 
+def _bounds_key(checker) -> tuple:
+    """What term_bounds depends on: the collision model, gripper opening, held-object reach and pair lists."""
+    return (id(checker.tables.model), checker.robot.gripper_opening, _held_reach(checker),
+            checker.self_link_pairs.shape[0], checker.held.vs_links.shape[0])
+
+
 def _cached_term_bounds(checker) -> np.ndarray:
     """term_bounds, computed once per collision model, gripper opening, held-object reach and pair lists."""
     model = checker.tables.model
-    key = (id(model), checker.robot.gripper_opening, _held_reach(checker), checker.self_link_pairs.shape[0],
-           checker.held.vs_links.shape[0])
+    key = _bounds_key(checker)
     hit = _BOUNDS.get(key)
     if hit is None or hit[0] is not model:
         hit = _BOUNDS[key] = (model, term_bounds(checker))
@@ -150,6 +177,17 @@ def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
     return per_robot[key]
 
 
+def _limits(robot) -> tuple[wp.array, wp.array]:
+    """The robot's joint limits [rad] as device arrays (lower, upper), uploaded once per robot and limits."""
+    lim = robot.joint_limits
+    key = (tuple(lim.lower), tuple(lim.upper))
+    hit = _LIMITS.get(robot)
+    if hit is None or hit[0] != key:
+        hit = _LIMITS[robot] = (key, tuple(wp.array(np.asarray(x, np.float32), dtype=float, device=robot.device)
+                                           for x in (lim.lower, lim.upper)))
+    return hit[1]
+
+
 def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     """RRT-Connect in one kernel launch per batch of iterations, then shortcutting in one launch (module
     docstring). Raises PlanningTimeoutError at the deadline, NoPathError when every tree pair is full."""
@@ -164,7 +202,8 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
     raw, searched = len(path), int(model.evaluations.numpy().sum())
     if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
-        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts)
+        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts,
+                             min_gain=float(problem.option("shortcut_gain", SHORTCUT_GAIN)))
     stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
              "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
              "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
@@ -175,11 +214,12 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
 def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
     """Launches search iterations until a tree pair connects: (the winning pair, launches). Each launch runs
     at most as many iterations as the time left allows at the rate measured so far (and 8, 16, ... 1024)."""
-    lim, device, t0 = problem.robot.joint_limits, problem.robot.device, time.perf_counter()
-    lower = wp.array(np.asarray(lim.lower, np.float32), dtype=float, device=device)
-    upper = wp.array(np.asarray(lim.upper, np.float32), dtype=float, device=device)
-    options = dict(seed=problem.seed, step=float(problem.option("range", RANGE)),
-                   local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
+    t0 = time.perf_counter()
+    lower, upper = _limits(problem.robot)
+    search = rrt_connect.RecordedSearch(state, model, lower, upper, seed=problem.seed,
+                                        step=float(problem.option("range", RANGE)),
+                                        local=float(problem.option("local", LOCAL)),
+                                        sigma=float(problem.option("sigma", SIGMA)))
     rrt_connect.reset(state, problem.q_start, problem.q_goal)
     per_launch, done, launches = FIRST_LAUNCH, 0, 0
     while True:
@@ -190,7 +230,7 @@ def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connec
         if done:
             rate = (time.perf_counter() - t0) / done
             per_launch = int(max(1, min(per_launch, left / max(rate, 1e-9))))
-        rrt_connect.run(state, model, lower, upper, iterations=per_launch, **options)
+        search(per_launch)
         launches += 1
         done += per_launch
         per_launch = min(2 * per_launch, MAX_LAUNCH)
@@ -229,21 +269,37 @@ def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem)
     return path, int(count.sum())
 
 
-def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int) -> np.ndarray:
+def shortcut_path(model: certify.CheckModel, path: np.ndarray, *, seed: int, attempts: int,
+                  min_gain: float = 1.0e-6) -> np.ndarray:
     """`path` [M, dof] shortened by kernels/shortcut.py (`attempts` random shortcuts, then bypasses); endpoints
     kept exact (float64)."""
-    device = model.lipschitz.device
     dof = path.shape[1]
+    n_links = model.tree.parent.shape[0]
+    s = _shortcut_scratch(model.lipschitz.device, len(path) + attempts + 1, dof, n_links)
     buf = np.zeros((len(path) + attempts + 1, dof), np.float32)
     buf[:len(path)] = path
-    d_path = wp.array(buf, dtype=float, device=device)
-    length = wp.array([len(path)], dtype=int, device=device)
-    n_links = model.tree.parent.shape[0]
-    kshortcut.shortcut(model, d_path, length, wp.zeros(len(buf), dtype=float, device=device),
-                       wp.zeros((2, dof), dtype=float, device=device), wp.zeros((1, dof), dtype=float, device=device),
-                       wp.zeros((1, n_links), dtype=wp.transform, device=device), seed=seed, attempts=attempts)
-    out = d_path.numpy()[:int(length.numpy()[0])].astype(np.float64)
+    d_path = s["path"][:len(buf)]
+    d_path.assign(buf)
+    s["length"].assign(np.array([len(path)], np.int32))
+    kshortcut.shortcut(model, d_path, s["length"], s["radius"][:len(buf)], s["pts"], s["q"], s["link_pose"],
+                       seed=seed, attempts=attempts, min_gain=min_gain)
+    out = d_path.numpy()[:int(s["length"].numpy()[0])].astype(np.float64)
     out[0], out[-1] = path[0], path[-1]
     out = out[np.concatenate([[True], np.abs(np.diff(out, axis=0)).max(axis=1) > 1e-9])]
     out[-1] = path[-1]  # a last waypoint equal to the goal was dropped: the one before it is the goal
     return out
+
+
+def _shortcut_scratch(device, rows: int, dof: int, n_links: int) -> dict:
+    """The shortcut kernel's arrays (path and radius rows, ends, configuration and pose scratch, length) for
+    at least `rows` waypoints, allocated once per device and grown by doubling (not for several threads)."""
+    key = (str(device), dof, n_links)
+    s = _SCRATCH.get(key)
+    if s is None or s["path"].shape[0] < rows:
+        cap = 1 << int(np.ceil(np.log2(max(rows, 64))))
+        s = _SCRATCH[key] = dict(
+            path=wp.zeros((cap, dof), dtype=float, device=device), radius=wp.zeros(cap, dtype=float, device=device),
+            pts=wp.zeros((2, dof), dtype=float, device=device), q=wp.zeros((1, dof), dtype=float, device=device),
+            link_pose=wp.zeros((1, n_links), dtype=wp.transform, device=device),
+            length=wp.zeros(1, dtype=int, device=device))
+    return s
