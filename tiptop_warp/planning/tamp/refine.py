@@ -23,6 +23,9 @@ from tiptop_warp.planning.tamp.skeleton import Skeleton
 from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
 
 TRANSIT_CLEARANCE = 0.02  # [m] kept by transits and carries where they can (a tracked arm strays 1-3 cm)
+# [m] the opened fingers keep from everything but the released object, from the release on: the sphere model of
+# a finger and the tracked wrist are a few mm off, and a finger opening against a bowl's wall wedges the hand
+RELEASE_CLEARANCE = 0.004
 
 
 class RefinementError(MotionPlanningError):
@@ -53,10 +56,10 @@ class _Refiner:
         self._append(res.trajectory)
 
     def line(self, world, q: np.ndarray, distance: float, direction: str, label: str, *,
-             towards: bool) -> tuple[np.ndarray, TrajectoryStep]:
+             towards: bool, margin: float = 0.0) -> tuple[np.ndarray, TrajectoryStep]:
         """Straight TCP segment ending at q (towards) or starting at q: (its other end [rad], the timed step)."""
         res = approach_retreat(self.robot, world, q, distance, direction, towards_q=towards, label=label,
-                               **self._timing())
+                               margin=margin, **self._timing())
         if towards:
             return res.trajectory.positions[0], res.trajectory
         return res.trajectory.positions[-1], res.trajectory
@@ -82,7 +85,7 @@ class _Refiner:
         self.steps.append(GripperStep(f"release {obj}", "open"))
         self.poses[obj] = yaw_pose(*place, model.spec.world_from_object[:3, :3])
         _, retreat = self.line(self.scene.world_at(self.poses, without=(obj,)), q_place, self.cfg.approach, "-tcp_z",
-                               f"retreat from {obj}", towards=False)
+                               f"retreat from {obj}", towards=False, margin=RELEASE_CLEARANCE)
         self._append(retreat)
 
 
