@@ -26,6 +26,7 @@ from tiptop_warp.perception.grounding import ground_instruction
 from tiptop_warp.perception.grounding.attributes import describe
 from tiptop_warp.perception.grounding.grounder import Grounding
 from tiptop_warp.perception.known import known_scene
+from tiptop_warp.perception.outline import CameraView
 from tiptop_warp.perception.scene_model import (
     PerceivedObject,
     SceneModel,
@@ -135,7 +136,7 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
     segments = (segments_from_instances(obs, cloud) if mode == "segmented"
                 else segment_objects(cloud, table, config.segment))
     clock.lap("segmentation")
-    segments, fits = _merged(cloud, segments, table, config)
+    segments, fits = _merged(cloud, segments, table, config, camera_view(obs, cloud, segments, table, config))
     if mode == "stereo":
         fits = [_without_far_fattening(f, obs, config.stereo.block_size) for f in fits]
     clock.lap("shapes")
@@ -163,12 +164,26 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
 MERGE_DEPTH = 0.01  # [m] two fits interpenetrating deeper than this are one object seen as two segments
 
 
-def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, config: PerceptionConfig):
+def camera_view(obs: Observation, cloud: PointCloud, segments: list[Segment], table: TablePlane,
+                config: PerceptionConfig) -> CameraView:
+    """The left image as the outline fits read it (shapes.fit_shape, perception.outline): its normalised CIELAB,
+    the camera, the pixels the segments take and the table's colour."""
+    taken = np.zeros(obs.height * obs.width, bool)
+    for s in segments:
+        taken[s.cloud.pixels] = True
+    lab = normalised_lab(obs.rgb[0].reshape(-1, 3)).reshape(obs.height, obs.width, 3)
+    table_lab = np.median(normalised_lab(cloud.colours[table.inliers]), axis=0)
+    return CameraView(lab, np.asarray(obs.K, float), np.asarray(obs.world_from_cam, float), taken, table_lab,
+                      config.segment.colour_threshold)
+
+
+def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, config: PerceptionConfig,
+            view: CameraView | None = None):
     """Fit every segment; of two segments whose fitted boxes interpenetrate by more than MERGE_DEPTH, a
     table-coloured one beside one that is not is the other's margin (the table texture block matching drags to
     an object's depth) and is dropped; otherwise they are one object whose faces the colour criterion split (a
     lit top, a shaded side), merged and fitted again."""
-    fits = [fit_shape(s, table, config.shape) for s in segments]
+    fits = [fit_shape(s, table, config.shape, view) for s in segments]
     table_lab = np.median(normalised_lab(cloud.colours[table.inliers]), axis=0)
 
     def table_coloured(seg: Segment) -> bool:
@@ -191,7 +206,7 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
         index = np.union1d(segments[i].index, segments[j].index)
         merged = Segment(cloud.subset(index), index)
         segments = [s for k, s in enumerate(segments) if k not in (i, j)] + [merged]
-        fits = [f for k, f in enumerate(fits) if k not in (i, j)] + [fit_shape(merged, table, config.shape)]
+        fits = [f for k, f in enumerate(fits) if k not in (i, j)] + [fit_shape(merged, table, config.shape, view)]
     order = sorted(range(len(segments)), key=lambda k: tuple(segments[k].cloud.points.mean(axis=0)[:2]))
     return [segments[k] for k in order], [fits[k] for k in order]
 

@@ -40,6 +40,7 @@ from scipy import ndimage
 from scipy.spatial import ConvexHull
 
 from tiptop_warp.errors import InputError
+from tiptop_warp.perception.outline import CameraView, outline_fits, silhouette
 from tiptop_warp.perception.types import PerceptionError, Segment, ShapeFit, TablePlane
 
 KINDS = ("box", "cylinder", "sphere")
@@ -73,6 +74,10 @@ class ShapeConfig:
         min_fill: least share of a box's or cylinder's top that the points' footprint must cover (an L-shape fits
             its bounding box's faces closely but fills 60 % of its top; stereo noise inflates the footprint, so
             this separates concave outlines, not a box from a cylinder).
+        classifier: "outline" (with a CameraView: the kind whose projection overlaps the image silhouette most,
+            perception.outline) or "rms" (the smallest RMS distance of the points, the rule without an image).
+        min_overlap: least intersection over union of the best solid's projection with the silhouette; below it
+            the object is "other" (a banana's best box covers 60-75 %).
     """
 
     decomposition: str = "hull"
@@ -83,11 +88,16 @@ class ShapeConfig:
     container_depth: float = 0.005
     container_flatness: float = 0.5
     min_fill: float = 0.75
+    classifier: str = "outline"
+    min_overlap: float = 0.85
 
     def __post_init__(self):
         if self.decomposition not in ("hull", "coacd"):
             raise InputError(f"decomposition is 'hull' or 'coacd', got {self.decomposition!r}")
-        for name in ("coacd_threshold", "fit_tolerance", "cell", "container_depth", "container_flatness", "min_fill"):
+        if self.classifier not in ("outline", "rms"):
+            raise InputError(f"classifier is 'outline' or 'rms', got {self.classifier!r}")
+        for name in ("coacd_threshold", "fit_tolerance", "cell", "container_depth", "container_flatness", "min_fill",
+                     "min_overlap"):
             if not np.isfinite(getattr(self, name)) or getattr(self, name) <= 0:
                 raise InputError(f"ShapeConfig.{name} must be positive, got {getattr(self, name)}")
         if not np.isfinite(self.down_step) or self.down_step < 0:
@@ -302,10 +312,13 @@ def fit_cylinder(local: np.ndarray, top: float):
     """Upright cylinder of table-frame points: (centre [3], radius, height, rms)."""
     rim = _outline_points(local[:, :2])
     c, r = fit_circle(rim if len(rim) >= MIN_POINTS else local[:, :2])
+    return np.array([*c, 0.5 * top]), r, top, float(np.sqrt(np.mean(_cylinder_sdf(local, c, r, top) ** 2)))
+
+
+def _cylinder_sdf(local: np.ndarray, c: np.ndarray, r: float, top: float) -> np.ndarray:
     radial = np.linalg.norm(local[:, :2] - c, axis=1) - r
     axial = np.abs(local[:, 2] - 0.5 * top) - 0.5 * top
-    sdf = np.hypot(np.maximum(radial, 0), np.maximum(axial, 0)) + np.minimum(np.maximum(radial, axial), 0)
-    return np.array([*c, 0.5 * top]), r, top, float(np.sqrt(np.mean(sdf ** 2)))
+    return np.hypot(np.maximum(radial, 0), np.maximum(axial, 0)) + np.minimum(np.maximum(radial, axial), 0)
 
 
 def fit_sphere(p: np.ndarray, iterations: int = 10):
@@ -430,12 +443,44 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig):
     return "box", centre, yaw, tuple(size), rms
 
 
-def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeConfig()) -> ShapeFit:
+def _by_outline(local: np.ndarray, top: float, table: TablePlane, sil, view, fits: dict, config: ShapeConfig):
+    """(kind, rms [m], centre [3], yaw, size) of the solid whose projection overlaps the silhouette most
+    (perception.outline), table frame; "other" when none overlaps config.min_overlap. A ball's diameter must be
+    its height (within 20 % or 5 mm: it rests on the table)."""
+    _, box_c, yaw, box_size = fits["box"]
+    _, cyl_c, _, (radius, _) = fits["cylinder"]
+    found = outline_fits(sil, view, top, world_from_table(table), (*box_c[:2], yaw, *box_size[:2]),
+                         (*cyl_c[:2], radius))
+    if abs(2 * abs(found["sphere"][1][2]) - top) > max(0.2 * top, 0.005):
+        found.pop("sphere")
+    kind = max(found, key=lambda k: found[k][0])
+    score, p = found[kind]
+    if score < config.min_overlap:
+        return "other", np.inf, box_c, yaw, tuple(box_size)
+    if kind == "box":
+        size = (abs(p[3]), abs(p[4]), top)
+        centre = np.array([p[0], p[1], 0.5 * top])
+        yaw = _wrap_yaw(p[2])
+        q = np.column_stack([(local[:, :2] - centre[:2]) @ _rot2(yaw), local[:, 2] - 0.5 * top])
+        return kind, float(np.sqrt(np.mean(_box_sdf(q, 0.5 * np.array(size)) ** 2))), centre, yaw, size
+    r = abs(p[2])
+    if kind == "cylinder":
+        rms = float(np.sqrt(np.mean(_cylinder_sdf(local, p[:2], r, top) ** 2)))
+        return kind, rms, np.array([p[0], p[1], 0.5 * top]), 0.0, (r, top)
+    centre = np.array([p[0], p[1], r])
+    return kind, float(np.sqrt(np.mean((np.linalg.norm(local - centre, axis=1) - r) ** 2))), centre, 0.0, (r,)
+
+
+def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeConfig(),
+              view: CameraView | None = None) -> ShapeFit:
     """The object's hull mesh, optional convex parts, kind, container flag, pose and size (module docstring).
 
     Args:
-        segment: the object's observed world points (segment.cloud.points [N, 3]).
+        segment: the object's observed world points (segment.cloud.points [N, 3]) and their pixels.
         table: the support plane; config: options.
+        view: the image the segment was found in: with it (and config.classifier "outline") the kind and footprint
+            of a solid come from its silhouette (perception.outline); without it, or for an object of the table's
+            colour, from the RMS rule.
 
     Returns:
         ShapeFit in the world frame; world_from_object at the primitive's bounding-box centre, z the table's
@@ -481,12 +526,15 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
                      is_container(filled_median, config.cell, config, depth=max(DEEP_DEPTH, DEEP_SHARE * top)))
     best = min(fits, key=lambda k: fits[k][0])
     rms, centre, yaw, size = fits[best]
+    sil = silhouette(segment.cloud.pixels, view) if view is not None and config.classifier == "outline" else None
+    if sil is not None and not container:
+        best, rms, centre, yaw, size = _by_outline(local, top, table, sil, view, fits, config)
     if container:
         best, centre, yaw, size, rms = _fit_container(local, top, median_map, median_origin, config)
         # a rim is thin: few points reach its top, so the top band's median sits below it
         rim = max(float(size[-1]), rim_height(filled_median, config))
         centre, size = np.array([centre[0], centre[1], 0.5 * rim]), (*size[:-1], rim)
-    if not container and rms > config.fit_tolerance:
+    if not container and (best == "other" or (sil is None and rms > config.fit_tolerance)):
         best, rms = "other", min(box_rms, cyl_rms, sph_rms)
         R = _rot2(fits["box"][2])
         v = to_table(hull.vertices, table)
