@@ -1,7 +1,7 @@
 """Shape-kind and colour accuracy of stereo perception over the scenario suite, per true object class.
 
     python benchmarks/shape_accuracy.py [--scenarios can_behind_block cube_to_bowl] [--seeds 0 1 2 3 4]
-                                        [--variants current rms] [--mode stereo] [--json OUT]
+                                        [--variants current before] [--mode stereo] [--json OUT]
 
 Each scenario (scenarios/NAME.py, loaded by tiptop_warp.scenario) and seed is built, settled and photographed
 once (tiptop_warp.pipeline.photograph: the wrist stereo pair with ground-truth depth and instance ids); depth,
@@ -38,19 +38,14 @@ PERCEIVED = ("box", "cylinder", "sphere", "container", "other", "merged", "misse
 
 
 def variants():
-    """name -> PerceptionConfig of each comparable setting."""
+    """name -> PerceptionConfig: "current" (the defaults), "outline" (no colour split of clusters), "before"
+    (neither: kinds by RMS distance, SegmentConfig.split_distance 0)."""
     from tiptop_warp.perception.config import PerceptionConfig
-    from tiptop_warp.perception.segment import SegmentConfig
-    from tiptop_warp.perception.shapes import ShapeConfig
 
     base = PerceptionConfig()
-    out = {"current": base}
-    if "classifier" in {f.name for f in dataclasses.fields(ShapeConfig)}:
-        out["rms"] = dataclasses.replace(base, shape=dataclasses.replace(base.shape, classifier="rms"))
-    if "boundary_split" in {f.name for f in dataclasses.fields(SegmentConfig)}:
-        out["rms"] = dataclasses.replace(out.get("rms", base),
-                                         segment=dataclasses.replace(base.segment, boundary_split=False))
-    return out
+    outline = dataclasses.replace(base, segment=dataclasses.replace(base.segment, split_distance=0.0))
+    before = dataclasses.replace(outline, shape=dataclasses.replace(base.shape, classifier="rms"))
+    return {"current": base, "outline": outline, "before": before}
 
 
 def true_class(spec) -> str:

@@ -47,6 +47,10 @@ class SegmentConfig:
         sliver_erosion: [px] and sliver_min_kept: a cluster whose pixel mask keeps less than this share when
             eroded by `sliver_erosion` px is a sliver, not a surface: the table texture that block matching drags
             to a foreground object's depth along its edges (foreground fattening), split off by its colour.
+        split_distance: [deltaE] a cluster whose points' colours form two groups (2-means) whose centres are
+            farther apart than this is split in two when each part is a surface (min_points, not a sliver): objects
+            a few mm apart are linked through the blended colours of the pixels between them (single linkage
+            chains red to yellow through orange), while one object's colours stay within a few deltaE; 0: never.
         device: Warp device (None: the default).
     """
 
@@ -63,6 +67,7 @@ class SegmentConfig:
     margin_distance: float = 0.02
     sliver_erosion: int = 2
     sliver_min_kept: float = 0.35
+    split_distance: float = 40.0
     device: str | None = None
 
     def __post_init__(self):
@@ -128,7 +133,10 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
             groups.append(g)
         else:
             dropped.append(len(g))
-    groups = [g for g in _without_margins(groups, pts, height, normalised_lab(cloud.colours), table, config)
+    lab = normalised_lab(cloud.colours)
+    if config.split_distance > 0:
+        groups = [part for g in groups for part in _colour_parts(g, lab, cloud, config)]
+    groups = [g for g in _without_margins(groups, pts, height, lab, table, config)
               if len(g) >= config.min_points]
     if not groups:
         raise NoObjectsError(f"{above.size} points above the table form {len(dropped)} clusters, none with "
@@ -159,6 +167,37 @@ def _without_margins(groups: list, pts: np.ndarray, height: np.ndarray, lab: np.
                 continue
         out.append(g)
     return out
+
+
+def two_means(colours: np.ndarray, iterations: int = 10) -> tuple[np.ndarray, np.ndarray]:
+    """Lloyd's 2-means of colours [N, 3], started at the 5th and 95th percentiles along their principal axis:
+    (label of each colour 0 / 1 [N], the two centres [2, 3])."""
+    mean = colours.mean(axis=0)
+    _, _, axes = np.linalg.svd(colours - mean, full_matrices=False)
+    t = (colours - mean) @ axes[0]
+    centres = np.stack([colours[np.argmin(np.abs(t - np.percentile(t, q)))] for q in (5, 95)]).astype(float)
+    label = np.zeros(len(colours), int)
+    for _ in range(iterations):
+        label = np.argmin(np.linalg.norm(colours[:, None, :] - centres[None], axis=2), axis=1)
+        if label.min() == label.max():
+            break
+        centres = np.stack([colours[label == k].mean(axis=0) for k in (0, 1)])
+    return label, centres
+
+
+def _colour_parts(group: np.ndarray, lab: np.ndarray, cloud: PointCloud, config: SegmentConfig,
+                  depth: int = 2) -> list[np.ndarray]:
+    """`group` (point indices) split by colour (SegmentConfig.split_distance), each part split again down to
+    `depth` levels; the group itself when a part would be too small or a sliver."""
+    if depth == 0 or len(group) < 2 * config.min_points:
+        return [group]
+    label, centres = two_means(lab[group])
+    if np.linalg.norm(centres[0] - centres[1]) <= config.split_distance:
+        return [group]
+    parts = [group[label == k] for k in (0, 1)]
+    if any(len(p) < config.min_points or _sliver(cloud.pixels[p], cloud.image_shape, config) for p in parts):
+        return [group]
+    return [q for p in parts for q in _colour_parts(p, lab, cloud, config, depth - 1)]
 
 
 def _sliver(pixels: np.ndarray, image_shape: tuple[int, int], config: SegmentConfig) -> bool:
