@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_perception_shapes import TABLE_Z, segment_of, table_plane, view_box, view_cylinder, view_sphere, yaw_of
+from test_perception_shapes import TABLE_Z, table_plane, view_box, view_cylinder, view_sphere, yaw_of
 
 from tiptop_warp.perception import shapes
 from tiptop_warp.perception.outline import CameraView, silhouette
