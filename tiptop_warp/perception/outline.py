@@ -31,7 +31,7 @@ from scipy.optimize import minimize
 GROW = 7  # [px] how far past its depth pixels an object's silhouette may reach (half a matching window + 2)
 PAD = 12  # [px] margin of the crop the fits are rasterised in
 RIM_SAMPLES = 72  # points per circle of a projected rim
-MAX_EVALUATIONS = 250  # Nelder-Mead evaluations per start
+MAX_EVALUATIONS = 160  # Nelder-Mead evaluations per start
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -93,13 +93,20 @@ def silhouette(pixels: np.ndarray, view: CameraView) -> Silhouette | None:
 
 
 # ---------------------------------------------------------------------------- projected solids
-def _circle(centre: np.ndarray, radius: float, normal: np.ndarray) -> np.ndarray:
-    """RIM_SAMPLES points [n, 3] of the circle of `radius` about `centre` in the plane of `normal`."""
-    a = np.cross(normal, [1.0, 0.0, 0.0] if abs(normal[0]) < 0.9 else [0.0, 1.0, 0.0])
+_ANGLES = np.linspace(0.0, 2.0 * np.pi, RIM_SAMPLES, endpoint=False)
+_UNIT = np.column_stack([np.cos(_ANGLES), np.sin(_ANGLES)])  # the unit circle [RIM_SAMPLES, 2]
+
+
+def _circle(centre: np.ndarray, radius: float, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """RIM_SAMPLES points [n, 3] of the circle of `radius` about `centre` in the plane of unit axes a, b."""
+    return centre + radius * (_UNIT[:, :1] * a + _UNIT[:, 1:] * b)
+
+
+def _plane_axes(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    a = np.array([normal[1], -normal[0], 0.0]) if abs(normal[2]) < 0.9 else np.array([0.0, normal[2], -normal[1]])
     a /= np.linalg.norm(a)
-    b = np.cross(normal, a)
-    t = np.linspace(0.0, 2.0 * np.pi, RIM_SAMPLES, endpoint=False)
-    return centre + radius * (np.outer(np.cos(t), a) + np.outer(np.sin(t), b))
+    return a, np.array([normal[1] * a[2] - normal[2] * a[1], normal[2] * a[0] - normal[0] * a[2],
+                        normal[0] * a[1] - normal[1] * a[0]])
 
 
 def solid_outline(kind: str, params: np.ndarray, top: float, world_from_table: np.ndarray,
@@ -117,14 +124,16 @@ def solid_outline(kind: str, params: np.ndarray, top: float, world_from_table: n
         return local @ R.T + o
     if kind == "cylinder":
         x, y, r = params
-        rims = [_circle(np.array([x, y, z]), abs(r), np.array([0.0, 0.0, 1.0])) for z in (0.0, top)]
-        return np.concatenate(rims) @ R.T + o
+        ring = np.column_stack([x + abs(r) * _UNIT[:, 0], y + abs(r) * _UNIT[:, 1]])
+        local = np.concatenate([np.column_stack([ring, np.full(RIM_SAMPLES, z)]) for z in (0.0, top)])
+        return local @ R.T + o
     x, y, r = params  # the tangent circle of the cone from the camera to the ball
     centre = o + R @ np.array([x, y, abs(r)])
     d = camera - centre
     dist2 = float(d @ d)
     r = min(abs(r), 0.999 * np.sqrt(dist2))
-    return _circle(centre + (r * r / dist2) * d, r * np.sqrt(1.0 - r * r / dist2), d / np.sqrt(dist2))
+    a, b = _plane_axes(d / np.sqrt(dist2))
+    return _circle(centre + (r * r / dist2) * d, r * np.sqrt(1.0 - r * r / dist2), a, b)
 
 
 def project(points: np.ndarray, view: CameraView) -> np.ndarray:

@@ -14,6 +14,7 @@ import time
 
 import numpy as np
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 from tiptop_warp.errors import InputError, short
 from tiptop_warp.observation import Observation
@@ -181,8 +182,9 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
             view: CameraView | None = None):
     """Fit every segment; of two segments whose fitted boxes interpenetrate by more than MERGE_DEPTH, a
     table-coloured one beside one that is not is the other's margin (the table texture block matching drags to
-    an object's depth) and is dropped; otherwise they are one object whose faces the colour criterion split (a
-    lit top, a shaded side), merged and fitted again."""
+    an object's depth) and is dropped, unless it is an object of the table's colour: what is left of it beyond
+    MARGIN_WIDTH of the other (`_beyond`) is kept and fitted again; otherwise they are one object whose faces
+    the colour criterion split (a lit top, a shaded side), merged and fitted again."""
     fits = [fit_shape(s, table, config.shape, view) for s in segments]
     table_lab = np.median(normalised_lab(cloud.colours[table.inliers]), axis=0)
 
@@ -198,10 +200,14 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
         if depth <= MERGE_DEPTH:
             break
         plain = (table_coloured(segments[i]), table_coloured(segments[j]))
-        if plain[0] != plain[1]:  # drop the margin
-            keep = j if plain[0] else i
-            segments = [s for k, s in enumerate(segments) if k not in (i, j) or k == keep]
-            fits = [f for k, f in enumerate(fits) if k not in (i, j) or k == keep]
+        if plain[0] != plain[1]:  # the margin is dropped; a grey object beside a coloured one keeps its rest
+            m, other = (i, j) if plain[0] else (j, i)
+            rest = _beyond(segments[m], segments[other], cloud, table, config)
+            if rest is None:
+                segments = [s for k, s in enumerate(segments) if k != m]
+                fits = [f for k, f in enumerate(fits) if k != m]
+            else:
+                segments[m], fits[m] = rest, fit_shape(rest, table, config.shape, view)
             continue
         index = np.union1d(segments[i].index, segments[j].index)
         merged = Segment(cloud.subset(index), index)
@@ -209,6 +215,23 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
         fits = [f for k, f in enumerate(fits) if k not in (i, j)] + [fit_shape(merged, table, config.shape, view)]
     order = sorted(range(len(segments)), key=lambda k: tuple(segments[k].cloud.points.mean(axis=0)[:2]))
     return [segments[k] for k in order], [fits[k] for k in order]
+
+
+MARGIN_WIDTH = 0.01  # [m] how far past an object stereo drags table texture to its depth (half a 9 px window at
+# 0.9 m is 7.5 mm, and the blended pixels of its outline)
+
+
+def _beyond(seg: Segment, other: Segment, cloud: PointCloud, table: TablePlane, config: PerceptionConfig):
+    """`seg` less its points within MARGIN_WIDTH (horizontally) of `other`'s, or None when fewer than
+    min_points are left, their top (95th percentile) is under min_object_height or nothing was removed."""
+    distance, _ = cKDTree(other.cloud.points[:, :2]).query(seg.cloud.points[:, :2], k=1)
+    far = distance > MARGIN_WIDTH
+    height = seg.cloud.points[far] @ table.normal - table.offset
+    if far.all() or far.sum() < config.segment.min_points or np.percentile(height, 95) < \
+            config.segment.min_object_height:
+        return None
+    index = seg.index[far]
+    return Segment(cloud.subset(index), index)
 
 
 def _image_masks(segments: list[Segment], height: int, width: int) -> list[np.ndarray]:
@@ -286,9 +309,12 @@ def _check_mode(mode: str, obs: Observation, truth: SceneSpec | None) -> None:
 
 
 def _geometry(fit) -> tuple:
-    """(extents sorted largest first [m], height [m], hull volume [m^3]) of a fit's hull."""
+    """(extents sorted largest first [m], height [m], hull volume [m^3]) of a fit: the extents of its primitive
+    in its own frame (the hull's world-axis extents make a banana lying at 45 degrees as wide as it is long),
+    the height and volume of its hull."""
     ext = fit.mesh.extents
-    return tuple(sorted((float(e) for e in ext), reverse=True)), float(ext[2]), float(fit.mesh.volume)
+    own = _box_size(fit)
+    return tuple(sorted((float(e) for e in own), reverse=True)), float(ext[2]), float(fit.mesh.volume)
 
 
 def _load_robot(robot, config: PerceptionConfig):
