@@ -17,8 +17,13 @@ Classification, all in the table frame (z = the plane's normal, height above the
   cylinder: upright, circle fitted (geometric least squares) to the points within OUTLINE_BAND of the footprint's
       outline (the top rim and the silhouette), top as for the box;
   sphere: least-squares sphere (algebraic start, Gauss-Newton on the geometric distance);
-  the kind is the one whose RMS |signed distance| of the observed points to its solid is smallest, when that is
-  within `fit_tolerance`; else "other" (size: the hull's extents in the box frame);
+  with the image (a CameraView, ShapeConfig.classifier "outline"): the kind is the solid whose projection
+      overlaps the object's image silhouette most, its footprint (centre, yaw, sides or radius) the best
+      projection's, its height the top's (perception.outline: stereo rounds a small cube's outline in 3D, the
+      image keeps its corners); "other" when no projection overlaps `min_overlap` of the silhouette;
+  without it (or for an object of the table's colour, whose silhouette cannot be traced): the kind whose RMS
+      |signed distance| of the observed points to its solid is smallest, when that is within `fit_tolerance`;
+      else "other" (size: the hull's extents in the box frame);
   container: the median-height map (robust to depth noise) has a raised border and an interior whose median is
       lower than the rim by more than `container_depth`, and the rim height is below `container_flatness` times
       the narrower horizontal extent (flat: tray, plate, bowl) -> kind "box", container True, size (x, y, rim
