@@ -158,3 +158,56 @@ def test_object_of_the_table_colour_has_no_silhouette():
     pixels = np.arange(200 * W + 300, 200 * W + 340)
     view = view_of(np.zeros(H * W, bool), T, pixels)
     assert silhouette(pixels, view) is None
+
+
+def _two_touching_tops(colour_a, colour_b, gap=0.004, spacing=0.00125):
+    """A cloud of a grey table (z 0) and the tops (z 5 cm) of two 4 cm squares `gap` [m] apart along x, the
+    points between them blended from both colours (a colour ramp, as the pixels across a narrow gap are); one
+    point per pixel of a camera looking straight down at `spacing` [m] a pixel."""
+    from tiptop_warp.perception.types import TablePlane
+
+    xs = np.arange(-0.06, 0.06, spacing)
+    ys = np.arange(-0.03, 0.03, spacing)
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    x, y = gx.ravel(), gy.ravel()
+    in_a = (np.abs(x + 0.5 * gap + 0.02) <= 0.02) & (np.abs(y) <= 0.02)
+    in_b = (np.abs(x - 0.5 * gap - 0.02) <= 0.02) & (np.abs(y) <= 0.02)
+    bridge = (np.abs(x) < 0.5 * gap) & (np.abs(y) <= 0.02)
+    z = np.where(in_a | in_b | bridge, 0.05, 0.0)
+    w = np.clip((x + 0.5 * gap) / gap, 0, 1)[:, None]
+    rgb = np.where((in_a | in_b | bridge)[:, None], (1 - w) * colour_a + w * colour_b, 0.45)
+    rgb = np.where(in_a[:, None], colour_a, np.where(in_b[:, None], colour_b, rgb))
+    shape = (len(ys), len(xs))
+    pixels = np.ravel_multi_index((np.tile(np.arange(len(ys)), len(xs)), np.repeat(np.arange(len(xs)), len(ys))),
+                                  shape)
+    cloud = PointCloud(np.column_stack([x, y, z]).astype(np.float32), (255 * rgb).astype(np.uint8), pixels, shape)
+    table = TablePlane(np.array([0.0, 0.0, 1.0]), 0.0, np.flatnonzero(z == 0.0), 0.0, np.array([-0.06, -0.03]),
+                       np.array([0.06, 0.03]))
+    return cloud, table
+
+
+@pytest.mark.parametrize("colour_b", [(0.95, 0.85, 0.15), (0.5, 0.2, 0.65)])
+def test_objects_linked_through_blended_colours_are_split(colour_b):
+    """A red and a yellow (or purple) square joined by a 3 cm ramp of blended colours (what stereo noise and
+    the blended pixels between objects a few mm apart make) are one cluster by single linkage (each step is a
+    few deltaE), two with the colour-group split, each square whole in one of them."""
+    from tiptop_warp.perception.segment import SegmentConfig, segment_objects
+
+    cloud, table = _two_touching_tops(np.array([0.85, 0.1, 0.1]), np.array(colour_b), gap=0.03)
+    one = segment_objects(cloud, table, SegmentConfig(split_distance=0.0, min_object_height=0.01))
+    two = segment_objects(cloud, table, SegmentConfig(min_object_height=0.01))
+    assert len(one) == 1 and len(two) == 2
+    x = cloud.points[:, 0]
+    for square in (x < -0.015, x > 0.015):  # each square's raised points are all in one part, not the other's
+        raised = np.flatnonzero(square & (cloud.points[:, 2] > 0.04))
+        shares = sorted(np.isin(raised, s.index).mean() for s in two)
+        assert shares[0] == 0.0 and shares[1] == 1.0, shares
+
+
+def test_one_colour_object_is_not_split():
+    """A single red square (the ramp between two of one colour is that colour) stays one cluster."""
+    from tiptop_warp.perception.segment import segment_objects
+
+    red = np.array([0.85, 0.1, 0.1])
+    cloud, table = _two_touching_tops(red, red, gap=0.0)
+    assert len(segment_objects(cloud, table)) == 1
