@@ -174,7 +174,7 @@ def _two_touching_tops(colour_a, colour_b, gap=0.004, spacing=0.00125):
     in_b = (np.abs(x - 0.5 * gap - 0.02) <= 0.02) & (np.abs(y) <= 0.02)
     bridge = (np.abs(x) < 0.5 * gap) & (np.abs(y) <= 0.02)
     z = np.where(in_a | in_b | bridge, 0.05, 0.0)
-    w = np.clip((x + 0.5 * gap) / gap, 0, 1)[:, None]
+    w = np.clip((x + 0.5 * gap) / max(gap, 1e-9), 0, 1)[:, None]
     rgb = np.where((in_a | in_b | bridge)[:, None], (1 - w) * colour_a + w * colour_b, 0.45)
     rgb = np.where(in_a[:, None], colour_a, np.where(in_b[:, None], colour_b, rgb))
     shape = (len(ys), len(xs))
