@@ -451,12 +451,14 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig):
 def _by_outline(local: np.ndarray, top: float, table: TablePlane, sil, view, fits: dict, config: ShapeConfig):
     """(kind, rms [m], centre [3], yaw, size) of the solid whose projection overlaps the silhouette most
     (perception.outline), table frame; "other" when none overlaps config.min_overlap. A ball's diameter must be
-    its height (within 20 % or 5 mm: it rests on the table)."""
+    its height (within 20 % or 5 mm: it rests on the table), its apex half TOP_BAND above `top` (a sphere's area
+    is uniform in height, Archimedes' hat-box theorem, so the top band's median is half the band down)."""
     _, box_c, yaw, box_size = fits["box"]
     _, cyl_c, _, (radius, _) = fits["cylinder"]
     found = outline_fits(sil, view, top, world_from_table(table), (*box_c[:2], yaw, *box_size[:2]),
                          (*cyl_c[:2], radius))
-    if abs(2 * abs(found["sphere"][1][2]) - top) > max(0.2 * top, 0.005):
+    apex = top + 0.5 * TOP_BAND
+    if abs(2 * abs(found["sphere"][1][2]) - apex) > max(0.2 * apex, 0.005):
         found.pop("sphere")
     kind = max(found, key=lambda k: found[k][0])
     score, p = found[kind]
