@@ -41,9 +41,10 @@ class SegmentConfig:
             95th percentile of its points' heights: flatter clusters are the table's own depth noise (stereo puts
             a few per cent of table points several mm high, most of all beside objects, with outliers higher).
         margin_height: [m], margin_distance: [m] a low cluster (top under margin_height) of the table's colour
-            (within colour_threshold of its inliers' median) whose points lie within margin_distance of another
-            cluster (median distance) is that cluster's margin of table texture matched at its depth, not an
-            object (stereo's foreground fattening around a low object).
+            (within colour_threshold of its inliers' median) whose points lie within margin_distance of a larger
+            cluster (median horizontal distance) is that cluster's margin of table texture matched near its depth,
+            not an object (stereo's foreground fattening around a low object; the table left of an object, which
+            the right camera does not see, mismatched a few mm up beside a tall one).
         sliver_erosion: [px] and sliver_min_kept: a cluster whose pixel mask keeps less than this share when
             eroded by `sliver_erosion` px is a sliver, not a surface: the table texture that block matching drags
             to a foreground object's depth along its edges (foreground fattening), split off by its colour.
@@ -161,10 +162,11 @@ def _without_margins(groups: list, pts: np.ndarray, height: np.ndarray, lab: np.
     for i, g in enumerate(groups):
         low = np.percentile(height[g], 95) < config.margin_height
         if low and np.linalg.norm(np.median(lab[g], axis=0) - table_lab) < config.colour_threshold:
-            others = np.concatenate([h for j, h in enumerate(groups) if j != i])
-            distance, _ = cKDTree(pts[others]).query(pts[g], k=1)
-            if np.median(distance) < config.margin_distance:
-                continue
+            others = [h for j, h in enumerate(groups) if j != i and len(h) > len(g)]
+            if others:
+                distance, _ = cKDTree(pts[np.concatenate(others), :2]).query(pts[g, :2], k=1)
+                if np.median(distance) < config.margin_distance:
+                    continue
         out.append(g)
     return out
 
