@@ -124,9 +124,12 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
     colours = _means(normalised_lab(cloud.colours[above]), voxel, count)
     labels = kp.cluster_labels(centres, colours, radius=config.cluster_radius,
                                colour_threshold=config.colour_threshold, device=config.device)[voxel]
+    lab = normalised_lab(cloud.colours)
+    clusters = [above[labels == label] for label in np.unique(labels)]
+    if config.split_distance > 0:  # before the size checks: two trays joined through the table's noise are too wide
+        clusters = [part for g in clusters for part in _colour_parts(g, lab, cloud, config)]
     groups, dropped = [], []
-    for label in np.unique(labels):
-        g = above[labels == label]
+    for g in clusters:
         extent = pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0)
         top = np.percentile(height[g], 95)
         if (len(g) >= config.min_points and extent.max() <= config.max_extent and top >= config.min_object_height
@@ -134,9 +137,6 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
             groups.append(g)
         else:
             dropped.append(len(g))
-    lab = normalised_lab(cloud.colours)
-    if config.split_distance > 0:
-        groups = [part for g in groups for part in _colour_parts(g, lab, cloud, config)]
     groups = [g for g in _without_margins(groups, pts, height, lab, table, config)
               if len(g) >= config.min_points]
     if not groups:
