@@ -183,8 +183,9 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
     """Fit every segment; of two segments whose fitted boxes interpenetrate by more than MERGE_DEPTH, a
     table-coloured one beside one that is not is the other's margin (the table texture block matching drags to
     an object's depth) and is dropped, unless it is an object of the table's colour: what is left of it beyond
-    MARGIN_WIDTH of the other (`_beyond`) is kept and fitted again; otherwise they are one object whose faces
-    the colour criterion split (a lit top, a shaded side), merged and fitted again."""
+    MARGIN_WIDTH of the other (`_beyond`) is kept and fitted again; two of colours farther apart than
+    SegmentConfig.split_distance are two objects (left to scene_model.separate); otherwise they are one object
+    whose faces the colour criterion split (a lit top, a shaded side), merged and fitted again."""
     fits = [fit_shape(s, table, config.shape, view) for s in segments]
     table_lab = np.median(normalised_lab(cloud.colours[table.inliers]), axis=0)
 
@@ -192,11 +193,16 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
         lab = np.median(normalised_lab(seg.cloud.colours), axis=0)
         return bool(np.linalg.norm(lab - table_lab) < config.segment.colour_threshold)
 
+    def colour(seg: Segment) -> np.ndarray:
+        return np.median(normalised_lab(seg.cloud.colours), axis=0)
+
+    distinct = set()  # pairs of segments of unlike colours (farther than split_distance): never one object
     while len(segments) > 1:
         boxes = [geo.OrientedBox(f.world_from_object[:3, 3], f.world_from_object[:3, :3], 0.5 * _box_size(f))
                  for f in fits]
-        depth, i, j = max((geo.overlap_depth(boxes[i], boxes[j]), i, j) for i in range(len(boxes))
-                          for j in range(i + 1, len(boxes)))
+        pairs = [(geo.overlap_depth(boxes[i], boxes[j]), i, j) for i in range(len(boxes))
+                 for j in range(i + 1, len(boxes)) if (id(segments[i]), id(segments[j])) not in distinct]
+        depth, i, j = max(pairs) if pairs else (0.0, 0, 0)
         if depth <= MERGE_DEPTH:
             break
         plain = (table_coloured(segments[i]), table_coloured(segments[j]))
@@ -208,6 +214,9 @@ def _merged(cloud: PointCloud, segments: list[Segment], table: TablePlane, confi
                 fits = [f for k, f in enumerate(fits) if k != m]
             else:
                 segments[m], fits[m] = rest, fit_shape(rest, table, config.shape, view)
+            continue
+        if 0 < config.segment.split_distance < np.linalg.norm(colour(segments[i]) - colour(segments[j])):
+            distinct.add((id(segments[i]), id(segments[j])))
             continue
         index = np.union1d(segments[i].index, segments[j].index)
         merged = Segment(cloud.subset(index), index)
