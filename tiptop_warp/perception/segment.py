@@ -41,12 +41,17 @@ class SegmentConfig:
             95th percentile of its points' heights: flatter clusters are the table's own depth noise (stereo puts
             a few per cent of table points several mm high, most of all beside objects, with outliers higher).
         margin_height: [m], margin_distance: [m] a low cluster (top under margin_height) of the table's colour
-            (within colour_threshold of its inliers' median) whose points lie within margin_distance of another
-            cluster (median distance) is that cluster's margin of table texture matched at its depth, not an
-            object (stereo's foreground fattening around a low object).
+            (within colour_threshold of its inliers' median) whose points lie within margin_distance of a larger
+            cluster (median horizontal distance) is that cluster's margin of table texture matched near its depth,
+            not an object (stereo's foreground fattening around a low object; the table left of an object, which
+            the right camera does not see, mismatched a few mm up beside a tall one).
         sliver_erosion: [px] and sliver_min_kept: a cluster whose pixel mask keeps less than this share when
             eroded by `sliver_erosion` px is a sliver, not a surface: the table texture that block matching drags
             to a foreground object's depth along its edges (foreground fattening), split off by its colour.
+        split_distance: [deltaE] a cluster whose points' colours form two groups (2-means) whose centres are
+            farther apart than this is split in two when each part is a surface (min_points, not a sliver): objects
+            a few mm apart are linked through the blended colours of the pixels between them (single linkage
+            chains red to yellow through orange), while one object's colours stay within a few deltaE; 0: never.
         device: Warp device (None: the default).
     """
 
@@ -63,6 +68,7 @@ class SegmentConfig:
     margin_distance: float = 0.02
     sliver_erosion: int = 2
     sliver_min_kept: float = 0.35
+    split_distance: float = 40.0
     device: str | None = None
 
     def __post_init__(self):
@@ -118,9 +124,12 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
     colours = _means(normalised_lab(cloud.colours[above]), voxel, count)
     labels = kp.cluster_labels(centres, colours, radius=config.cluster_radius,
                                colour_threshold=config.colour_threshold, device=config.device)[voxel]
+    lab = normalised_lab(cloud.colours)
+    clusters = [above[labels == label] for label in np.unique(labels)]
+    if config.split_distance > 0:  # before the size checks: two trays joined through the table's noise are too wide
+        clusters = [part for g in clusters for part in _colour_parts(g, lab, cloud, config)]
     groups, dropped = [], []
-    for label in np.unique(labels):
-        g = above[labels == label]
+    for g in clusters:
         extent = pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0)
         top = np.percentile(height[g], 95)
         if (len(g) >= config.min_points and extent.max() <= config.max_extent and top >= config.min_object_height
@@ -128,7 +137,7 @@ def segment_objects(cloud: PointCloud, table: TablePlane, config: SegmentConfig 
             groups.append(g)
         else:
             dropped.append(len(g))
-    groups = [g for g in _without_margins(groups, pts, height, normalised_lab(cloud.colours), table, config)
+    groups = [g for g in _without_margins(groups, pts, height, lab, table, config)
               if len(g) >= config.min_points]
     if not groups:
         raise NoObjectsError(f"{above.size} points above the table form {len(dropped)} clusters, none with "
@@ -153,12 +162,44 @@ def _without_margins(groups: list, pts: np.ndarray, height: np.ndarray, lab: np.
     for i, g in enumerate(groups):
         low = np.percentile(height[g], 95) < config.margin_height
         if low and np.linalg.norm(np.median(lab[g], axis=0) - table_lab) < config.colour_threshold:
-            others = np.concatenate([h for j, h in enumerate(groups) if j != i])
-            distance, _ = cKDTree(pts[others]).query(pts[g], k=1)
-            if np.median(distance) < config.margin_distance:
-                continue
+            others = [h for j, h in enumerate(groups) if j != i and len(h) > len(g)]
+            if others:
+                distance, _ = cKDTree(pts[np.concatenate(others), :2]).query(pts[g, :2], k=1)
+                if np.median(distance) < config.margin_distance:
+                    continue
         out.append(g)
     return out
+
+
+def two_means(colours: np.ndarray, iterations: int = 10) -> tuple[np.ndarray, np.ndarray]:
+    """Lloyd's 2-means of colours [N, 3], started at the 5th and 95th percentiles along their principal axis:
+    (label of each colour 0 / 1 [N], the two centres [2, 3])."""
+    mean = colours.mean(axis=0)
+    _, _, axes = np.linalg.svd(colours - mean, full_matrices=False)
+    t = (colours - mean) @ axes[0]
+    centres = np.stack([colours[np.argmin(np.abs(t - np.percentile(t, q)))] for q in (5, 95)]).astype(float)
+    label = np.zeros(len(colours), int)
+    for _ in range(iterations):
+        label = np.argmin(np.linalg.norm(colours[:, None, :] - centres[None], axis=2), axis=1)
+        if label.min() == label.max():
+            break
+        centres = np.stack([colours[label == k].mean(axis=0) for k in (0, 1)])
+    return label, centres
+
+
+def _colour_parts(group: np.ndarray, lab: np.ndarray, cloud: PointCloud, config: SegmentConfig,
+                  depth: int = 2) -> list[np.ndarray]:
+    """`group` (point indices) split by colour (SegmentConfig.split_distance), each part split again down to
+    `depth` levels; the group itself when a part would be too small or a sliver."""
+    if depth == 0 or len(group) < 2 * config.min_points:
+        return [group]
+    label, centres = two_means(lab[group])
+    if np.linalg.norm(centres[0] - centres[1]) <= config.split_distance:
+        return [group]
+    parts = [group[label == k] for k in (0, 1)]
+    if any(len(p) < config.min_points or _sliver(cloud.pixels[p], cloud.image_shape, config) for p in parts):
+        return [group]
+    return [q for p in parts for q in _colour_parts(p, lab, cloud, config, depth - 1)]
 
 
 def _sliver(pixels: np.ndarray, image_shape: tuple[int, int], config: SegmentConfig) -> bool:
