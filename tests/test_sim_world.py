@@ -179,6 +179,32 @@ def test_grasp_and_lift_a_block(world, config):
     assert not holding(world, "can")
 
 
+def test_grip_force_holds_a_heavy_block(config):
+    """Closing is a force grasp: the fingers press with their force limit (35 N each) whatever the width, so
+    with friction 1 a 4 cm block of 3 kg (29 N of weight, under the 70 N of friction the grip gives) stays
+    in the hand while it is lifted; a spring grip of FINGER_KE x 2 cm per finger (16 N in all) would drop it."""
+    from tiptop_warp.sim.franka import FINGER_FORCE_LIMIT, FINGER_KE
+
+    assert 2 * FINGER_KE * 0.5 * BLOCK[1] < 3.0 * 9.81 < 2 * FINGER_FORCE_LIMIT
+    scene = SceneBuilder().add_box("block", size=BLOCK, xy=(0.5, 0.0), mass=3.0).build()
+    w = SimWorld(scene, config)
+    w.settle(0.3)
+    robot = load_robot("franka_panda")
+    qs = [w.q()]
+    for dz in (0.15, 0.0, 0.12):
+        T = np.diag([1.0, -1.0, -1.0, 1.0])
+        T[:3, 3] = w.object_pose("block")[:3, 3] + (0.0, 0.0, dz)
+        qs.append(robot.ik(T, q_init=qs[-1]).q[0])
+    _move(w, qs[1], 1.0)
+    _move(w, qs[2], 1.0)
+    w.set_gripper(0.0)
+    _hold(w, qs[2], 0.8)
+    _move(w, qs[3], 1.0)
+    _hold(w, qs[3], 0.3)
+    assert holding(w, "block")
+    assert abs(w.tcp_pose()[2, 3] - w.object_pose("block")[2, 3]) < 3e-3
+
+
 def test_shape_owners_cover_table_objects_and_links(world):
     owners = set(world.shape_owner.values())
     assert {"table", "block", "can", "ball", "tray", "cube", "panda_hand", "panda_leftfinger"} <= owners

@@ -82,8 +82,10 @@ class ExecutionReport:
 @dataclasses.dataclass(frozen=True)
 class TrackerOptions:
     """Bounds and gripper handling. max_joint_error [rad] aborts execution; start_tolerance [rad] is how far
-    the arm may be from plan.q_init; gripper widths [m]; gripper_timeout / settle [s]; max_duration [s] bounds
-    the control cycles one plan may run."""
+    the arm may be from plan.q_init; gripper widths [m]; gripper_timeout / settle [s]; grasp_hold [s]: after a
+    close comes to rest, the arm holds still this long more (a force grasp's force builds once the fingers
+    stop, as the Franka Hand's grasp returns at its force); max_duration [s] bounds the control cycles one plan
+    may run."""
 
     max_joint_error: float = 0.1
     start_tolerance: float = 0.05
@@ -91,6 +93,7 @@ class TrackerOptions:
     close_width: float = 0.0
     gripper_timeout: float = 2.0
     gripper_settle_speed: float = 1e-3  # [m/s] finger speed under which the gripper counts as at rest
+    grasp_hold: float = 0.15
     max_duration: float = 600.0  # [s] longest plan executed: a longer one is refused before anything moves
 
 
@@ -153,15 +156,18 @@ def _run_gripper(step: GripperStep, robot: RobotInterface, controller, hold, opt
     """Command the fingers and hold the arm still until they come to rest (or time out)."""
     robot.set_gripper(options.open_width if step.action == "open" else options.close_width)
     zero = np.zeros_like(hold)
-    clipped, waited, last = 0, 0.0, robot.gripper_width()
+    clipped, waited, last, rest = 0, 0.0, robot.gripper_width(), None
     min_wait = 0.1
+    after = options.grasp_hold if step.action == "close" else 0.0
     while waited < options.gripper_timeout:
         clipped += _cycle(robot, controller, hold, zero, zero)
         waited += robot.dt
         if on_cycle is not None:
             on_cycle(t + waited)
         width = robot.gripper_width()
-        if waited > min_wait and abs(width - last) / robot.dt < options.gripper_settle_speed:
+        if rest is None and waited > min_wait and abs(width - last) / robot.dt < options.gripper_settle_speed:
+            rest = waited
+        if rest is not None and waited - rest >= after:
             break
         last = width
     return t + waited, clipped

@@ -2,7 +2,9 @@
 
 The solver is MuJoCo's C implementation on the CPU (device="cpu"), elliptic friction cones and impratio 10,
 the settings that hold a grasped box. Arm joints take torques [N m] through `step(tau)`; the fingers are stiff
-position drives whose target moves towards the `set_gripper` width at the gripper's speed limit.
+position drives whose target moves towards the `set_gripper` width at the gripper's speed limit. Closing is a
+force grasp, as the Franka Hand's grasp command: the fingers close at the speed limit until something stops
+them, then press with the grip force (the drive's force limit, 70 N for both fingers) whatever the width.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from tiptop_warp.robot.config import RobotConfig
 from tiptop_warp.scene.builder import SceneSpec
 from tiptop_warp.sim.assembly import ObjectHandles, add_object, add_table
 from tiptop_warp.sim.dynamics import ArmDynamics
-from tiptop_warp.sim.franka import add_franka
+from tiptop_warp.sim.franka import FINGER_FORCE_LIMIT, FINGER_KE, add_franka
 from tiptop_warp.sim.readout import WorldReadout
 
 # Contact stiffness / damping of every shape: MuJoCo solref (timeconst 2/kd = 5 ms, damping ratio 1), stiffer than
@@ -26,6 +28,12 @@ from tiptop_warp.sim.readout import WorldReadout
 CONTACT_KE = 4.0e4  # [N/m] (Newton's ke / kd pair, converted to solref by SolverMuJoCo)
 CONTACT_KD = 400.0  # [N s/m]
 SETTLE_SPEED = 2e-3  # [m/s] objects count as settled below this speed
+# A closing drive target runs past the commanded width by this much [m], so that stopped fingers press with the
+# force limit (FINGER_KE x the overshoot per finger is at least FINGER_FORCE_LIMIT at any opening).
+SQUEEZE = 2.0 * FINGER_FORCE_LIMIT / FINGER_KE
+BLOCKED = 5e-3  # [m] target this far inside the measured opening (free fingers lag 2.5 mm) ...
+STOPPED = 5e-3  # [m/s] ... and the opening changing slower than this: both fingers are stopped by what they hold
+FORCE_RATE = 500.0  # [N/s] per finger: how fast the grip force builds once the fingers are stopped
 
 
 class SimWorld(WorldReadout):
@@ -84,6 +92,7 @@ class SimWorld(WorldReadout):
         self._cache: dict[str, np.ndarray] = {}
         self._revision = 0  # bumped whenever the state changes; keys the dynamics readout cache
         self._grip_command = self._grip_target = float(scene.gripper_opening0)
+        self._grip_closing = False
         self._q_hold = np.array(q0, dtype=float)
         self._snapshot = self._take_snapshot()
 
@@ -124,8 +133,7 @@ class SimWorld(WorldReadout):
         self._joint_f[self.robot.arm_dofs] = np.clip(tau, -limit, limit)
         if not self._on_cpu:
             self.control.joint_f.assign(self._joint_f)
-        rate = self.config.gripper_max_speed * self.dt
-        self._grip_target += float(np.clip(self._grip_command - self._grip_target, -rate, rate))
+        self._grip_target += self._grip_step()
         self._target_q[self.robot.finger_coords] = 0.5 * self._grip_target
         if not self._on_cpu:
             self.control.joint_target_q.assign(self._target_q)
@@ -138,6 +146,18 @@ class SimWorld(WorldReadout):
             raise SimulationError(f"the simulation diverged at t = {self.time:.3f} s (non-finite joint state)")
         return self.last_clipped
 
+    def _grip_step(self) -> float:
+        """This step's change of the finger drive target [m]: towards the command at the speed limit; closing,
+        past it by SQUEEZE, at FORCE_RATE once both fingers are stopped short of the target (while one finger
+        alone touches, the force builds at the speed limit's pace, as before, not pushing the object away)."""
+        rate, goal = self.config.gripper_max_speed * self.dt, self._grip_command
+        if self._grip_closing:
+            goal -= SQUEEZE
+            speed = abs(float(self._array("joint_qd")[self.robot.finger_dofs].sum()))
+            if self.gripper_width() - self._grip_target > BLOCKED and speed < STOPPED:
+                rate = max(rate, 2.0 * FORCE_RATE / FINGER_KE * self.dt)
+        return float(np.clip(goal - self._grip_target, -rate, rate))
+
     def set_gripper(self, width: float) -> None:
         """Command a finger opening [m] in [0, max_opening]; the drive target moves there at max_speed,
         starting from the measured opening (as the real gripper's move command does), so opening after a
@@ -146,6 +166,7 @@ class SimWorld(WorldReadout):
             raise InputError(f"gripper width {width} m is outside [0, {self.config.gripper_max_opening}] m")
         self._grip_command = float(width)
         self._grip_target = self.gripper_width()
+        self._grip_closing = self._grip_command < self._grip_target
 
     def hold_torque(self, q_des: np.ndarray, qd_des: np.ndarray | None = None) -> np.ndarray:
         """Joint-impedance torque [N m] towards q_des [rad]: Kp, Kd of the robot config plus bias forces."""
@@ -176,7 +197,7 @@ class SimWorld(WorldReadout):
         else:
             self.solver.mjw_data.qacc_warmstart.assign(snap["warmstart"])
         self.time, self.steps = snap["time"], snap["steps"]
-        self._grip_command, self._grip_target = snap["grip"]
+        self._grip_command, self._grip_target, self._grip_closing = snap["grip"]
         self._invalidate()
 
     def _invalidate(self) -> None:
@@ -191,7 +212,7 @@ class SimWorld(WorldReadout):
             mujoco.mj_copyData(snap["mj_data"], self.solver.mj_model, self.solver.mj_data)
         else:
             snap["warmstart"] = self.solver.mjw_data.qacc_warmstart.numpy().copy()
-        snap.update(time=self.time, steps=self.steps, grip=(self._grip_command, self._grip_target))
+        snap.update(time=self.time, steps=self.steps, grip=(self._grip_command, self._grip_target, self._grip_closing))
         self._invalidate()
         self.settled_body_q = snap["body_q"]
         return snap

@@ -36,6 +36,7 @@ import numpy as np
 
 from tiptop_warp.errors import InputError, TiptopError, short
 from tiptop_warp.planning.tamp import candidates
+from tiptop_warp.planning.tamp.grasp_contacts import pad_contacts
 from tiptop_warp.planning.tamp.solids import object_sdf
 from tiptop_warp.robot.gripper import GripperModel
 from tiptop_warp.scene import ObjectSpec
@@ -147,6 +148,10 @@ def filter_candidates(obj: ObjectSpec, gripper: GripperModel, given: GraspCandid
     keep = np.flatnonzero(fits & (depth <= clearance) & above)
     if not len(keep):
         raise GraspError(_no_grasp_message(obj, gripper, clearance, width, fits, depth, above))
+    keep = keep[pad_contacts(obj, gripper, T[keep]).holds(gripper)]
+    if not len(keep):
+        raise GraspError(f"object {obj.name!r}: no given grasp touches it inside the friction cones with the "
+                         "middle of its pads")
     order = keep[np.argsort(-score[keep], kind="stable")[:max_grasps]]
     return GraspSet(obj=obj.name, object_from_tcp=_frozen(T[order]), score=_frozen(np.maximum(score[order], 1e-12)),
                     width=_frozen(width[order]), kind=tuple(given.kind[i] for i in order))
