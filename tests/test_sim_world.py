@@ -205,6 +205,35 @@ def test_grip_force_holds_a_heavy_block(config):
     assert abs(w.tcp_pose()[2, 3] - w.object_pose("block")[2, 3]) < 3e-3
 
 
+def test_a_pinched_ball_turns_with_the_hand(world):
+    """The pads' contacts have torsional friction: a ball pinched between them turns with the hand when the hand
+    turns 30 degrees about the closing axis (a rigid grasp's kinematics: the ball's rotation relative to the
+    hand stays under 3 degrees); point contacts would leave the ball where it was, the hand turning around it."""
+    robot = load_robot("franka_panda")
+    ball = world.object_pose("ball")[:3, 3]
+    down = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # TCP y (closing) along world x
+    qs = [world.q()]
+    for dz, turn in ((0.15, 0.0), (0.0, 0.0), (0.15, 0.0), (0.15, np.radians(30.0))):
+        T = np.eye(4)  # turned about world x, the closing axis
+        T[:3, :3] = np.array([[1, 0, 0], [0, np.cos(turn), -np.sin(turn)], [0, np.sin(turn), np.cos(turn)]]) @ down
+        T[:3, 3] = ball + (0.0, 0.0, dz)
+        res = robot.ik(T, q_init=qs[-1])
+        assert res.success[0]
+        qs.append(res.q[0])
+    _move(world, qs[1], 1.0)
+    _move(world, qs[2], 1.0)
+    world.set_gripper(0.0)
+    _hold(world, qs[2], 0.5)
+    _move(world, qs[3], 1.0)
+    before = np.linalg.solve(world.tcp_pose()[:3, :3], world.object_pose("ball")[:3, :3])
+    _move(world, qs[4], 1.0)
+    _hold(world, qs[4], 0.2)
+    assert holding(world, "ball")
+    after = np.linalg.solve(world.tcp_pose()[:3, :3], world.object_pose("ball")[:3, :3])
+    turned = np.degrees(np.arccos(np.clip(0.5 * (np.trace(after @ before.T) - 1.0), -1.0, 1.0)))
+    assert turned < 3.0
+
+
 def test_shape_owners_cover_table_objects_and_links(world):
     owners = set(world.shape_owner.values())
     assert {"table", "block", "can", "ball", "tray", "cube", "panda_hand", "panda_leftfinger"} <= owners

@@ -15,6 +15,10 @@ ARM_ARMATURE = 0.1  # [kg m^2] rotor inertia added to each arm joint (steadies e
 FINGER_KE = 400.0  # [N/m] finger position-drive stiffness
 FINGER_KD = 10.0  # [N s/m] finger position-drive damping
 FINGER_FORCE_LIMIT = 35.0  # [N] per finger (the Franka Hand's 70 N continuous grip force for both)
+# The fingers' contacts have torsional friction (MuJoCo condim 4; Newton's default coefficient, 5 mm): a pad
+# presses an area, not a point, so what it pinches does not spin freely about the closing axis (a held ball
+# spun during the carry and rolled away when set down; a can pivoted 20 degrees in the hand).
+FINGER_CONDIM = 4
 
 
 @dataclasses.dataclass(frozen=True)
@@ -91,6 +95,7 @@ def add_franka(builder: newton.ModelBuilder, config: RobotConfig, q0: np.ndarray
         builder.joint_armature[d] = ARM_ARMATURE
         builder.joint_effort_limit[d] = float(config.limits.torque[k])
         builder.joint_q[idx.arm_coords[k]] = float(q0[k])
+    _finger_torsion(builder, [idx.link_bodies[n] for n in config.finger_links])
     for c, d in zip(idx.finger_coords, idx.finger_dofs):
         builder.joint_target_mode[d] = int(newton.JointTargetMode.POSITION)
         builder.joint_target_ke[d] = FINGER_KE
@@ -99,3 +104,15 @@ def add_franka(builder: newton.ModelBuilder, config: RobotConfig, q0: np.ndarray
         builder.joint_q[c] = 0.5 * gripper_opening
         builder.joint_target_q[c] = 0.5 * gripper_opening
     return idx
+
+
+def _finger_torsion(builder: newton.ModelBuilder, bodies: list[int]) -> None:
+    """Give every collision shape of the finger bodies FINGER_CONDIM (SolverMuJoCo's per-shape condim)."""
+    attr = builder.custom_attributes.get("mujoco:condim")
+    if attr is None:
+        return  # a builder without SolverMuJoCo's attributes keeps point contacts
+    if attr.values is None:
+        attr.values = {}
+    for shape, body in enumerate(builder.shape_body):
+        if body in bodies:
+            attr.values[shape] = FINGER_CONDIM
