@@ -234,6 +234,28 @@ def test_a_pinched_ball_turns_with_the_hand(world):
     assert turned < 3.0
 
 
+def test_a_rolling_ball_stops_by_its_rolling_resistance(config):
+    """A ball rolling at v0 on the table decelerates by rolling resistance: torque c r N about the contact
+    gives a = c g / (1 + I / (m r^2)) = (5/7) c g for a solid sphere, so it stops after v0^2 / (2 a)
+    (8.9 mm from 5 cm/s with c = 0.02), where without rolling friction it would roll on for ever."""
+    from tiptop_warp.sim.assembly import ROLLING_RESISTANCE
+
+    r, v0 = 0.025, 0.05
+    w = SimWorld(SceneBuilder().add_sphere("ball", radius=r, xy=(0.6, 0.0), mass=0.05).build(), config)
+    w.settle(0.3)
+    body = w.objects["ball"].body
+    start = int(w.model.joint_qd_start.numpy()[int(np.flatnonzero(w.model.joint_child.numpy() == body)[0])])
+    w.state.joint_qd.numpy()[start:start + 6] = (v0, 0.0, 0.0, 0.0, v0 / r, 0.0)  # rolling without slip along +x
+    w._invalidate()
+    x0, q = w.object_pose("ball")[0, 3], w.q()
+    a = 5.0 / 7.0 * ROLLING_RESISTANCE * 9.81
+    _hold(w, q, 0.1)
+    assert w.object_velocity("ball")[0] == pytest.approx(v0 - 0.1 * a, abs=0.15 * 0.1 * a)
+    _hold(w, q, 1.0)
+    assert np.linalg.norm(w.object_velocity("ball")[:3]) < 1e-3
+    assert w.object_pose("ball")[0, 3] - x0 == pytest.approx(v0**2 / (2 * a), abs=2e-3)
+
+
 def test_shape_owners_cover_table_objects_and_links(world):
     owners = set(world.shape_owner.values())
     assert {"table", "block", "can", "ball", "tray", "cube", "panda_hand", "panda_leftfinger"} <= owners

@@ -82,3 +82,19 @@ def test_a_pad_corner_on_a_can_is_rejected(gripper):
     assert len(out) == 1 and np.allclose(out.object_from_tcp[0], good)
     with pytest.raises(GraspError, match="friction cones"):
         filter_candidates(can, gripper, GraspCandidates(bad[None], np.full(1, 0.053), np.ones(1), ("top",)))
+
+
+def test_merged_candidates_keep_the_primitive_own_grasps(gripper):
+    """A can's given grasps join the fitted cylinder's own centred candidates (perception's may all sit on one
+    side of it), sorted by score: one given grasp scored 1 comes first, then all the own ones; with no given
+    grasps the own ones alone."""
+    from tiptop_warp.planning.tamp.grasps import grasp_candidates, merged_candidates
+
+    own = grasp_candidates(CAN, gripper)
+    side = own.object_from_tcp[-1]
+    given = GraspCandidates(side[None], own.width[-1:], np.ones(1), own.kind[-1:])
+    out = merged_candidates(CAN, gripper, given)
+    assert len(out) == len(own) + 1 and np.allclose(out.object_from_tcp[0], side)
+    assert np.all(np.diff(out.score) <= 0)
+    alone = merged_candidates(CAN, gripper, None)
+    assert np.array_equal(alone.object_from_tcp, own.object_from_tcp)

@@ -97,6 +97,25 @@ def _set_body_mass(builder: newton.ModelBuilder, body: int, mass: float) -> None
     builder.body_inv_inertia[body] = wp.inverse(builder.body_inertia[body])
 
 
+# Rolling resistance of a ball or fruit on a hard surface, dimensionless (about 0.01-0.03 for rubber balls and
+# fruit: the contact patch deforms). MuJoCo's rolling friction is a length, the coefficient times the radius,
+# and acts with condim 6 only; without it a sphere set down with a few mm/s never stops rolling.
+ROLLING_RESISTANCE = 0.02
+ROLLING_CONDIM = 6
+
+
+def set_condim(builder: newton.ModelBuilder, shapes, condim: int) -> None:
+    """Give shapes (indices) MuJoCo's contact dimensionality `condim` (SolverMuJoCo's per-shape attribute;
+    a builder without SolverMuJoCo's attributes is left as it is)."""
+    attr = builder.custom_attributes.get("mujoco:condim")
+    if attr is None:
+        return
+    if attr.values is None:
+        attr.values = {}
+    for shape in shapes:
+        attr.values[int(shape)] = int(condim)
+
+
 def add_object(builder: newton.ModelBuilder, spec: ObjectSpec) -> ObjectHandles:
     """One object: a free body with its shapes (density from its mass), or static shapes on the world body."""
     cfg = dataclasses.replace(builder.default_shape_cfg, mu=spec.friction,
@@ -120,8 +139,10 @@ def add_object(builder: newton.ModelBuilder, spec: ObjectSpec) -> ObjectHandles:
                                                  half_height=0.5 * spec.size[1], cfg=cfg, color=colour,
                                                  label=spec.name))
     elif spec.shape == "sphere":
-        shapes.append(builder.add_shape_sphere(body, xform=_transform(base), radius=spec.size[0], cfg=cfg,
+        rolling = dataclasses.replace(cfg, mu_rolling=ROLLING_RESISTANCE * spec.size[0])
+        shapes.append(builder.add_shape_sphere(body, xform=_transform(base), radius=spec.size[0], cfg=rolling,
                                                color=colour, label=spec.name))
+        set_condim(builder, shapes[-1:], ROLLING_CONDIM)
     else:
         shapes += _add_pieces(builder, body, spec, base, cfg, colour)
     if body >= 0:

@@ -10,6 +10,7 @@ import warp as wp
 
 from tiptop_warp.errors import SceneError
 from tiptop_warp.robot.config import RobotConfig
+from tiptop_warp.sim.assembly import set_condim
 
 ARM_ARMATURE = 0.1  # [kg m^2] rotor inertia added to each arm joint (steadies explicit torque control)
 FINGER_KE = 400.0  # [N/m] finger position-drive stiffness
@@ -107,12 +108,5 @@ def add_franka(builder: newton.ModelBuilder, config: RobotConfig, q0: np.ndarray
 
 
 def _finger_torsion(builder: newton.ModelBuilder, bodies: list[int]) -> None:
-    """Give every collision shape of the finger bodies FINGER_CONDIM (SolverMuJoCo's per-shape condim)."""
-    attr = builder.custom_attributes.get("mujoco:condim")
-    if attr is None:
-        return  # a builder without SolverMuJoCo's attributes keeps point contacts
-    if attr.values is None:
-        attr.values = {}
-    for shape, body in enumerate(builder.shape_body):
-        if body in bodies:
-            attr.values[shape] = FINGER_CONDIM
+    """Give every collision shape of the finger bodies FINGER_CONDIM."""
+    set_condim(builder, [k for k, body in enumerate(builder.shape_body) if body in bodies], FINGER_CONDIM)

@@ -157,6 +157,39 @@ def filter_candidates(obj: ObjectSpec, gripper: GripperModel, given: GraspCandid
                     width=_frozen(width[order]), kind=tuple(given.kind[i] for i in order))
 
 
+def merged_candidates(obj: ObjectSpec, gripper: GripperModel, given: GraspCandidates | None, *,
+                      max_grasps: int = 64) -> GraspSet:
+    """The given grasps that pass `filter_candidates` together with the shape-derived `grasp_candidates` of a
+    box, cylinder or sphere, best score first; either alone when the other has none (a mesh or tray keeps its
+    given grasps alone when any survive). Perception's pairs can all sit on one side of a can (tilted
+    approaches pushed along their axis) and the few that hold may not reach the goal; the fitted primitive's
+    own candidates are centred on it by construction.
+
+    Raises:
+        GraspError: neither set has a grasp.
+    """
+    sets = []
+    if given is not None:
+        try:
+            sets.append(filter_candidates(obj, gripper, given, max_grasps=max_grasps))
+        except GraspError:
+            pass
+    if not sets or obj.shape in ("box", "cylinder", "sphere"):
+        try:
+            sets.append(grasp_candidates(obj, gripper, max_grasps=max_grasps))
+        except GraspError:
+            if not sets:
+                raise
+    if len(sets) == 1:
+        return sets[0]
+    T = np.concatenate([g.object_from_tcp for g in sets])
+    score, width = np.concatenate([g.score for g in sets]), np.concatenate([g.width for g in sets])
+    kind = sets[0].kind + sets[1].kind
+    order = np.argsort(-score, kind="stable")[:max_grasps]
+    return GraspSet(obj=obj.name, object_from_tcp=_frozen(T[order]), score=_frozen(score[order]),
+                    width=_frozen(width[order]), kind=tuple(kind[i] for i in order))
+
+
 def penetration(obj: ObjectSpec, gripper: GripperModel, object_from_tcp: np.ndarray) -> np.ndarray:
     """Per grasp, the deepest a gripper sphere sinks into the object's solid [m] (<= 0: none), shape [G].
 

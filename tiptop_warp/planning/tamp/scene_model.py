@@ -9,7 +9,7 @@ import dataclasses
 import numpy as np
 
 from tiptop_warp.errors import TiptopError
-from tiptop_warp.planning.tamp.grasps import GraspError, GraspSet, GripperModel, filter_candidates, grasp_candidates
+from tiptop_warp.planning.tamp.grasps import GraspError, GraspSet, GripperModel, merged_candidates
 from tiptop_warp.planning.tamp.object_spheres import object_spheres
 from tiptop_warp.planning.world import Box, Cylinder, PlanningWorld, Sphere, SphereSet
 from tiptop_warp.scene import ObjectSpec, SceneSpec
@@ -136,8 +136,8 @@ def footprint(spec: ObjectSpec) -> tuple[np.ndarray, float]:
 
 def build_scene(scene: SceneSpec, gripper: GripperModel, given_grasps: dict | None = None) -> TampScene:
     """Spheres, footprints and grasps of every movable object; `given_grasps` (name -> grasps.GraspCandidates)
-    replaces the shape-derived candidates of the objects it names, filtered against their solids (when none of
-    an object's given grasps survive, its shape-derived ones are used)."""
+    joins the shape-derived candidates of the objects it names, filtered against their solids
+    (grasps.merged_candidates: a mesh or tray keeps its given grasps alone when any survive)."""
     movable = []
     for spec in scene.objects:
         if spec.static:
@@ -145,14 +145,8 @@ def build_scene(scene: SceneSpec, gripper: GripperModel, given_grasps: dict | No
         centres, radii = object_spheres(spec)
         foot, below = footprint(spec)
         grasps, why = None, ""
-        given = (given_grasps or {}).get(spec.name)
-        if given is not None:
-            try:
-                grasps = filter_candidates(spec, gripper, given)
-            except GraspError:
-                pass
         try:
-            grasps = grasps or grasp_candidates(spec, gripper)
+            grasps = merged_candidates(spec, gripper, (given_grasps or {}).get(spec.name))
         except GraspError as e:  # only an error if a skeleton must move it
             grasps, why = None, str(e)
         movable.append(MovableModel(spec, centres, radii, foot, below, grasps, why))
