@@ -98,3 +98,11 @@ def test_merged_candidates_keep_the_primitive_own_grasps(gripper):
     assert np.all(np.diff(out.score) <= 0)
     alone = merged_candidates(CAN, gripper, None)
     assert np.array_equal(alone.object_from_tcp, own.object_from_tcp)
+
+
+def test_centring_factor(gripper):
+    """The factor is 1 at the pads' middles, exp(-1/2) at a quarter of the pad half-width, and orders grasps."""
+    w = gripper.pad_half_width
+    c = Contacts(np.full(3, 0.05), np.ones(3), np.array([0.0, 0.25 * w, 0.5 * w]))
+    f = c.centring(gripper)
+    assert f[0] == pytest.approx(1.0) and f[1] == pytest.approx(np.exp(-0.5)) and f[2] < f[1]

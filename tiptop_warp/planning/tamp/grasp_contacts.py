@@ -27,6 +27,7 @@ from tiptop_warp.scene import ObjectSpec
 
 MU = 0.3  # friction coefficient of the cones (perception.grasps.GraspConfig.mu: narrower than the simulated 1.0)
 CENTRED = 0.5  # a patch centroid at most this share of the pad half-width from the pad's middle (along x)
+CENTRING_SCALE = 0.25  # share of the pad half-width at which the centring factor is exp(-1/2)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -43,6 +44,11 @@ class Contacts:
         """Whether each grasp's contacts are inside the friction cones and near the pads' middles, [G] bool."""
         cone = np.cos(np.arctan(mu))
         return (self.width > 0) & (self.quality >= cone) & (self.offset <= centred * gripper.pad_half_width)
+
+    def centring(self, gripper: GripperModel, scale: float = CENTRING_SCALE) -> np.ndarray:
+        """Score factor in [0, 1] per grasp, exp(-0.5 (offset / (scale x pad_half_width))^2): a cylinder pinched
+        near a pad's edge is pushed out sideways by the edge's slanted contact normal as the grip tightens."""
+        return np.exp(-0.5 * (np.minimum(self.offset, 1.0) / (scale * gripper.pad_half_width)) ** 2)
 
 
 def _window(gripper: GripperModel, nx: int, nz: int, step: float):

@@ -148,7 +148,10 @@ def filter_candidates(obj: ObjectSpec, gripper: GripperModel, given: GraspCandid
     keep = np.flatnonzero(fits & (depth <= clearance) & above)
     if not len(keep):
         raise GraspError(_no_grasp_message(obj, gripper, clearance, width, fits, depth, above))
-    keep = keep[pad_contacts(obj, gripper, T[keep]).holds(gripper)]
+    contacts = pad_contacts(obj, gripper, T[keep])
+    score = score.copy()
+    score[keep] *= contacts.centring(gripper)
+    keep = keep[contacts.holds(gripper)]
     if not len(keep):
         raise GraspError(f"object {obj.name!r}: no given grasp touches it inside the friction cones with the "
                          "middle of its pads")
