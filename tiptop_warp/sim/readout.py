@@ -42,7 +42,8 @@ class WorldReadout:
         return float(self._array("joint_q")[self.robot.finger_coords].sum())
 
     def gripper_target(self) -> float:
-        """Current (rate-limited) finger drive target opening [m]."""
+        """Current (rate-limited) finger drive target opening [m]; below the commanded width, even below zero,
+        while a close presses on what it holds (SimWorld's force grasp)."""
         return self._grip_target
 
     def link_pose(self, name: str) -> np.ndarray:
