@@ -180,12 +180,13 @@ def test_grasp_and_lift_a_block(world, config):
 
 
 def test_grip_force_holds_a_heavy_block(config):
-    """Closing is a force grasp: the fingers press with their force limit (35 N each) whatever the width, so
-    with friction 1 a 4 cm block of 3 kg (29 N of weight, under the 70 N of friction the grip gives) stays
-    in the hand while it is lifted; a spring grip of FINGER_KE x 2 cm per finger (16 N in all) would drop it."""
-    from tiptop_warp.sim.franka import FINGER_FORCE_LIMIT, FINGER_KE
+    """Closing is a force grasp: the fingers press with GRIP_FORCE (20 N each) whatever the width, so with
+    friction 1 a 4 cm block of 3 kg (29 N of weight, under the 40 N of friction the grip gives) stays in the
+    hand while it is lifted; a spring grip of FINGER_KE x 2 cm per finger (16 N in all) would drop it."""
+    from tiptop_warp.sim.franka import FINGER_KE
+    from tiptop_warp.sim.world import GRIP_FORCE
 
-    assert 2 * FINGER_KE * 0.5 * BLOCK[1] < 3.0 * 9.81 < 2 * FINGER_FORCE_LIMIT
+    assert 2 * FINGER_KE * 0.5 * BLOCK[1] < 3.0 * 9.81 < 2 * GRIP_FORCE
     scene = SceneBuilder().add_box("block", size=BLOCK, xy=(0.5, 0.0), mass=3.0).build()
     w = SimWorld(scene, config)
     w.settle(0.3)

@@ -4,7 +4,7 @@ The solver is MuJoCo's C implementation on the CPU (device="cpu"), elliptic fric
 the settings that hold a grasped box. Arm joints take torques [N m] through `step(tau)`; the fingers are stiff
 position drives whose target moves towards the `set_gripper` width at the gripper's speed limit. Closing is a
 force grasp, as the Franka Hand's grasp command: the fingers close at the speed limit until something stops
-them, then press with the grip force (the drive's force limit, 70 N for both fingers) whatever the width.
+them, then press with the grip force (GRIP_FORCE, 40 N for both fingers) whatever the width.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from tiptop_warp.robot.config import RobotConfig
 from tiptop_warp.scene.builder import SceneSpec
 from tiptop_warp.sim.assembly import ObjectHandles, add_object, add_table
 from tiptop_warp.sim.dynamics import ArmDynamics
-from tiptop_warp.sim.franka import FINGER_FORCE_LIMIT, FINGER_KE, add_franka
+from tiptop_warp.sim.franka import FINGER_KE, add_franka
 from tiptop_warp.sim.readout import WorldReadout
 
 # Contact stiffness / damping of every shape: MuJoCo solref (timeconst 2/kd = 5 ms, damping ratio 1), stiffer than
@@ -28,9 +28,10 @@ from tiptop_warp.sim.readout import WorldReadout
 CONTACT_KE = 4.0e4  # [N/m] (Newton's ke / kd pair, converted to solref by SolverMuJoCo)
 CONTACT_KD = 400.0  # [N s/m]
 SETTLE_SPEED = 2e-3  # [m/s] objects count as settled below this speed
-# A closing drive target runs past the commanded width by this much [m], so that stopped fingers press with the
-# force limit (FINGER_KE x the overshoot per finger is at least FINGER_FORCE_LIMIT at any opening).
-SQUEEZE = 2.0 * FINGER_FORCE_LIMIT / FINGER_KE
+# Grip force per finger [N] of a force grasp: 40 N for both fingers, within the Franka Hand's 70 N. With 35 N a
+# finger, MuJoCo's soft pad contacts dug into a held soup can and it slipped out mid-carry (soup_can_to_tray 0).
+GRIP_FORCE = 20.0
+SQUEEZE = 2.0 * GRIP_FORCE / FINGER_KE  # [m] drive target inside the measured opening while pressing
 BLOCKED = 5e-3  # [m] target this far inside the measured opening (free fingers lag 2.5 mm) ...
 STOPPED = 5e-3  # [m/s] ... and the opening changing slower than this: both fingers are stopped by what they hold
 FORCE_RATE = 500.0  # [N/s] per finger: how fast the grip force builds once the fingers are stopped
@@ -92,7 +93,7 @@ class SimWorld(WorldReadout):
         self._cache: dict[str, np.ndarray] = {}
         self._revision = 0  # bumped whenever the state changes; keys the dynamics readout cache
         self._grip_command = self._grip_target = float(scene.gripper_opening0)
-        self._grip_closing = False
+        self._grip_closing = self._grip_pressing = False
         self._q_hold = np.array(q0, dtype=float)
         self._snapshot = self._take_snapshot()
 
@@ -148,14 +149,16 @@ class SimWorld(WorldReadout):
 
     def _grip_step(self) -> float:
         """This step's change of the finger drive target [m]: towards the command at the speed limit; closing,
-        past it by SQUEEZE, at FORCE_RATE once both fingers are stopped short of the target (while one finger
-        alone touches, the force builds at the speed limit's pace, as before, not pushing the object away)."""
+        once both fingers are stopped short of the target, to SQUEEZE inside the fingers at FORCE_RATE and then
+        following them, so each presses with GRIP_FORCE whatever the width (while one finger alone touches, the
+        force builds at the speed limit's pace, not pushing the object away)."""
         rate, goal = self.config.gripper_max_speed * self.dt, self._grip_command
         if self._grip_closing:
-            goal -= SQUEEZE
+            width = self.gripper_width()
             speed = abs(float(self._array("joint_qd")[self.robot.finger_dofs].sum()))
-            if self.gripper_width() - self._grip_target > BLOCKED and speed < STOPPED:
-                rate = max(rate, 2.0 * FORCE_RATE / FINGER_KE * self.dt)
+            self._grip_pressing |= width - self._grip_target > BLOCKED and speed < STOPPED
+            if self._grip_pressing:
+                goal, rate = width - SQUEEZE, 2.0 * FORCE_RATE / FINGER_KE * self.dt
         return float(np.clip(goal - self._grip_target, -rate, rate))
 
     def set_gripper(self, width: float) -> None:
@@ -167,6 +170,7 @@ class SimWorld(WorldReadout):
         self._grip_command = float(width)
         self._grip_target = self.gripper_width()
         self._grip_closing = self._grip_command < self._grip_target
+        self._grip_pressing = False
 
     def hold_torque(self, q_des: np.ndarray, qd_des: np.ndarray | None = None) -> np.ndarray:
         """Joint-impedance torque [N m] towards q_des [rad]: Kp, Kd of the robot config plus bias forces."""
@@ -197,7 +201,7 @@ class SimWorld(WorldReadout):
         else:
             self.solver.mjw_data.qacc_warmstart.assign(snap["warmstart"])
         self.time, self.steps = snap["time"], snap["steps"]
-        self._grip_command, self._grip_target, self._grip_closing = snap["grip"]
+        self._grip_command, self._grip_target, self._grip_closing, self._grip_pressing = snap["grip"]
         self._invalidate()
 
     def _invalidate(self) -> None:
@@ -212,7 +216,8 @@ class SimWorld(WorldReadout):
             mujoco.mj_copyData(snap["mj_data"], self.solver.mj_model, self.solver.mj_data)
         else:
             snap["warmstart"] = self.solver.mjw_data.qacc_warmstart.numpy().copy()
-        snap.update(time=self.time, steps=self.steps, grip=(self._grip_command, self._grip_target, self._grip_closing))
+        snap.update(time=self.time, steps=self.steps, grip=(self._grip_command, self._grip_target, self._grip_closing,
+                                                                 self._grip_pressing))
         self._invalidate()
         self.settled_body_q = snap["body_q"]
         return snap
