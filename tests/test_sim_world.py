@@ -179,6 +179,84 @@ def test_grasp_and_lift_a_block(world, config):
     assert not holding(world, "can")
 
 
+def test_grip_force_holds_a_heavy_block(config):
+    """Closing is a force grasp: the fingers press with GRIP_FORCE (20 N each) whatever the width, so with
+    friction 1 a 4 cm block of 3 kg (29 N of weight, under the 40 N of friction the grip gives) stays in the
+    hand while it is lifted; a spring grip of FINGER_KE x 2 cm per finger (16 N in all) would drop it."""
+    from tiptop_warp.sim.franka import FINGER_KE
+    from tiptop_warp.sim.world import GRIP_FORCE
+
+    assert 2 * FINGER_KE * 0.5 * BLOCK[1] < 3.0 * 9.81 < 2 * GRIP_FORCE
+    scene = SceneBuilder().add_box("block", size=BLOCK, xy=(0.5, 0.0), mass=3.0).build()
+    w = SimWorld(scene, config)
+    w.settle(0.3)
+    robot = load_robot("franka_panda")
+    qs = [w.q()]
+    for dz in (0.15, 0.0, 0.12):
+        T = np.diag([1.0, -1.0, -1.0, 1.0])
+        T[:3, 3] = w.object_pose("block")[:3, 3] + (0.0, 0.0, dz)
+        qs.append(robot.ik(T, q_init=qs[-1]).q[0])
+    _move(w, qs[1], 1.0)
+    _move(w, qs[2], 1.0)
+    w.set_gripper(0.0)
+    _hold(w, qs[2], 0.8)
+    _move(w, qs[3], 1.0)
+    _hold(w, qs[3], 0.3)
+    assert holding(w, "block")
+    assert abs(w.tcp_pose()[2, 3] - w.object_pose("block")[2, 3]) < 3e-3
+
+
+def test_a_pinched_ball_turns_with_the_hand(world):
+    """The pads' contacts have torsional friction: a ball pinched between them turns with the hand when the hand
+    turns 30 degrees about the closing axis (a rigid grasp's kinematics: the ball's rotation relative to the
+    hand stays under 3 degrees); point contacts would leave the ball where it was, the hand turning around it."""
+    robot = load_robot("franka_panda")
+    ball = world.object_pose("ball")[:3, 3]
+    down = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # TCP y (closing) along world x
+    qs = [world.q()]
+    for dz, turn in ((0.15, 0.0), (0.0, 0.0), (0.15, 0.0), (0.15, np.radians(30.0))):
+        T = np.eye(4)  # turned about world x, the closing axis
+        T[:3, :3] = np.array([[1, 0, 0], [0, np.cos(turn), -np.sin(turn)], [0, np.sin(turn), np.cos(turn)]]) @ down
+        T[:3, 3] = ball + (0.0, 0.0, dz)
+        res = robot.ik(T, q_init=qs[-1])
+        assert res.success[0]
+        qs.append(res.q[0])
+    _move(world, qs[1], 1.0)
+    _move(world, qs[2], 1.0)
+    world.set_gripper(0.0)
+    _hold(world, qs[2], 0.5)
+    _move(world, qs[3], 1.0)
+    before = np.linalg.solve(world.tcp_pose()[:3, :3], world.object_pose("ball")[:3, :3])
+    _move(world, qs[4], 1.0)
+    _hold(world, qs[4], 0.2)
+    assert holding(world, "ball")
+    after = np.linalg.solve(world.tcp_pose()[:3, :3], world.object_pose("ball")[:3, :3])
+    turned = np.degrees(np.arccos(np.clip(0.5 * (np.trace(after @ before.T) - 1.0), -1.0, 1.0)))
+    assert turned < 3.0
+
+
+def test_a_rolling_ball_stops_by_its_rolling_resistance(config):
+    """A ball rolling at v0 on the table decelerates by rolling resistance: torque c r N about the contact
+    gives a = c g / (1 + I / (m r^2)) = (5/7) c g for a solid sphere, so it stops after v0^2 / (2 a)
+    (8.9 mm from 5 cm/s with c = 0.02), where without rolling friction it would roll on for ever."""
+    from tiptop_warp.sim.assembly import ROLLING_RESISTANCE
+
+    r, v0 = 0.025, 0.05
+    w = SimWorld(SceneBuilder().add_sphere("ball", radius=r, xy=(0.6, 0.0), mass=0.05).build(), config)
+    w.settle(0.3)
+    body = w.objects["ball"].body
+    start = int(w.model.joint_qd_start.numpy()[int(np.flatnonzero(w.model.joint_child.numpy() == body)[0])])
+    w.state.joint_qd.numpy()[start:start + 6] = (v0, 0.0, 0.0, 0.0, v0 / r, 0.0)  # rolling without slip along +x
+    w._invalidate()
+    x0, q = w.object_pose("ball")[0, 3], w.q()
+    a = 5.0 / 7.0 * ROLLING_RESISTANCE * 9.81
+    _hold(w, q, 0.1)
+    assert w.object_velocity("ball")[0] == pytest.approx(v0 - 0.1 * a, abs=0.15 * 0.1 * a)
+    _hold(w, q, 1.0)
+    assert np.linalg.norm(w.object_velocity("ball")[:3]) < 1e-3
+    assert w.object_pose("ball")[0, 3] - x0 == pytest.approx(v0**2 / (2 * a), abs=2e-3)
+
+
 def test_shape_owners_cover_table_objects_and_links(world):
     owners = set(world.shape_owner.values())
     assert {"table", "block", "can", "ball", "tray", "cube", "panda_hand", "panda_leftfinger"} <= owners
@@ -220,23 +298,3 @@ def test_steps_per_second(world):
     elapsed = time.perf_counter() - start
     print(f"\nSolverMuJoCo CPU, Franka + {len(world.objects)} objects, dt {world.dt * 1e3:.0f} ms: "
           f"{n / elapsed:.0f} steps/s with PD + bias readout ({n * world.dt / elapsed:.2f}x real time)")
-
-
-def test_a_rolling_ball_decelerates_at_its_rolling_resistance(config):
-    """A ball rolling on the table slows at the closed form of rolling resistance: a torque crr * r * m g about the
-    contact against the moment of inertia (7/5) m r^2 there gives a = (5/7) crr g (assembly.ROLLING_RESISTANCE)."""
-    from tiptop_warp.sim.assembly import ROLLING_RESISTANCE
-
-    world = SimWorld(SceneBuilder().add_sphere("ball", radius=0.03, xy=(0.5, 0.2), mass=0.05).build(), config)
-    world.settle(0.3)
-    qd = world._state.joint_qd.numpy()
-    qd[-6:] = (0.1, 0.0, 0.0, 0.0, 0.0, 0.0)  # the ball's free joint: pushed along x, slipping until it rolls
-    world._state.joint_qd.assign(qd)
-    world._invalidate()
-    speeds = []
-    for _ in range(2):
-        for _ in range(int(round(0.1 / world.dt))):
-            world.step(world.hold_torque(world.q()))
-        speeds.append(np.linalg.norm(world.object_velocity("ball")[:2]))
-    assert speeds[1] > 0.01, "the ball stopped before the measurement window"
-    assert (speeds[0] - speeds[1]) / 0.1 == pytest.approx(5.0 / 7.0 * ROLLING_RESISTANCE * 9.81, rel=0.1)
