@@ -22,7 +22,7 @@ from tiptop_warp.planning.tamp.grasps import GripperModel
 from tiptop_warp.planning.tamp.optimizer import ParticleOptimizer
 from tiptop_warp.planning.tamp.particles import build_model, initialize
 from tiptop_warp.planning.tamp.problem import TampProblem
-from tiptop_warp.planning.tamp.refine import RefinementError, refine
+from tiptop_warp.planning.tamp.refine import RELEASE_CLEARANCE, RefinementError, refine
 from tiptop_warp.planning.tamp.scene_model import TampScene, TampSceneError, build_scene
 from tiptop_warp.planning.tamp.skeleton import Skeleton, plan_skeletons
 from tiptop_warp.types import Plan
@@ -117,12 +117,15 @@ def _try_refine(robot, scene: TampScene, c: _Candidate, ok: np.ndarray, q_start,
     place = c.data.place.numpy().astype(np.float64).reshape(-1, M, 4)
     grasp = c.data.grasp.numpy().reshape(-1, M)
     reasons = []
-    for i in _ranked_particles(c, ok, scene)[:config.refine_candidates]:
-        c.attempt.refined += 1
-        try:
-            return refine(robot, scene, c.skeleton, q_all[i], place[i], grasp[i], q_start, config, seed=seed)
-        except RefinementError as e:
-            reasons.append(str(e))
+    ranked = _ranked_particles(c, ok, scene)[:config.refine_candidates]
+    for clearance in (RELEASE_CLEARANCE, 0.0):  # the candidates whose retreats keep clear first, then any
+        for i in ranked:
+            c.attempt.refined += 1
+            try:
+                return refine(robot, scene, c.skeleton, q_all[i], place[i], grasp[i], q_start, config, seed=seed,
+                              release_clearance=clearance)
+            except RefinementError as e:
+                reasons.append(str(e))
     c.attempt.failure = f"{c.attempt.refined} satisfying particle(s) failed refinement, first: {reasons[0]}"
     return None
 

@@ -23,8 +23,9 @@ from tiptop_warp.planning.tamp.skeleton import Skeleton
 from tiptop_warp.types import GripperStep, Plan, TrajectoryStep
 
 TRANSIT_CLEARANCE = 0.02  # [m] kept by transits and carries where they can (a tracked arm strays 1-3 cm)
-# [m] the opened fingers keep from everything but the released object, from the release on: the sphere model of
-# a finger and the tracked wrist are a few mm off, and a finger opening against a bowl's wall wedges the hand
+# [m] the opened fingers keep from everything but the released object, from the release on, where some particle
+# allows it (planner._try_refine falls back to 0): the sphere model of a finger and the tracked wrist are a few mm
+# off, and a finger opening against a bowl's wall wedges the hand
 RELEASE_CLEARANCE = 0.004
 
 
@@ -33,8 +34,10 @@ class RefinementError(MotionPlanningError):
 
 
 class _Refiner:
-    def __init__(self, robot, scene: TampScene, q_start: np.ndarray, config: TampConfig, seed: int):
+    def __init__(self, robot, scene: TampScene, q_start: np.ndarray, config: TampConfig, seed: int,
+                 release_clearance: float):
         self.robot, self.scene, self.cfg, self.seed = robot, scene, config, seed
+        self.release_clearance = release_clearance
         self.q = np.asarray(q_start, dtype=float)
         self.poses = {m.spec.name: m.spec.world_from_object for m in scene.movable}
         self.steps: list[TrajectoryStep | GripperStep] = []
@@ -84,9 +87,13 @@ class _Refiner:
         self._append(lower)
         self.steps.append(GripperStep(f"release {obj}", "open"))
         self.poses[obj] = yaw_pose(*place, model.spec.world_from_object[:3, :3])
-        _, retreat = self.line(self.scene.world_at(self.poses, without=(obj,)), q_place, self.cfg.approach, "-tcp_z",
-                               f"retreat from {obj}", towards=False, margin=RELEASE_CLEARANCE)
-        self._append(retreat)
+        self._append(self.retreat(obj, q_place))
+
+    def retreat(self, obj: str, q_place: np.ndarray) -> TrajectoryStep:
+        """The retreat from a released object, `release_clearance` from everything else."""
+        world = self.scene.world_at(self.poses, without=(obj,))
+        return self.line(world, q_place, self.cfg.approach, "-tcp_z", f"retreat from {obj}", towards=False,
+                         margin=self.release_clearance)[1]
 
 
 SNAP_POSITION, SNAP_ROTATION = 5e-4, 5e-3  # [m], [rad]: how close snapped configurations reach their targets
@@ -104,18 +111,20 @@ def snap(robot, scene: TampScene, skeleton: Skeleton, q: np.ndarray, place: np.n
 
 
 def refine(robot, scene: TampScene, skeleton: Skeleton, q: np.ndarray, place: np.ndarray, grasp: np.ndarray,
-           q_start: np.ndarray, config: TampConfig, *, seed: int = 0) -> Plan:
+           q_start: np.ndarray, config: TampConfig, *, seed: int = 0,
+           release_clearance: float = RELEASE_CLEARANCE) -> Plan:
     """The Plan of one particle.
 
     Args:
         q: its configurations [2M, dof] [rad] (pick and release of each move); place: its placements [M, 4]
             (x, y, z [m], yaw [rad]); grasp: its grasp index per move [M]; q_start: where the robot is [rad].
+        release_clearance: [m] kept by each retreat from everything but the released object.
 
     Raises:
         RefinementError: a transit, carry or straight segment could not be planned (the message names it).
     """
     q = snap(robot, scene, skeleton, q, place, grasp, config)
-    r = _Refiner(robot, scene, q_start, config, seed)
+    r = _Refiner(robot, scene, q_start, config, seed, release_clearance)
     for m, mv in enumerate(skeleton.moves):
         try:
             r.move(mv.obj, mv.support, q[2 * m], q[2 * m + 1], place[m], int(grasp[m]))
