@@ -80,7 +80,7 @@ def perceive_variant(obs, cloud, table, config, mode: str):
     text when the fits cannot be separated (SceneModelError) or segmentation finds nothing."""
     from tiptop_warp.perception import perceive as P
     from tiptop_warp.perception.grounding.attributes import describe
-    from tiptop_warp.perception.scene_model import separate, spec_centre, spec_from_fit, unique_names
+    from tiptop_warp.perception.scene_model import object_specs, spec_centre, unique_names
     from tiptop_warp.perception.segment import segment_objects
     from tiptop_warp.perception.types import PerceptionError
 
@@ -95,8 +95,7 @@ def perceive_variant(obs, cloud, table, config, mode: str):
         masks = P._image_masks(segments, obs.height, obs.width)
         error = ""
         try:
-            specs = separate([spec_from_fit(n, f, a, table.height, config.support_margin)
-                              for n, f, a in zip(names, fits, attributes)])
+            specs = object_specs(names, fits, attributes, table.height, config.support_margin)
             attributes = [dataclasses.replace(a, centre=tuple(float(c) for c in spec_centre(s)))
                           for a, s in zip(attributes, specs)]
         except PerceptionError as e:

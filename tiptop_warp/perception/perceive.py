@@ -31,9 +31,8 @@ from tiptop_warp.perception.outline import CameraView
 from tiptop_warp.perception.scene_model import (
     PerceivedObject,
     SceneModel,
-    separate,
+    object_specs,
     spec_centre,
-    spec_from_fit,
     table_spec,
     unique_names,
 )
@@ -145,8 +144,7 @@ def perceive_scene(obs: Observation, *, mode: str = "stereo", robot=None, config
                   zip(segments, fits)]
     names = unique_names([a.describe().replace(" ", "_") for a in attributes])
     clock.lap("attributes")
-    specs = separate([spec_from_fit(n, f, a, table.height, config.support_margin)
-                      for n, f, a in zip(names, fits, attributes)])
+    specs = object_specs(names, fits, attributes, table.height, config.support_margin)
     robot = _load_robot(robot, config)
     grasps = grasp_objects([seg.cloud.points for seg in segments], table, GripperModel.from_robot(robot),
                            config.grasps)
@@ -320,10 +318,12 @@ def _check_mode(mode: str, obs: Observation, truth: SceneSpec | None) -> None:
 def _geometry(fit) -> tuple:
     """(extents sorted largest first [m], height [m], hull volume [m^3]) of a fit: the extents of its primitive
     in its own frame (the hull's world-axis extents make a banana lying at 45 degrees as wide as it is long),
-    the height and volume of its hull."""
+    the height and volume of its hull; a container's height is its fitted rim's (stray points of an object
+    standing in it, at the foot of that object, raise its hull)."""
     ext = fit.mesh.extents
     own = _box_size(fit)
-    return tuple(sorted((float(e) for e in own), reverse=True)), float(ext[2]), float(fit.mesh.volume)
+    height = float(own[2]) if fit.container else float(ext[2])
+    return tuple(sorted((float(e) for e in own), reverse=True)), height, float(fit.mesh.volume)
 
 
 def _load_robot(robot, config: PerceptionConfig):

@@ -131,6 +131,56 @@ def spec_from_fit(name: str, fit: ShapeFit, attributes: Attributes, table_top: f
     return dataclasses.replace(spec, world_from_object=T)
 
 
+def object_specs(names: list[str], fits: list[ShapeFit], attributes: list[Attributes], table_top: float,
+                 support_margin: float = 0.0) -> list[ObjectSpec]:
+    """The planner's specs of fitted objects: each from `spec_from_fit`, those standing in a container seated on
+    its floor (`seat_in_containers`), then overlaps of touching fits removed (`separate`)."""
+    return separate(seat_in_containers([spec_from_fit(n, f, a, table_top, support_margin)
+                                        for n, f, a in zip(names, fits, attributes)]))
+
+
+def seat_in_containers(specs: list[ObjectSpec]) -> list[ObjectSpec]:
+    """Objects standing in a container, lowered from the table onto its floor: spec_from_fit stands every object on
+    the table, but one whose footprint centre lies over a container's support face (`ObjectSpec.support`: a
+    tray's base inside its rim, a bowl's floor) stands on that face. Its top is what was seen: a box or cylinder
+    loses the face's height from its own, a ball or a mesh is raised by it. The planner then reads it as resting
+    on the container (planning.tamp.footprints.initial_supports) and moves it to free the container's floor."""
+    containers = [c for c in specs if c.is_container]
+    out = []
+    for spec in specs:
+        face_z = None if spec.is_container else _floor_under(spec, containers)
+        out.append(spec if face_z is None else _raised(spec, face_z))
+    return out
+
+
+def _floor_under(spec: ObjectSpec, containers: list[ObjectSpec]) -> float | None:
+    """World height [m] of the container support face under `spec`'s footprint centre, or None."""
+    centre = spec_centre(spec)
+    for c in containers:
+        face = c.support()
+        x, y, _, _ = np.linalg.solve(c.world_from_object, [centre[0], centre[1], 0.0, 1.0])
+        inside = np.hypot(x, y) <= face.half_xy[0] if face.round else bool(np.all(np.abs([x, y]) <= face.half_xy))
+        if inside:
+            return float((c.world_from_object @ [0.0, 0.0, face.z, 1.0])[2])
+    return None
+
+
+def _raised(spec: ObjectSpec, face_z: float) -> ObjectSpec:
+    """`spec` with its bottom at `face_z` [m] and its top where it was (a ball or mesh keeps its size)."""
+    corners = np.concatenate([p.corners() for p in spec.world_parts()])
+    lift = face_z - float(corners[:, 2].min())
+    if lift <= 0.0:
+        return spec
+    T = np.array(spec.world_from_object, float)
+    if spec.shape in ("box", "cylinder"):
+        height = spec.size[-1]
+        size = (*spec.size[:-1], max(height - lift, 0.5 * height))
+        T[2, 3] += lift + 0.5 * (size[-1] - height)  # the bottom to the face, the top kept
+        return dataclasses.replace(spec, size=size, world_from_object=T)
+    T[2, 3] += lift
+    return dataclasses.replace(spec, world_from_object=T)
+
+
 def _upright(R: np.ndarray) -> np.ndarray:
     """The yaw of R about world z, as a rotation (fits stand upright on the table)."""
     yaw = np.arctan2(R[1, 0], R[0, 0])
@@ -188,7 +238,8 @@ def separate(specs: list[ObjectSpec]) -> list[ObjectSpec]:
 def _shrunk(spec: ObjectSpec, by: float) -> ObjectSpec:
     """`spec` with its horizontal extent reduced by `by` [m] a side (boxes, trays, cylinders; others as they are)."""
     if spec.shape in ("box", "tray"):
-        size = (max(spec.size[0] - 2 * by, 1e-3), max(spec.size[1] - 2 * by, 1e-3), spec.size[2])
+        least = 2 * TRAY_WALL + 0.002 if spec.shape == "tray" else 1e-3  # a tray keeps room inside its walls
+        size = (max(spec.size[0] - 2 * by, least), max(spec.size[1] - 2 * by, least), spec.size[2])
     elif spec.shape == "cylinder":
         size = (max(spec.size[0] - by, 1e-3), spec.size[1])
     elif spec.shape == "bowl":

@@ -46,6 +46,7 @@ from scipy import ndimage
 from scipy.spatial import ConvexHull
 
 from tiptop_warp.errors import InputError
+from tiptop_warp.perception.occlusion import hidden_cells
 from tiptop_warp.perception.outline import CameraView, outline_fits, silhouette
 from tiptop_warp.perception.types import PerceptionError, Segment, ShapeFit, TablePlane
 
@@ -394,26 +395,65 @@ def is_container(h: np.ndarray, cell: float, config: ShapeConfig, depth: float |
     interior = ndimage.binary_erosion(foot, iterations=border_cells)
     if interior.sum() < 6:
         return False
-    rim = np.percentile(h[foot & ~interior], 97.0)  # the ring is wider than a wall: its top few cells are the rim
-    floor = h[interior]
-    return bool(np.median(floor) < rim - (config.container_depth if depth is None else depth))
+    ring = foot & ~interior
+    rim = np.percentile(h[ring], 97.0)  # the ring is wider than a wall: its top few cells are the rim
+    floor = float(np.median(h[interior]))
+    depth = config.container_depth if depth is None else depth
+    return bool(floor < rim - depth and _raised_all_around(h, ring, floor + depth))
+
+
+RING_SECTORS = 8  # a container's border ring is looked at in this many sectors about its footprint's centre
+RAISED_SHARE = 0.75  # ... and must rise above its floor in this share of the sectors that have cells
+
+
+def _raised_all_around(h: np.ndarray, ring: np.ndarray, level: float) -> bool:
+    """Whether the border ring (bool cells of the height map `h` [nx, ny]) rises above `level` [m] (its top decile)
+    in RAISED_SHARE of its sectors: a container's walls go all round, while the raised side of a solid is one
+    edge (stereo drags the depth of a taller neighbour onto the solid's pixels beside it)."""
+    i, j = np.nonzero(ring)
+    foot = np.isfinite(h)
+    ci, cj = np.argwhere(foot).mean(axis=0)
+    sector = (np.floor((np.arctan2(j - cj, i - ci) + np.pi) / (2 * np.pi) * RING_SECTORS).astype(int)
+              % RING_SECTORS)
+    heights = h[i, j]
+    seen = np.unique(sector)
+    raised = [k for k in seen if np.percentile(heights[sector == k], 90.0) > level]
+    return len(raised) >= RAISED_SHARE * len(seen)
 
 
 # ---------------------------------------------------------------------------- the fit
-def _round_footprint(mask: np.ndarray) -> bool:
-    """Whether a footprint (bool cells [nx, ny]) is round: it overlaps its least-squares circle (fitted to its
-    boundary cells) more than its minimum-area rectangle, by intersection over union of the rasterized shapes."""
-    ji = np.argwhere(mask)[:, ::-1].astype(np.float32)  # (column, row): cv2's (x, y)
-    if len(ji) < 6:
+def _round_footprint(mask: np.ndarray, outline: np.ndarray | None = None, known: np.ndarray | None = None,
+                     rect: np.ndarray | None = None) -> bool:
+    """Whether a footprint (bool cells [nx, ny]) is round: it overlaps the least-squares circle of its outline cells
+    more than a rectangle (default: the outline's minimum-area rectangle), by intersection over union of the
+    rasterized shapes over the `known` cells (default all). `outline` (default the footprint's boundary cells)
+    leaves out the boundary another object hides, and `rect` is then the box fitted to the seen outline, so both
+    shapes reach into the hidden cells as far as the seen outline makes them."""
+    if mask.sum() < 6:
         return False
-    edge = mask & ~ndimage.binary_erosion(mask)
-    centre, radius = fit_circle(np.argwhere(edge)[:, ::-1].astype(float))
-    rect = np.zeros(mask.shape, np.uint8)
-    cv2.fillPoly(rect, [np.round(cv2.boxPoints(cv2.minAreaRect(ji))).astype(np.int32)], 1)
+    edge = mask & ~ndimage.binary_erosion(mask) if outline is None else outline
+    known = np.ones(mask.shape, bool) if known is None else known
+    rim = np.argwhere(edge)[:, ::-1].astype(np.float32)  # (column, row): cv2's (x, y)
+    centre, radius = fit_circle(rim.astype(float))
+    if rect is None:
+        ji = np.argwhere(mask)[:, ::-1].astype(np.float32)
+        cells = np.zeros(mask.shape, np.uint8)
+        cv2.fillPoly(cells, [np.round(cv2.boxPoints(cv2.minAreaRect(ji))).astype(np.int32)], 1)
+        rect = cells.astype(bool)
     rows, cols = np.mgrid[:mask.shape[0], :mask.shape[1]]
     disc = np.hypot(cols - centre[0], rows - centre[1]) <= radius + 0.5
-    iou = [float((mask & m).sum()) / float((mask | m).sum()) for m in (rect.astype(bool), disc)]
+    iou = [float((mask & m & known).sum()) / float(((mask | m) & known).sum()) for m in (rect, disc)]
     return iou[1] > iou[0]
+
+
+def _box_cells(shape: tuple[int, int], origin: np.ndarray, cell: float, centre: np.ndarray, yaw: float,
+               size) -> np.ndarray:
+    """The cells [nx, ny] of a grid (corner `origin` [2], side `cell` [m]) whose centres lie in an upright box of
+    table-frame `centre` [2+], `yaw` and `size` [2+] [m]."""
+    i, j = np.mgrid[:shape[0], :shape[1]]
+    xy = np.stack([origin[0] + (i + 0.5) * cell, origin[1] + (j + 0.5) * cell], axis=-1) - np.asarray(centre)[:2]
+    u = xy @ _rot2(yaw)
+    return np.all(np.abs(u) <= 0.5 * np.asarray(size)[:2], axis=-1)
 
 
 def _hull_filled(mask: np.ndarray) -> np.ndarray:
@@ -425,20 +465,32 @@ def _hull_filled(mask: np.ndarray) -> np.ndarray:
     return out.astype(bool) | mask
 
 
-def _fit_container(local, top, median_map, origin, config: ShapeConfig):
+def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: np.ndarray | None = None):
     """A container's outline: (kind "box" or "cylinder", centre [3], yaw, size, rms) fitted to its footprint
     without the table texture stereo drags to its rim (thin streaks removed by an opening, then every cell its
     rim does not enclose: streaks as wide as the opening stay low); round ("cylinder", size (radius, top)) when
-    the footprint fills its circle better than its rectangle (a bowl, a mug less its handle)."""
+    the footprint fills its circle better than its rectangle (a bowl, a mug less its handle).
+
+    `hidden` (bool cells of the median map's grid, `occlusion.hidden_cells`): cells another object hides from the
+    camera (a can standing in a tray hides the floor and rim behind it). The footprint's boundary beside them is
+    not the container's outline: the outline is fitted to the rest of the boundary, and a box then spans the
+    hidden corner that its seen sides bound."""
     mask = opened_footprint(median_map, config)
     # the top map: a wall's cell holds points of all its heights, its median is half the rim's
     top_map, _ = height_map(local, config.cell, "top")  # the same grid as the median map's
     enclosed = _hull_filled(rim_footprint(top_map, rim_height(fill_footprint(median_map), config)) & mask)
     mask = enclosed if enclosed.sum() >= 0.3 * mask.sum() else _hull_filled(mask)
+    outline, known = _seen_outline(mask, hidden)
     kept = footprint_points(local, mask, origin, config.cell)
     kept = kept if len(kept) >= MIN_POINTS else local
-    centre, yaw, size, rms = fit_box(kept, top)
-    if _round_footprint(mask):
+    seen_rim = None if outline is None else footprint_points(local, outline, origin, config.cell)
+    # the points of the seen outline bound the box where a hidden corner takes some of its cells
+    box_points = seen_rim if seen_rim is not None and len(seen_rim) >= MIN_POINTS else kept
+    centre, yaw, size, rms = fit_box(box_points, top)
+    # beside hidden cells the box's own cells stand for the rectangle (the minimum-area rectangle of the seen cells
+    # cuts the hidden corner off)
+    rect = None if outline is None else _box_cells(mask.shape, origin, config.cell, centre, yaw, size)
+    if _round_footprint(mask, outline, known, rect):
         c_cyl, radius, _, rms_cyl = fit_cylinder(kept, top)
         # the rim's top ring: all around in view, and above a handle (which pulls the outline's circle its way)
         rim = kept[kept[:, 2] > max(rim_height(fill_footprint(median_map), config), top) - RIM_BAND]
@@ -447,6 +499,21 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig):
             c_cyl, radius = np.array([c[0], c[1], c_cyl[2]]), max(r + 0.5 * RIM_WALL, radius - RIM_BAND)
         return "cylinder", c_cyl, 0.0, (radius, top), rms_cyl
     return "box", centre, yaw, tuple(size), rms
+
+
+def _seen_outline(mask: np.ndarray, hidden: np.ndarray | None):
+    """(outline cells, known cells) of a footprint beside hidden cells: its boundary cells farther than one cell
+    from any hidden cell, and the cells not hidden; (None, None) when no hidden cell touches the footprint or
+    too little of its boundary is left to fit (fewer than 12 cells)."""
+    if hidden is None:
+        return None, None
+    hidden = hidden & ~mask
+    near_hidden = ndimage.binary_dilation(hidden, iterations=2)
+    edge = mask & ~ndimage.binary_erosion(mask, border_value=0)
+    if not (edge & near_hidden).any():
+        return None, None
+    outline = edge & ~near_hidden
+    return (outline, ~hidden) if outline.sum() >= 12 else (None, None)
 
 
 def _by_outline(local: np.ndarray, top: float, table: TablePlane, sil, view, fits: dict, config: ShapeConfig):
@@ -538,7 +605,9 @@ def fit_shape(segment: Segment, table: TablePlane, config: ShapeConfig = ShapeCo
     if sil is not None and not container:
         best, rms, centre, yaw, size = _by_outline(local, top, table, sil, view, fits, config)
     if container:
-        best, centre, yaw, size, rms = _fit_container(local, top, median_map, median_origin, config)
+        hidden = None if view is None else hidden_cells(median_map.shape, median_origin, config.cell, top,
+                                                        world_from_table(table), segment.cloud.pixels, view)
+        best, centre, yaw, size, rms = _fit_container(local, top, median_map, median_origin, config, hidden)
         # a rim is thin: few points reach its top, so the top band's median sits below it
         rim = max(float(size[-1]), rim_height(filled_median, config))
         centre, size = np.array([centre[0], centre[1], 0.5 * rim]), (*size[:-1], rim)
