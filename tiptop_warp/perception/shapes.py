@@ -399,25 +399,25 @@ def is_container(h: np.ndarray, cell: float, config: ShapeConfig, depth: float |
     rim = np.percentile(h[ring], 97.0)  # the ring is wider than a wall: its top few cells are the rim
     floor = float(np.median(h[interior]))
     depth = config.container_depth if depth is None else depth
-    return bool(floor < rim - depth and _raised_all_around(h, ring, floor + depth))
+    return bool(floor < rim - depth and _raised_all_around(h, floor + depth))
 
 
-RING_SECTORS = 8  # a container's border ring is looked at in this many sectors about its footprint's centre
-RAISED_SHARE = 0.75  # ... and must rise above its floor in this share of the sectors that have cells
+RING_SECTORS = 8  # a container's walls are looked for in this many sectors about its footprint's centre
+RAISED_SHARE = 0.75  # ... and must rise above its floor in this share of them
 
 
-def _raised_all_around(h: np.ndarray, ring: np.ndarray, level: float) -> bool:
-    """Whether the border ring (bool cells of the height map `h` [nx, ny]) rises above `level` [m] (its top decile)
-    in RAISED_SHARE of its sectors: a container's walls go all round, while the raised side of a solid is one
-    edge (stereo drags the depth of a taller neighbour onto the solid's pixels beside it)."""
-    i, j = np.nonzero(ring)
-    foot = np.isfinite(h)
-    ci, cj = np.argwhere(foot).mean(axis=0)
+def _raised_all_around(h: np.ndarray, level: float) -> bool:
+    """Whether the height map `h` [nx, ny] rises above `level` [m] (in at least two cells) in RAISED_SHARE of the
+    sectors its footprint spans about its centre: a container's walls go all round, while the raised side of a
+    solid is one edge (stereo drags the depth of a taller neighbour onto the solid's pixels beside it). Each
+    sector is read whole, from the centre out, so the low table texture stereo drags past a rim does not hide it."""
+    i, j = np.nonzero(np.isfinite(h))
+    ci, cj = i.mean(), j.mean()
     sector = (np.floor((np.arctan2(j - cj, i - ci) + np.pi) / (2 * np.pi) * RING_SECTORS).astype(int)
               % RING_SECTORS)
-    heights = h[i, j]
+    above = h[i, j] > level
     seen = np.unique(sector)
-    raised = [k for k in seen if np.percentile(heights[sector == k], 90.0) > level]
+    raised = [k for k in seen if np.count_nonzero(above[sector == k]) >= 2]
     return len(raised) >= RAISED_SHARE * len(seen)
 
 
