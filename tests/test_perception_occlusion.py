@@ -11,7 +11,16 @@ from __future__ import annotations
 
 import numpy as np
 from test_perception_outline import camera, hits_box, rays, stereo_like, view_of
-from test_perception_shapes import TABLE_Z, box_faces, box_size_error, observe, table_plane, tray_boxes
+from test_perception_shapes import (
+    TABLE_Z,
+    box_faces,
+    box_size_error,
+    observe,
+    segment_of,
+    table_plane,
+    tray_boxes,
+    view_boxes,
+)
 
 from tiptop_warp.perception import scene_model, shapes
 from tiptop_warp.perception.occlusion import hidden_cells
@@ -129,3 +138,18 @@ def test_objects_in_a_tray_are_seated_on_its_floor():
     assert seated["block"] is block and seated["tray"] is tray
     scene = SceneSpec(TableSpec(top_z=top), tuple(seated.values()))
     assert initial_supports(scene) == {"tray": "table", "can": "tray", "ball": "tray", "block": "table"}
+
+
+def test_bin_whose_near_wall_tops_stereo_lost_keeps_its_footprint():
+    """A 30 x 22 x 10 cm bin whose near and side wall tops have no depth (stereo loses thin wall tops) is still a
+    container spanning its closed-form extents within 2 cm: the two walls left make an L, whose hull would be half
+    the bin, so the open rim is not taken as its outline."""
+    rng = np.random.default_rng(22)
+    size = (0.3, 0.22, 0.1)
+    centre = np.array([0.5, 0.0])
+    pts = view_boxes(rng, tray_boxes(centre, size), elevation_deg=60.0, azimuth_deg=-150.0)
+    near_x, side_y = pts[:, 0] < centre[0] - 0.5 * size[0] + 0.012, pts[:, 1] < centre[1] - 0.5 * size[1] + 0.012
+    lost = (near_x | side_y) & (pts[:, 2] > TABLE_Z + 0.03)
+    fit = shapes.fit_shape(segment_of(pts[~lost]), table_plane())
+    assert fit.container and fit.kind == "box", (fit.kind, fit.size)
+    assert box_size_error(fit, size, 0.0)[0] < 0.02, fit.size

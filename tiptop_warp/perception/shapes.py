@@ -58,6 +58,7 @@ DEEP_DEPTH = 0.02  # [m] a container taller than it is flat shows a floor at lea
 DEEP_SHARE = 0.25  # ... and at least this share of its height
 RIM_BAND = 0.01  # [m] points this far under a round container's rim are its rim ring (its circle's points)
 RIM_WALL = 0.005  # [m] the wall thickness assumed for a rim ring (the ring is the wall's middle)
+ENCLOSED_SHARE = 1.5  # a closed rim: its cells with the floor they enclose are at least this many times its own
 
 
 class ShapeFitError(PerceptionError):
@@ -478,8 +479,13 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: 
     mask = opened_footprint(median_map, config)
     # the top map: a wall's cell holds points of all its heights, its median is half the rim's
     top_map, _ = height_map(local, config.cell, "top")  # the same grid as the median map's
-    enclosed = _hull_filled(rim_footprint(top_map, rim_height(fill_footprint(median_map), config)) & mask)
-    mask = enclosed if enclosed.sum() >= 0.3 * mask.sum() else _hull_filled(mask)
+    rim = rim_height(fill_footprint(median_map), config)
+    ring = rim_footprint(top_map, rim)
+    enclosed = _hull_filled(ring & mask)
+    # the rim's cells must enclose a floor: where stereo lost the thin tops of two walls, the two left make an L,
+    # whose hull is the triangle half the container
+    closed = ring.sum() >= ENCLOSED_SHARE * np.count_nonzero(np.nan_to_num(top_map, nan=-1.0) >= 0.5 * rim)
+    mask = enclosed if closed and enclosed.sum() >= 0.3 * mask.sum() else _hull_filled(mask)
     outline, known = _seen_outline(mask, hidden)
     kept = footprint_points(local, mask, origin, config.cell)
     kept = kept if len(kept) >= MIN_POINTS else local

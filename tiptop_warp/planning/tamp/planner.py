@@ -92,11 +92,17 @@ def _lazy(ranked, rest, robot, scene, config, seed, attempts):
 
 
 def _unsatisfied(terms: np.ndarray, config: TampConfig) -> str:
-    """The term most often over tolerance, with its best value: why no particle satisfied everything."""
-    over = terms > config.tolerance_array()
+    """Why no particle satisfied everything: the term most often over tolerance, with its best value, and the terms
+    that the nearest particle (fewest terms over, then least summed excess over tolerance) still fails."""
+    tolerance = config.tolerance_array()
+    over = terms > tolerance
     k = int(np.argmax(over.sum(axis=1)))
+    excess = np.where(over, terms / np.maximum(tolerance, 1e-12), 0.0).sum(axis=0)
+    nearest = int(np.lexsort((excess, over.sum(axis=0)))[0])
+    fails = ", ".join(f"'{TERM_NAMES[t]}' {terms[t, nearest]:.3g}" for t in np.flatnonzero(over[:, nearest]))
     return (f"no particle satisfied every cost; '{TERM_NAMES[k]}' was over its tolerance {config.tolerances[k]:.3g} "
-            f"in {int(over[k].sum())} of {terms.shape[1]} (best {terms[k].min():.3g})")
+            f"in {int(over[k].sum())} of {terms.shape[1]} (best {terms[k].min():.3g}); the nearest particle "
+            f"fails {fails}")
 
 
 def _ranked_particles(c: _Candidate, ok: np.ndarray, scene: TampScene) -> np.ndarray:
