@@ -153,3 +153,24 @@ def test_bin_whose_near_wall_tops_stereo_lost_keeps_its_footprint():
     fit = shapes.fit_shape(segment_of(pts[~lost]), table_plane())
     assert fit.container and fit.kind == "box", (fit.kind, fit.size)
     assert box_size_error(fit, size, 0.0)[0] < 0.02, fit.size
+
+
+def test_mug_is_round_by_its_rim_not_its_handle():
+    """A deep round container's kind is read from its rim top: a mug of 4 cm radius (8 cm rim, 5 mm walls) with a
+    handle 6 cm high sticking out 3.5 cm is round by the hull of its rim's cells, though its whole footprint
+    (with the handle) fills a rectangle better than a circle."""
+    cell = 0.005
+    n = 40
+    i, j = np.mgrid[:n, :n]
+    x, y = (i - 15 + 0.5) * cell, (j - n / 2 + 0.5) * cell
+    r = np.hypot(x, y)
+    top_map = np.full((n, n), np.nan)
+    top_map[r <= 0.04] = 0.006  # the floor
+    top_map[(r <= 0.04) & (r >= 0.035)] = 0.08  # the wall's top
+    handle = (x > 0.035) & (x < 0.075) & (np.abs(y) < 0.03) & (r > 0.04)
+    top_map[handle] = 0.06
+    mask = np.isfinite(top_map)
+    assert not shapes._round_footprint(mask)  # the whole footprint: the handle squares it
+    assert shapes._round_footprint(*shapes._shape_cells(mask, top_map, 0.08, closed=True, deep=True))
+    # a flat container keeps its whole footprint
+    assert shapes._shape_cells(mask, top_map, 0.08, closed=True, deep=False)[0] is mask

@@ -58,7 +58,6 @@ DEEP_DEPTH = 0.02  # [m] a container taller than it is flat shows a floor at lea
 DEEP_SHARE = 0.25  # ... and at least this share of its height
 RIM_BAND = 0.01  # [m] points this far under a round container's rim are its rim ring (its circle's points)
 RIM_WALL = 0.005  # [m] the wall thickness assumed for a rim ring (the ring is the wall's middle)
-ENCLOSED_SHARE = 1.5  # a closed rim: its cells with the floor they enclose are at least this many times its own
 
 
 class ShapeFitError(PerceptionError):
@@ -360,14 +359,14 @@ def opened_footprint(h: np.ndarray, config: ShapeConfig, radius: float = 0.01) -
     return ndimage.binary_opening(foot, structure=disc)
 
 
-def rim_footprint(h: np.ndarray, rim: float) -> np.ndarray:
+def rim_footprint(h: np.ndarray, rim: float, fill: bool = True) -> np.ndarray:
     """The cells a deep container's rim encloses (bool mask [nx, ny]): those at least half the rim's height, closed
-    and with their holes (the floor) filled. Table texture that stereo drags along the outside stays low and is
-    left out, however wide it is."""
+    and with their holes (the floor) filled (`fill`; without it, the closed rim alone). Table texture that stereo
+    drags along the outside stays low and is left out, however wide it is."""
     pad = 3  # closing erodes cells at the array's border: a wall along the grid's edge must stay
     high = np.pad(np.nan_to_num(h, nan=-1.0) >= 0.5 * rim, pad)
-    closed = ndimage.binary_fill_holes(ndimage.binary_closing(high, iterations=2))
-    return closed[pad:-pad, pad:-pad]
+    closed = ndimage.binary_closing(high, iterations=2)
+    return (ndimage.binary_fill_holes(closed) if fill else closed)[pad:-pad, pad:-pad]
 
 
 def footprint_points(local: np.ndarray, mask: np.ndarray, origin: np.ndarray, cell: float) -> np.ndarray:
@@ -408,17 +407,25 @@ RAISED_SHARE = 0.75  # ... and must rise above its floor in this share of them
 
 
 def _raised_all_around(h: np.ndarray, level: float) -> bool:
-    """Whether the height map `h` [nx, ny] rises above `level` [m] (in at least two cells) in RAISED_SHARE of the
-    sectors its footprint spans about its centre: a container's walls go all round, while the raised side of a
-    solid is one edge (stereo drags the depth of a taller neighbour onto the solid's pixels beside it). Each
-    sector is read whole, from the centre out, so the low table texture stereo drags past a rim does not hide it."""
-    i, j = np.nonzero(np.isfinite(h))
+    """Whether the height map `h` [nx, ny] rises above `level` [m] all round (`_all_round`): a container's walls go
+    all round, while the raised side of a solid is one edge (stereo drags the depth of a taller neighbour onto the
+    solid's pixels beside it). Each sector is read whole, from the centre out, so the low table texture stereo
+    drags past a rim does not hide it."""
+    return _all_round(np.nan_to_num(h, nan=-np.inf) > level, np.isfinite(h))
+
+
+def _all_round(cells: np.ndarray, foot: np.ndarray) -> bool:
+    """Whether `cells` (bool [nx, ny]) lie all round the footprint `foot`: at least two of them in RAISED_SHARE of
+    the RING_SECTORS sectors about its centre that the footprint spans."""
+    i, j = np.nonzero(foot)
+    if len(i) == 0:
+        return False
     ci, cj = i.mean(), j.mean()
     sector = (np.floor((np.arctan2(j - cj, i - ci) + np.pi) / (2 * np.pi) * RING_SECTORS).astype(int)
               % RING_SECTORS)
-    above = h[i, j] > level
+    inside = cells[i, j]
     seen = np.unique(sector)
-    raised = [k for k in seen if np.count_nonzero(above[sector == k]) >= 2]
+    raised = [k for k in seen if np.count_nonzero(inside[sector == k]) >= 2]
     return len(raised) >= RAISED_SHARE * len(seen)
 
 
@@ -482,9 +489,9 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: 
     rim = rim_height(fill_footprint(median_map), config)
     ring = rim_footprint(top_map, rim)
     enclosed = _hull_filled(ring & mask)
-    # the rim's cells must enclose a floor: where stereo lost the thin tops of two walls, the two left make an L,
-    # whose hull is the triangle half the container
-    closed = ring.sum() >= ENCLOSED_SHARE * np.count_nonzero(np.nan_to_num(top_map, nan=-1.0) >= 0.5 * rim)
+    # the rim's cells must go all round: where stereo lost the thin tops of two walls, the two left make an L, whose
+    # hull is the triangle half the container (a ring broken on one side still bounds its disc)
+    closed = _all_round(rim_footprint(top_map, rim, fill=False), mask)
     mask = enclosed if closed and enclosed.sum() >= 0.3 * mask.sum() else _hull_filled(mask)
     outline, known = _seen_outline(mask, hidden)
     kept = footprint_points(local, mask, origin, config.cell)
@@ -496,7 +503,8 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: 
     # beside hidden cells the box's own cells stand for the rectangle (the minimum-area rectangle of the seen cells
     # cuts the hidden corner off)
     rect = None if outline is None else _box_cells(mask.shape, origin, config.cell, centre, yaw, size)
-    if _round_footprint(mask, outline, known, rect):
+    if _round_footprint(*_shape_cells(mask, top_map, max(rim, top), closed and outline is None,
+                                      top >= config.container_flatness * min(size[:2])), outline, known, rect):
         c_cyl, radius, _, rms_cyl = fit_cylinder(kept, top)
         # the rim's top ring: all around in view, and above a handle (which pulls the outline's circle its way)
         rim = kept[kept[:, 2] > max(rim_height(fill_footprint(median_map), config), top) - RIM_BAND]
@@ -505,6 +513,17 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: 
             c_cyl, radius = np.array([c[0], c[1], c_cyl[2]]), max(r + 0.5 * RIM_WALL, radius - RIM_BAND)
         return "cylinder", c_cyl, 0.0, (radius, top), rms_cyl
     return "box", centre, yaw, tuple(size), rms
+
+
+def _shape_cells(mask: np.ndarray, top_map: np.ndarray, rim: float, closed: bool, deep: bool) -> tuple[np.ndarray]:
+    """The cells whose outline says round or rectangular: a deep container's rim top (the hull of its cells within
+    RIM_BAND of the rim `rim` [m]) when its rim is closed, as a mug's handle, below its rim, widens its footprint
+    to a rectangle's; otherwise the footprint `mask`. A 1-tuple, for `_round_footprint`'s first argument."""
+    if deep and closed:
+        top_ring = (np.nan_to_num(top_map, nan=-1.0) >= rim - RIM_BAND) & mask
+        if top_ring.sum() >= 12:
+            return (_hull_filled(top_ring),)
+    return (mask,)
 
 
 def _seen_outline(mask: np.ndarray, hidden: np.ndarray | None):
