@@ -171,6 +171,6 @@ def test_mug_is_round_by_its_rim_not_its_handle():
     top_map[handle] = 0.06
     mask = np.isfinite(top_map)
     assert not shapes._round_footprint(mask)  # the whole footprint: the handle squares it
-    assert shapes._round_footprint(*shapes._shape_cells(mask, top_map, 0.08, closed=True, deep=True))
+    assert shapes._round_footprint(shapes._shape_cells(mask, top_map, 0.08, closed=True, deep=True))
     # a flat container keeps its whole footprint
-    assert shapes._shape_cells(mask, top_map, 0.08, closed=True, deep=False)[0] is mask
+    assert shapes._shape_cells(mask, top_map, 0.08, closed=True, deep=False) is mask

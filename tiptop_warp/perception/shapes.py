@@ -477,7 +477,9 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: 
     """A container's outline: (kind "box" or "cylinder", centre [3], yaw, size, rms) fitted to its footprint
     without the table texture stereo drags to its rim (thin streaks removed by an opening, then every cell its
     rim does not enclose: streaks as wide as the opening stay low); round ("cylinder", size (radius, top)) when
-    the footprint fills its circle better than its rectangle (a bowl, a mug less its handle).
+    the footprint fills its circle better than its rectangle (a bowl; a deep container by its rim top, so a mug's
+    handle does not count). The rim's cells are its outline only when they lie all round (stereo loses thin wall
+    tops: two walls left make an L).
 
     `hidden` (bool cells of the median map's grid, `occlusion.hidden_cells`): cells another object hides from the
     camera (a can standing in a tray hides the floor and rim behind it). The footprint's boundary beside them is
@@ -503,31 +505,32 @@ def _fit_container(local, top, median_map, origin, config: ShapeConfig, hidden: 
     # beside hidden cells the box's own cells stand for the rectangle (the minimum-area rectangle of the seen cells
     # cuts the hidden corner off)
     rect = None if outline is None else _box_cells(mask.shape, origin, config.cell, centre, yaw, size)
-    if _round_footprint(*_shape_cells(mask, top_map, max(rim, top), closed and outline is None,
-                                      top >= config.container_flatness * min(size[:2])), outline, known, rect):
+    deep = top >= config.container_flatness * min(size[:2])
+    if _round_footprint(_shape_cells(mask, top_map, max(rim, top), closed and outline is None, deep), outline,
+                        known, rect):
         c_cyl, radius, _, rms_cyl = fit_cylinder(kept, top)
         # the rim's top ring: all around in view, and above a handle (which pulls the outline's circle its way)
-        rim = kept[kept[:, 2] > max(rim_height(fill_footprint(median_map), config), top) - RIM_BAND]
-        if len(rim) >= 3 * MIN_POINTS:
-            c, r = fit_circle(rim[:, :2])
+        rim_points = kept[kept[:, 2] > max(rim, top) - RIM_BAND]
+        if len(rim_points) >= 3 * MIN_POINTS:
+            c, r = fit_circle(rim_points[:, :2])
             c_cyl, radius = np.array([c[0], c[1], c_cyl[2]]), max(r + 0.5 * RIM_WALL, radius - RIM_BAND)
         return "cylinder", c_cyl, 0.0, (radius, top), rms_cyl
     return "box", centre, yaw, tuple(size), rms
 
 
-def _shape_cells(mask: np.ndarray, top_map: np.ndarray, rim: float, closed: bool, deep: bool) -> tuple[np.ndarray]:
+def _shape_cells(mask: np.ndarray, top_map: np.ndarray, rim: float, closed: bool, deep: bool) -> np.ndarray:
     """The cells whose outline says round or rectangular: a deep container's rim top (the hull of its cells within
     RIM_BAND of the rim `rim` [m]) when its rim is closed, as a mug's handle, below its rim, widens its footprint
-    to a rectangle's; otherwise the footprint `mask`. A 1-tuple, for `_round_footprint`'s first argument."""
+    to a rectangle's; otherwise the footprint `mask`."""
     if deep and closed:
         top_ring = (np.nan_to_num(top_map, nan=-1.0) >= rim - RIM_BAND) & mask
         if top_ring.sum() >= 12:
-            return (_hull_filled(top_ring),)
-    return (mask,)
+            return _hull_filled(top_ring)
+    return mask
 
 
 def _seen_outline(mask: np.ndarray, hidden: np.ndarray | None):
-    """(outline cells, known cells) of a footprint beside hidden cells: its boundary cells farther than one cell
+    """(outline cells, known cells) of a footprint beside hidden cells: its boundary cells farther than two cells
     from any hidden cell, and the cells not hidden; (None, None) when no hidden cell touches the footprint or
     too little of its boundary is left to fit (fewer than 12 cells)."""
     if hidden is None:
