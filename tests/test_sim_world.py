@@ -40,6 +40,21 @@ def _reset(world):
     world.reset()
 
 
+TOP_DOWN = np.diag([1.0, -1.0, -1.0])  # TCP z down, closing along world y
+
+
+def _ik_chain(robot, q0, rotations, points) -> list:
+    """[q0, q1, ...]: each TCP pose (rotation [3, 3], point [3] [m]) solved by IK from the one before (asserted)."""
+    qs = [q0]
+    for R, p in zip(rotations, points):
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R, p
+        res = robot.ik(T, q_init=qs[-1])
+        assert res.success[0], p
+        qs.append(res.q[0])
+    return qs
+
+
 def _move(world, q_goal, duration):
     """Quintic joint-space move with the world's PD + bias hold torque."""
     q_start, n = world.q(), int(round(duration / world.dt))
@@ -153,14 +168,8 @@ def test_gripper_moves_at_its_speed_limit(world):
 def test_grasp_and_lift_a_block(world, config):
     robot = load_robot("franka_panda")
     block = world.object_pose("block")[:3, 3]
-    top_down = np.diag([1.0, -1.0, -1.0, 1.0])
-    qs = [world.q()]
-    for dz in (0.15, 0.0, 0.15):  # above, at the grasp (TCP at the block's centre), lifted
-        T = top_down.copy()
-        T[:3, 3] = block + (0.0, 0.0, dz)
-        res = robot.ik(T, q_init=qs[-1])
-        assert res.success[0]
-        qs.append(res.q[0])
+    # above, at the grasp (TCP at the block's centre), lifted
+    qs = _ik_chain(robot, world.q(), [TOP_DOWN] * 3, [block + (0.0, 0.0, dz) for dz in (0.15, 0.0, 0.15)])
     _move(world, qs[1], 1.0)
     _move(world, qs[2], 1.0)
     assert displacement(world, "block") < 2e-3
@@ -191,11 +200,8 @@ def test_grip_force_holds_a_heavy_block(config):
     w = SimWorld(scene, config)
     w.settle(0.3)
     robot = load_robot("franka_panda")
-    qs = [w.q()]
-    for dz in (0.15, 0.0, 0.12):
-        T = np.diag([1.0, -1.0, -1.0, 1.0])
-        T[:3, 3] = w.object_pose("block")[:3, 3] + (0.0, 0.0, dz)
-        qs.append(robot.ik(T, q_init=qs[-1]).q[0])
+    block = w.object_pose("block")[:3, 3]
+    qs = _ik_chain(robot, w.q(), [TOP_DOWN] * 3, [block + (0.0, 0.0, dz) for dz in (0.15, 0.0, 0.12)])
     _move(w, qs[1], 1.0)
     _move(w, qs[2], 1.0)
     w.set_gripper(0.0)
@@ -213,14 +219,10 @@ def test_a_pinched_ball_turns_with_the_hand(world):
     robot = load_robot("franka_panda")
     ball = world.object_pose("ball")[:3, 3]
     down = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # TCP y (closing) along world x
-    qs = [world.q()]
-    for dz, turn in ((0.15, 0.0), (0.0, 0.0), (0.15, 0.0), (0.15, np.radians(30.0))):
-        T = np.eye(4)  # turned about world x, the closing axis
-        T[:3, :3] = np.array([[1, 0, 0], [0, np.cos(turn), -np.sin(turn)], [0, np.sin(turn), np.cos(turn)]]) @ down
-        T[:3, 3] = ball + (0.0, 0.0, dz)
-        res = robot.ik(T, q_init=qs[-1])
-        assert res.success[0]
-        qs.append(res.q[0])
+    waypoints = ((0.15, 0.0), (0.0, 0.0), (0.15, 0.0), (0.15, np.radians(30.0)))  # (dz, turn about world x)
+    rotations = [np.array([[1, 0, 0], [0, np.cos(t), -np.sin(t)], [0, np.sin(t), np.cos(t)]]) @ down
+                 for _, t in waypoints]  # turned about the closing axis
+    qs = _ik_chain(robot, world.q(), rotations, [ball + (0.0, 0.0, dz) for dz, _ in waypoints])
     _move(world, qs[1], 1.0)
     _move(world, qs[2], 1.0)
     world.set_gripper(0.0)
