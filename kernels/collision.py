@@ -195,6 +195,22 @@ def primitive_clearance(c: wp.vec3, r: float, world: Primitives, kind: int, k: i
     return d - r
 
 
+@wp.func
+def bounding_clearance(c: wp.vec3, r: float, world: Primitives, kind: int, k: int):
+    """A lower bound [m] of primitive_clearance(c, r, world, kind, k) without a rotation: for a box or a
+    cylinder the clearance of sphere (c, r) to the primitive's circumscribed sphere, -CLEARANCE_INIT for the
+    other kinds (their own test is as cheap)."""
+    if kind == 0:
+        centre = wp.transform_get_translation(world.box_world_from_box[k])
+        return wp.length(c - centre) - wp.length(world.box_half_extents[k]) - r
+    if kind == 4:
+        centre = wp.transform_get_translation(world.cylinder_world_from_cylinder[k])
+        rc = world.cylinder_radii[k]
+        hh = world.cylinder_half_heights[k]
+        return wp.length(c - centre) - wp.sqrt(rc * rc + hh * hh) - r
+    return -_CLEARANCE_INIT
+
+
 @wp.kernel
 def world_collision_kernel(
     # In:
@@ -241,9 +257,10 @@ def world_clearance_links_kernel(
     min_clearance: wp.array(dtype=float),              # [N] [m] preset to CLEARANCE_INIT by the caller
 ):
     """Minimum clearance of the robot spheres to the world per configuration with a link-level broadphase;
-    dim (N, L). A primitive whose distance to the link's bounding sphere is exact_below or more contributes that
-    distance (a lower bound of its spheres' clearances), so the result is exact wherever it is below
-    exact_below and never above the truth."""
+    dim (N, L). A primitive whose distance to the link's bounding sphere (or to its own circumscribed sphere) is
+    exact_below or more contributes that distance (a lower bound of its spheres' clearances), so the result is exact wherever it is below
+    exact_below and never above the truth. Far primitives are ruled out by their circumscribed sphere
+    (`bounding_clearance`) before the bound's own distance (a rotation) is computed."""
     i, l = wp.tid()
     n_s = spheres.link_count[l]
     if n_s == 0:
@@ -255,7 +272,9 @@ def world_clearance_links_kernel(
     best = float(_CLEARANCE_INIT)
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
-            db = primitive_clearance(cb, rb, world, kind, k)
+            db = bounding_clearance(cb, rb, world, kind, k)  # no rotation: rules out most far primitives
+            if db < exact_below:
+                db = primitive_clearance(cb, rb, world, kind, k)
             if db < exact_below:
                 for s in range(s0, s0 + n_s):
                     best = wp.min(best, primitive_clearance(wp.transform_point(T, spheres.local[s]), spheres.radius[s],

@@ -10,11 +10,12 @@ the waypoints directly, in the order the work falls apart:
    (configuration x link) gives the same with a link-level broadphase (the pipeline's default).
 3. `self_sphere_grad_kernel` (configuration x link pair, with the link-level broadphase of rollout.py): adds
    the self-collision cost's gradient to both spheres of every penetrating pair.
-4. `joint_grad_kernel` (configuration): Jacobian-transpose by spatial-force accumulation. With f_s the
-   gradient on sphere centre c_s, a revolute joint j with world axis w_j through o_j receives
-   sum over the spheres below it of f_s . (w_j x (c_s - o_j)) = w_j . (M - o_j x F), where F = sum f_s and
-   M = sum c_s x f_s over its subtree: both are summed per link, then pushed from children to parents once,
-   so the cost is O(spheres + links) per configuration instead of O(spheres x joints).
+4. `link_wrench_kernel` (configuration x link) and `joint_grad_kernel` (configuration): Jacobian-transpose
+   by spatial-force accumulation. With f_s the gradient on sphere centre c_s, a revolute joint j with world
+   axis w_j through o_j receives sum over the spheres below it of f_s . (w_j x (c_s - o_j)) = w_j . (M - o_j x F),
+   where F = sum f_s and M = sum c_s x f_s over its subtree: both are summed per link (one thread per link),
+   then pushed from children to parents once, so the cost is O(spheres + links) per configuration instead of
+   O(spheres x joints).
 5. `waypoint_grad_kernel` (seed x waypoint x joint): gathers the configurations' gradients back onto the
    waypoints by the interpolation weights, and adds the analytic gradient of the smoothness and joint-limit
    terms.
@@ -27,7 +28,14 @@ from __future__ import annotations
 
 import warp as wp
 
-from .collision import PRIMITIVE_KINDS, Primitives, RobotSpheres, primitive_clearance, primitive_count
+from .collision import (
+    PRIMITIVE_KINDS,
+    Primitives,
+    RobotSpheres,
+    bounding_clearance,
+    primitive_clearance,
+    primitive_count,
+)
 from .kinematics import JOINT_PRISMATIC, JOINT_REVOLUTE, LinkTree, fk_link_tree
 from .rollout import SelfGroups, interpolated, link_bounds_gap, second_difference, strided_row, third_difference, xat
 from .sdf_grad import penetration_slope, primitive_clearance_grad, unit_or_zero
@@ -107,7 +115,7 @@ def world_link_grad_kernel(
     rb = spheres.bound_radius[l]
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
-            if primitive_clearance(cb, rb, world, kind, k) < eta:
+            if bounding_clearance(cb, rb, world, kind, k) < eta and primitive_clearance(cb, rb, world, kind, k) < eta:
                 for s in range(s0, s0 + n_s):
                     d, n = primitive_clearance_grad(centres[i, s], spheres.radius[s], world, kind, k)
                     slope = penetration_slope(d, eta)
@@ -146,30 +154,70 @@ def self_sphere_grad_kernel(
 
 
 @wp.kernel(enable_backward=False)
+def link_wrench_kernel(
+    # In:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
+    link_start: wp.array(dtype=int),             # [L] first sphere of each link's run
+    link_count: wp.array(dtype=int),             # [L] spheres in the run
+    # Out:
+    force: wp.array2d(dtype=wp.vec3),            # [N, L] sum of the link's sphere gradients
+    moment: wp.array2d(dtype=wp.vec3),           # [N, L] sum of c x gradient over them [m]
+):
+    """Per configuration i and link l, the sums F and M of step 4 (module docstring) over the link's own
+    spheres, in registers; dim (N, L). One thread per configuration had summed all its spheres in turn, read
+    and written in global memory: on an H100 that was 400 us per trajopt iteration, more than the rest of it."""
+    i, l = wp.tid()
+    f = wp.vec3(0.0)
+    m = wp.vec3(0.0)
+    s0 = link_start[l]
+    for s in range(s0, s0 + link_count[l]):
+        g = sphere_grad[i, s]
+        f += g
+        m += wp.cross(centres[i, s], g)
+    force[i, l] = f
+    moment[i, l] = m
+
+
+@wp.kernel(enable_backward=False)
+def link_wrench_scan_kernel(
+    # In:
+    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
+    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
+    sphere_link: wp.array(dtype=int),            # [Sph] the link of each sphere, in any order
+    # Out:
+    force: wp.array2d(dtype=wp.vec3),            # [N, L]
+    moment: wp.array2d(dtype=wp.vec3),           # [N, L] [m]
+):
+    """link_wrench_kernel for spheres that are not one run per link: each thread scans every sphere's link;
+    dim (N, L)."""
+    i, l = wp.tid()
+    f = wp.vec3(0.0)
+    m = wp.vec3(0.0)
+    for s in range(sphere_link.shape[0]):
+        if sphere_link[s] == l:
+            g = sphere_grad[i, s]
+            f += g
+            m += wp.cross(centres[i, s], g)
+    force[i, l] = f
+    moment[i, l] = m
+
+
+@wp.kernel(enable_backward=False)
 def joint_grad_kernel(
     # In:
     link_pose: wp.array2d(dtype=wp.transform),   # [N, L]
-    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
-    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
-    sphere_link: wp.array(dtype=int),            # [Sph]
     tree: LinkTree,                              # parents before children; joint axes in the child link frame
-    # Scratch:
-    force: wp.array2d(dtype=wp.vec3),            # [N, L] subtree sums of sphere gradients
-    moment: wp.array2d(dtype=wp.vec3),           # [N, L] subtree sums of c x gradient [m]
+    # In / scratch:
+    force: wp.array2d(dtype=wp.vec3),            # [N, L] per-link sums (link_wrench_kernel), made subtree sums
+    moment: wp.array2d(dtype=wp.vec3),           # [N, L] [m]
     # Out:
     q_grad: wp.array2d(dtype=float),             # [N, dof] d cost / d q [1/rad]
 ):
-    """d cost / d q of configuration i from its sphere gradients (module docstring, step 4); dim N."""
+    """d cost / d q of configuration i from its per-link force and moment sums (module docstring, step 4):
+    the sums are pushed from children to parents, then projected on each joint's axis; dim N."""
     i = wp.tid()
     L = tree.parent.shape[0]
-    for l in range(L):
-        force[i, l] = wp.vec3(0.0)
-        moment[i, l] = wp.vec3(0.0)
-    for s in range(sphere_link.shape[0]):
-        f = sphere_grad[i, s]
-        l = sphere_link[s]
-        force[i, l] = force[i, l] + f
-        moment[i, l] = moment[i, l] + wp.cross(centres[i, s], f)
     for l in range(L - 1, -1, -1):  # children first: push each subtree sum to the parent
         p = tree.parent[l]
         if p >= 0:
@@ -297,10 +345,20 @@ def self_sphere_grad(centres, link_pose, groups: SelfGroups, *, seeds: int, per_
               inputs=[centres, link_pose, groups, per_seed, stride, eta, weight], outputs=[sphere_grad])
 
 
-def joint_grad(link_pose, centres, sphere_grad, sphere_link, tree: LinkTree, *, force, moment, q_grad) -> None:
-    """Launch joint_grad_kernel over the q_grad.shape[0] configurations (force, moment: scratch [N, L])."""
-    wp.launch(joint_grad_kernel, dim=q_grad.shape[0], device=link_pose.device,
-              inputs=[link_pose, centres, sphere_grad, sphere_link, tree, force, moment], outputs=[q_grad])
+def joint_grad(link_pose, centres, sphere_grad, tree: LinkTree, *, runs: RobotSpheres | None, sphere_link,
+               force, moment, q_grad) -> None:
+    """d cost / d q [N, dof] into q_grad: the per-link sums over (N, L) (link_wrench_kernel over the per-link
+    sphere runs of `runs`, or link_wrench_scan_kernel over sphere_link when runs is None), then
+    joint_grad_kernel over the N configurations (force, moment: scratch [N, L])."""
+    d = link_pose.device
+    if runs is not None:
+        wp.launch(link_wrench_kernel, dim=force.shape, device=d,
+                  inputs=[centres, sphere_grad, runs.link_start, runs.link_count], outputs=[force, moment])
+    else:
+        wp.launch(link_wrench_scan_kernel, dim=force.shape, device=d, inputs=[centres, sphere_grad, sphere_link],
+                  outputs=[force, moment])
+    wp.launch(joint_grad_kernel, dim=q_grad.shape[0], device=d, inputs=[link_pose, tree, force, moment],
+              outputs=[q_grad])
 
 
 def waypoint_grad(x, q_grad, lower, upper, *, seeds: int, waypoints: int, substeps: int, w_vel: float, w_acc: float,

@@ -49,6 +49,7 @@ from .collision import (
     HeldObject,
     Primitives,
     RobotSpheres,
+    bounding_clearance,
     primitive_clearance,
     primitive_count,
     sdf_box_local,
@@ -70,22 +71,6 @@ def term_scale(scales: wp.array2d(dtype=float), row: int, t: int):
 def term_scale(scales: float, row: int, t: int):  # noqa: F811 - a Warp overload, chosen by argument type
     """Scale of every clearance term: `scales` itself (1.0 for plain clearances)."""
     return scales
-
-
-@wp.func
-def bounding_clearance(c: wp.vec3, r: float, world: Primitives, kind: int, k: int):
-    """A lower bound [m] of primitive_clearance(c, r, world, kind, k) without a rotation: for a box or a
-    cylinder the clearance of sphere (c, r) to the primitive's circumscribed sphere, -BIG for the other kinds
-    (their own test is as cheap)."""
-    if kind == 0:
-        centre = wp.transform_get_translation(world.box_world_from_box[k])
-        return wp.length(c - centre) - wp.length(world.box_half_extents[k]) - r
-    if kind == 4:
-        centre = wp.transform_get_translation(world.cylinder_world_from_cylinder[k])
-        rc = world.cylinder_radii[k]
-        hh = world.cylinder_half_heights[k]
-        return wp.length(c - centre) - wp.sqrt(rc * rc + hh * hh) - r
-    return -BIG
 
 
 @wp.func
