@@ -183,3 +183,60 @@ def test_link_broadphase_world_gradient_equals_the_per_sphere_kernel(robot):
     assert (np.abs(ref).max(-1) > 0).mean() > 0.01  # some spheres are near something
     np.testing.assert_allclose(out[1][0].numpy(), out[0][0].numpy(), atol=1e-6)
     np.testing.assert_allclose(got, ref, rtol=1e-5, atol=1e-6)
+
+
+def test_joint_gradient_from_sphere_runs_or_a_scan_equals_numpy(robot):
+    """joint_grad gives the same d cost / d q from the per-link sphere runs and from the scan of every sphere's
+    link, and both equal a NumPy twin of the Jacobian transpose (sum over the spheres below each revolute joint
+    of f . (w x (c - o))), on random sphere gradients at random configurations."""
+    from conftest import random_configurations
+
+    from tiptop_warp.kernels import kinematics as kin
+    from tiptop_warp.kernels import trajopt_grad
+
+    d, n = robot.device, 16
+    q = random_configurations(robot, n, seed=4)
+    link_pose = wp.zeros((n, len(robot.link_names)), dtype=wp.transform, device=d)
+    kin.fk_links(robot.arrays, wp.array(q.astype(np.float32), dtype=float, device=d), link_pose)
+    S, L = robot.collision.sphere_count, len(robot.link_names)
+    centres = wp.zeros((n, S), dtype=wp.vec3, device=d)
+    kin.sphere_centres(robot.arrays, link_pose, centres)
+    f = np.random.default_rng(2).normal(size=(n, S, 3)).astype(np.float32)
+    grad = wp.array(f, dtype=wp.vec3, device=d)
+    tree = kin.link_tree(robot.arrays)
+    got = []
+    for runs in (robot.collision.spheres, None):
+        scratch = [wp.zeros((n, L), dtype=wp.vec3, device=d) for _ in range(2)]
+        q_grad = wp.zeros((n, robot.dof), dtype=float, device=d)
+        trajopt_grad.joint_grad(link_pose, centres, grad, tree, runs=runs, sphere_link=robot.arrays.sphere_link,
+                                force=scratch[0], moment=scratch[1], q_grad=q_grad)
+        got.append(q_grad.numpy())
+    np.testing.assert_allclose(got[0], got[1], rtol=1e-4, atol=1e-4)
+    # NumPy twin: joint j of link l moves every sphere of l's subtree about its world axis through its origin
+    poses, c = link_pose.numpy(), centres.numpy()
+    parent, qi = tree.parent.numpy(), tree.q_index.numpy()
+    axis_local, jtype = tree.joint_axis.numpy(), tree.joint_type.numpy()
+    link = robot.arrays.sphere_link.numpy()
+    below = np.eye(L, dtype=bool)  # below[a, b]: b is a or a descendant of a
+    for b in range(L):
+        p = parent[b]
+        while p >= 0:
+            below[p, b] = True
+            p = parent[p]
+    ref = np.zeros((n, robot.dof))
+    for i in range(n):
+        for l in np.flatnonzero(qi >= 0):
+            if jtype[l] != kin.JOINT_REVOLUTE:
+                continue
+            o, quat = poses[i, l, :3], poses[i, l, 3:]
+            w = _rotate(quat, axis_local[l])
+            mask = below[l, link]
+            ref[i, qi[l]] = (f[i, mask] * np.cross(w, c[i, mask] - o)).sum()
+    revolute = sorted(qi[(qi >= 0) & (jtype == kin.JOINT_REVOLUTE)])
+    np.testing.assert_allclose(got[0][:, revolute], ref[:, revolute], rtol=1e-3, atol=1e-3)
+
+
+def _rotate(quat_xyzw: np.ndarray, v: np.ndarray) -> np.ndarray:
+    x, y, z, w = quat_xyzw
+    u = np.array([x, y, z])
+    return v + 2.0 * np.cross(u, np.cross(u, v) + w * v)

@@ -292,8 +292,9 @@ class TrajOptPipeline:
                                           stride=self.self_stride, eta=c.self_eta,
                                           weight=c.self_collision_weight * ds * self.self_stride,
                                           sphere_grad=self.sphere_grad)
-        trajopt_grad.joint_grad(self.link_pose, self.centres, self.sphere_grad, a.sphere_link, self.tree,
-                                force=self.link_force, moment=self.link_moment, q_grad=self.q_grad)
+        trajopt_grad.joint_grad(self.link_pose, self.centres, self.sphere_grad, self.tree, runs=self.link_spheres,
+                                sphere_link=a.sphere_link, force=self.link_force, moment=self.link_moment,
+                                q_grad=self.q_grad)
         trajopt_grad.waypoint_grad(self.x, self.q_grad, self.lower, self.upper, seeds=K, waypoints=T, substeps=S,
                                    w_vel=c.velocity_weight, w_acc=c.acceleration_weight, w_jerk=c.jerk_weight,
                                    w_limit=c.limit_weight, limit_margin=c.limit_margin, x_grad=self.x.grad)
