@@ -4,7 +4,7 @@ For each planner, the first problems of each family of a problem set are planned
 time per query and its stages (plan_motion's stage_times), once under wp.timing (CUDA events around every
 kernel launch, graph replay and memcpy), whose totals per query are listed largest first. Graph replays are
 one entry each; pass `--options '{"use_graph": false}'` to see the kernels inside trajopt's iterations.
-On the CPU only the wall times are printed.
+On the CPU only the wall times are printed. `--cprofile` adds the host functions that took longest (own time).
 
     python benchmarks/motion_gpu_profile.py out/mbm/problems --device cuda --per-family 3 --planners trajopt,rrtc
 """
@@ -12,14 +12,17 @@ On the CPU only the wall times are printed.
 from __future__ import annotations
 
 import argparse
+import cProfile
+import io
 import json
 import os
+import pstats
 import time
 
 import numpy as np
 import warp as wp
 
-from tiptop_warp.errors import MotionPlanningError
+from tiptop_warp.errors import TiptopError
 from tiptop_warp.kernels.warmup import compile_all
 from tiptop_warp.planning.motion import CollisionChecker, bench, plan_motion
 from tiptop_warp.robot import load_robot
@@ -41,7 +44,7 @@ def _plan_all(robot, cases, planner: str, options: dict, verbose: bool) -> list[
         try:
             res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=5.0, seed=0, checker=checker,
                               options=options)
-        except MotionPlanningError as e:
+        except TiptopError as e:
             if verbose:
                 print(f"  {name}: {type(e).__name__}")
             continue
@@ -67,12 +70,27 @@ def _gpu_times(robot, cases, planner: str, options: dict) -> None:
         print(f"    {ms / n:8.3f} ms {calls / n:7.1f} calls  {name}")
 
 
+def _host_profile(robot, cases, planner: str, options: dict) -> None:
+    """The host functions that took the most time of the queries (cProfile: own time, then cumulative)."""
+    prof = cProfile.Profile()
+    prof.enable()
+    _plan_all(robot, cases, planner, options, verbose=False)
+    prof.disable()
+    out = io.StringIO()
+    stats = pstats.Stats(prof, stream=out)
+    stats.sort_stats("tottime").print_stats(12)
+    stats.sort_stats("cumulative").print_stats("tiptop_warp", 25)
+    print("  host profile (cProfile, all queries: own time, then this project's functions by cumulative time):")
+    print("\n".join("    " + line for line in out.getvalue().splitlines()[6:]))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("folder")
     ap.add_argument("--device", default="cuda")
     ap.add_argument("--per-family", type=int, default=3)
     ap.add_argument("--planners", default="trajopt,rrtc", help="comma-separated planner names")
+    ap.add_argument("--cprofile", action="store_true", help="also print the host functions that took longest")
     ap.add_argument("--options", default="{}", help="planner options as JSON, e.g. '{\"use_graph\": false}'")
     args = ap.parse_args()
     options = json.loads(args.options)
@@ -83,7 +101,7 @@ def main() -> None:
         for p in problems[:3]:  # warm-up: graphs captured, buffers allocated
             try:
                 bench.run_problem(robot, p, planner=planner, time_budget=5.0, seed=0, margin=0.0)
-            except MotionPlanningError:
+            except TiptopError:
                 pass
         cases = []
         for p in problems:
@@ -95,6 +113,8 @@ def main() -> None:
               f" ({len(walls)} solved)")
         if wp.get_device(args.device).is_cuda:
             _gpu_times(robot, cases, planner, options)
+        if args.cprofile:
+            _host_profile(robot, cases, planner, options)
 
 
 if __name__ == "__main__":

@@ -49,12 +49,27 @@ def refine_clearance(q: np.ndarray, world: np.ndarray, own: np.ndarray, margin: 
         pieces[~bad] = 1
         if len(q) + int((pieces - 1).sum()) > REFINE_MAX_SAMPLES:  # a long grazing stretch: give up
             return float(min(raw, bound.min()))
-        t = [np.arange(1, m) / m for m in pieces]
-        new = np.concatenate([q[i] + ti[:, None] * (q[i + 1] - q[i]) for i, ti in enumerate(t)])
-        new_world, new_own = clearances_of(new)
-        # merge: sample i, then the new samples of segment i
-        order = np.concatenate([[i] + [len(q) + j for j in range(o, o + len(ti))]
-                                for i, (ti, o) in enumerate(zip(t, np.cumsum([0] + [len(ti) for ti in t])))]
-                               + [[len(q) - 1]])
-        q, world, own = (np.concatenate(pair)[order] for pair in ((q, new), (world, new_world), (own, new_own)))
+        q, world, own = _subdivided(q, world, own, pieces, clearances_of)
     return float("nan")  # not reached
+
+
+def _subdivided(q: np.ndarray, world: np.ndarray, own: np.ndarray, pieces: np.ndarray,
+                clearances_of: ClearancesOf) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The samples q [P, dof] with segment i split into pieces[i] equal parts (pieces [P - 1] >= 1), in order
+    along the path, and their world / self clearances (the old samples keep theirs; the new ones come from one
+    `clearances_of` pass)."""
+    extra = pieces - 1
+    before = np.concatenate([[0], np.cumsum(extra)])  # new samples ahead of each old sample
+    seg = np.repeat(np.arange(len(extra)), extra)
+    k = np.arange(len(seg)) - np.repeat(before[:-1], extra) + 1  # 1 .. pieces - 1 within each segment
+    t = (k / pieces[seg])[:, None]
+    new = q[seg] + t * (q[seg + 1] - q[seg])
+    new_world, new_own = clearances_of(new)
+    old_at = np.arange(len(q)) + before
+    new_at = old_at[seg] + k
+    out = []
+    for old, fresh in ((q, new), (world, new_world), (own, new_own)):
+        merged = np.empty((len(q) + len(seg),) + old.shape[1:])
+        merged[old_at], merged[new_at] = old, fresh
+        out.append(merged)
+    return tuple(out)

@@ -25,17 +25,23 @@ def random_via_points(robot, config: TrajOptConfig, q_start: np.ndarray, q_goal:
     """Via offsets [K, dof] (via configuration minus the straight line at u) [rad] and via times [K] of the
     first round: seed 0 none (the straight line), seed 1 through home (`via_home`), seed k towards a random
     configuration by a fraction seed_noise * k / (K - 1)."""
-    lim, K = robot.joint_limits, config.seeds
-    offsets, u = np.zeros((K, robot.dof)), np.full(K, 0.5)
-    for k in range(1, K):
-        u[k] = rng.uniform(0.3, 0.7)
-        line = (1.0 - u[k]) * q_start + u[k] * q_goal
-        if k == 1 and config.via_home:
-            via = robot.config.q_home
-        else:
-            alpha = config.seed_noise * k / (K - 1)
-            via = line + alpha * (rng.uniform(lim.lower, lim.upper) - line)
-        offsets[k] = np.clip(via, lim.lower, lim.upper) - line
+    lim, K, dof = robot.joint_limits, config.seeds, robot.dof
+    offsets, u = np.zeros((K, dof)), np.full(K, 0.5)
+    if K == 1:
+        return offsets, u
+    # One draw for all seeds, in the order seed-by-seed calls would take them: u[k], then (except for the home
+    # seed) a configuration uniform in the limits.
+    k = np.arange(1, K)
+    random_via = ~((k == 1) & config.via_home)
+    used = 1 + dof * random_via  # numbers seed k takes from the stream
+    start = np.cumsum(used) - used
+    raw = rng.random(int(used.sum()))
+    u[1:] = 0.3 + 0.4 * raw[start]
+    line = (1.0 - u[1:, None]) * q_start + u[1:, None] * q_goal
+    sample = lim.lower + (lim.upper - lim.lower) * raw[np.minimum(start[:, None] + 1 + np.arange(dof), len(raw) - 1)]
+    alpha = (config.seed_noise * k / (K - 1))[:, None]
+    via = np.where(random_via[:, None], line + alpha * (sample - line), robot.config.q_home)
+    offsets[1:] = np.clip(via, lim.lower, lim.upper) - line
     return offsets, u
 
 
