@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import collections
 import functools
+import json
 import os
 import time
 
@@ -32,6 +33,7 @@ from tiptop_warp.kernels.warmup import compile_all
 from tiptop_warp.planning.motion import CollisionChecker, api, bench, plan_motion, rrt_kernel
 from tiptop_warp.robot import load_robot
 
+OPTIONS: dict = {}  # planner options (--options)
 STAGES = ("check_model", "search_kernel", "shortcut_kernel", "checker_passes", "ruckig", "on_polyline",
           "tcp_length")
 
@@ -76,7 +78,8 @@ def stages(robot, problems: list[dict], planner: str) -> list:
         acc.clear()
         t = time.thread_time()
         try:
-            res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=5.0, seed=0, checker=checker)
+            res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=5.0, seed=0, checker=checker,
+                              options=OPTIONS)
         except Exception as e:  # noqa: BLE001 - a failed problem is reported and skipped
             print(f"  {p['name']}: {type(e).__name__}")
             continue
@@ -118,7 +121,9 @@ def main() -> None:
     ap.add_argument("--per-family", type=int, default=5)
     ap.add_argument("--planner", default="rrtc")
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--options", default="{}", help="planner options as JSON, e.g. '{\"certify\": 0.1}'")
     args = ap.parse_args()
+    OPTIONS.update(json.loads(args.options))
     robot = load_robot("franka_panda", device="cpu")
     compile_all(robot.device)
     solved = stages(robot, _problems(args.folder, args.per_family), args.planner)

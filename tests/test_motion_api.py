@@ -182,8 +182,9 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     # endpoints, one pass per rrtc iteration, the planner's path, shortcut rounds, the path (samples lie on it)
     assert s["launches"] <= 1 + max(1, s["iterations"]) + 1 + SmoothSettings.for_device("cpu").rounds + 1
     p = res.trajectory.positions
-    tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK; tcp_length runs on the host
-    assert res.tcp_path_length == pytest.approx(np.linalg.norm(np.diff(tcp, axis=0), axis=1).sum(), abs=1e-5)
+    tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK at every timed sample; tcp_length runs on the host, on
+    # chords of at most 0.01 rad (each about c^3 / (24 R^2) shorter than its arc: well under 0.1 mm in all)
+    assert res.tcp_path_length == pytest.approx(np.linalg.norm(np.diff(tcp, axis=0), axis=1).sum(), abs=1e-4)
     final = checker.check_paths([res.path, p], exact=True)
     # the samples lie on the checked path, between its validation samples: the path's reported clearance is the
     # minimum over those, so a timed sample between two of them may come closer by a curvature error (7.6 um for

@@ -354,10 +354,23 @@ def _concat(a: TrajectoryStep, b: TrajectoryStep) -> TrajectoryStep:
                           np.concatenate([a.accelerations, b.accelerations[1:]]))
 
 
-def tcp_length(robot, positions: np.ndarray) -> float:
-    """Distance [m] the TCP travels through joint positions [T, dof] (sum of straight pieces), from forward
-    kinematics on the host (host_kinematics.tcp_positions: no device round trip)."""
+TCP_LENGTH_STEP = 0.01  # [rad] largest joint step between the samples tcp_length measures chords between
+
+
+def tcp_length(robot, positions: np.ndarray, max_step: float = TCP_LENGTH_STEP) -> float:
+    """Distance [m] the TCP travels through joint positions [T, dof] (the sum of straight pieces between TCP
+    positions, from forward kinematics on the host: host_kinematics.tcp_positions, no device round trip).
+
+    Consecutive timed samples move a few milliradians; every stride-th of them (and the last) is used, the
+    largest stride whose pieces stay within `max_step` [rad] in every joint: a chord of a TCP curve of radius
+    R and length c falls short of its arc by about c^3 / (24 R^2), about 0.2 um for 1 cm at R = 0.5 m, while
+    the host kinematics of 1000 samples took a millisecond, as long as Ruckig's timing."""
     if len(positions) < 2:
         return 0.0
-    p = tcp_positions(robot, positions)
+    step = float(np.abs(np.diff(positions, axis=0)).max())
+    stride = max(1, int(max_step / step)) if step > 0 else len(positions)
+    idx = np.arange(0, len(positions), stride)
+    if idx[-1] != len(positions) - 1:
+        idx = np.append(idx, len(positions) - 1)
+    p = tcp_positions(robot, positions[idx])
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
