@@ -1,5 +1,6 @@
 """plan_motion's failures and repairs, the planner registry, and approach_retreat."""
 
+import pickle
 import re
 import time
 
@@ -202,6 +203,34 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     assert res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-6)  # (float32, as above)
 
 
+def test_certified_paths_are_not_checked_again_unless_dense(robot_cpu, pair, monkeypatch):
+    """The kernel rrtc certifies its path: with validate "certified" plan_motion checks only the endpoints,
+    and the deferred min_clearance equals the exact check of the path that "dense" runs (the same path and
+    trajectory either way), and the certified path passes that dense check. A user planner that claims a
+    certification it does not have is caught by "dense"."""
+    world = PlanningWorld((TABLE, box("post", [0.45, -0.05, 0.0], [0.55, 0.05, 0.6])))
+    runs = {}
+    for mode in ("certified", "dense"):
+        checker = CollisionChecker(robot_cpu, world)
+        runs[mode] = (plan_motion(robot_cpu, world, *pair, planner="rrtc", checker=checker, validate=mode), checker)
+    (cert, c_checker), (dense, _) = runs["certified"], runs["dense"]
+    np.testing.assert_array_equal(cert.path, dense.path)
+    np.testing.assert_array_equal(cert.trajectory.positions, dense.trajectory.positions)
+    assert cert.stats["launches"] == 1 and dense.stats["launches"] == 2  # endpoints; endpoints and the path
+    assert callable(cert.clearance) and not callable(dense.clearance)
+    restored = pickle.loads(pickle.dumps(cert))  # pickling computes the clearance (the check is not picklable)
+    assert not callable(cert.clearance) and restored.min_clearance == cert.min_clearance  # computed once, kept
+    check = c_checker.check_paths([cert.path], exact=True)
+    assert check.valid[0] and cert.min_clearance == pytest.approx(dense.min_clearance, abs=1e-9)
+    assert cert.min_clearance == pytest.approx(float(check.clearance[0]), abs=1e-6)
+
+    monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
+    register_planner("liar", lambda problem: PlannerOutput(np.stack([problem.q_start, problem.q_goal]),
+                                                           smooth=False, certified=True))  # through the post
+    with pytest.raises(MotionPlanningError, match="liar: the returned path failed validation"):
+        plan_motion(robot_cpu, world, *pair, planner="liar", validate="dense")
+
+
 # ---------------------------------------------------------------------------- approach / retreat
 def _line_check(robot, res, q, axis, distance, tol=0.0021):
     T0 = robot.tcp_pose(q)[0]
@@ -297,6 +326,7 @@ def test_planner_options_are_checked(robot_cpu, pair):
     ({"repair_threshold": -0.01}, "repair_threshold"),
     ({"planning_buffer": -0.001}, "planning_buffer"),
     ({"smooth": "yes"}, "smooth"),
+    ({"validate": "sometimes"}, "validate must be one of certified, dense"),
     ({"options": [("range", 0.3)]}, "options must be a dict"),
     ({"planner": 3}, "planner must be a planner name"),
     ({"time_budgte": 1.0}, "plan_motion has no option 'time_budgte'"),

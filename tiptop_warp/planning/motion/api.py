@@ -4,18 +4,21 @@ plan_motion: check the settings (options.MotionOptions) and the endpoints (repai
 `repair_threshold` in collision), run the planner (or for "auto" the planners of registry.auto_order(device) in
 turn), shortcut the path, time it with Ruckig (planning.timing: rest-to-rest, exactly on the polyline; planners
 that ask for blending get tiptop_warp.planning.timing's blended timing when its samples validate), and validate
-the path and the timed samples (as consecutive edges) at the checker's resolution.
+the path and the timed samples (as consecutive edges) at the checker's resolution. A path its planner certified
+(PlannerOutput.certified, the kernel rrtc's) is not checked again unless MotionOptions.validate is "dense": its
+exact minimum clearance is computed when MotionResult.min_clearance is first read.
 
 Device round trips per query (each a launch plus one download; on a GPU a synchronisation): the two endpoints
 in one pass, the planner's path in one, the planner's and shortcutting's own passes, and the shortcut path
-with the timed samples in one pass, which also gives the minimum clearance; the TCP path length comes from
-forward kinematics on the host.
+with the timed samples in one pass, which also gives the minimum clearance (none of the last for a certified
+rest-to-rest path); the TCP path length comes from forward kinematics on the host.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 
 import numpy as np
 
@@ -58,10 +61,12 @@ class MotionResult:
         planning_time: seconds from the call to a shortcut path [s] (the planner's own path validated).
         timing_time: seconds of Ruckig timing plus the final validation of the path and the timed samples [s].
         path_length: joint-space length of the timed motion [rad]; tcp_path_length: TCP distance travelled [m].
-        min_clearance: smallest clearance [m] over the final validation's samples: the path (and, for blended
-            or planner-timed motions, the straight pieces between the timed samples) at the validation
-            resolution, the escape segment of a repaired start excluded; exact below margin + EXACT_BELOW
-            (0.1 m), and equal to that where the motion stays farther from everything.
+        min_clearance (property): smallest clearance [m] over the final validation's samples: the path (and,
+            for blended or planner-timed motions, the straight pieces between the timed samples) at the
+            validation resolution, the escape segment of a repaired start excluded; exact below margin +
+            EXACT_BELOW (0.1 m), and equal to that where the motion stays farther from everything. For a
+            certified path (PlannerOutput.certified) that was not checked again, it is computed on first
+            read (one exact check of the path's dense samples, not part of planning_time or timing_time).
         repairs: endpoints moved out of collision; attempts: every planner tried, in order.
         stats: planner numbers (iterations, nodes, ...) plus the checker's kernel passes (launches),
             configurations checked and host-device copies (transfers) of this call.
@@ -74,10 +79,22 @@ class MotionResult:
     timing_time: float
     path_length: float
     tcp_path_length: float
-    min_clearance: float
+    clearance: float | Callable[[], float] = dataclasses.field(repr=False)
     repairs: tuple[Repair, ...] = ()
     attempts: tuple[Attempt, ...] = ()
     stats: dict = dataclasses.field(default_factory=dict)
+
+    @property
+    def min_clearance(self) -> float:
+        """The smallest clearance [m] of the motion (class docstring), computed on first read when deferred."""
+        if callable(self.clearance):
+            object.__setattr__(self, "clearance", float(self.clearance()))
+        return self.clearance
+
+    def __getstate__(self) -> dict:
+        """Pickled with the clearance computed (a deferred check holds the checker's device arrays)."""
+        self.min_clearance  # noqa: B018 - resolves a deferred clearance
+        return dict(self.__dict__)
 
     @property
     def total_time(self) -> float:
@@ -143,7 +160,8 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, request: MotionOpt
         out, path, known = _plan_and_shortcut(run, buffer)
         planning_time = time.perf_counter() - t0
         t1 = time.perf_counter()
-        timed, why = _timed_and_validated(robot, checker, out, path, known, req)
+        timed, why = _timed_and_validated(robot, checker, out, path, known, req,
+                                          certified=_trusted(out, req.smooth, req.validate))
         stages["timing_validation"] += time.perf_counter() - t1
         if timed is not None:
             break
@@ -234,7 +252,7 @@ def _run_planners(run: _PlannerRun, plan_checker: CollisionChecker) -> tuple[Pla
                 raise PlanningTimeoutError(f"{name}: no time left in the {req.time_budget:g} s budget")
             problem = MotionProblem(run.robot, run.world, plan_checker, run.qs.copy(), run.qg.copy(), run.deadline,
                                     req.seed, req.planner_options)
-            out, check = _checked_output(spec.fn(problem), problem, name, run.checker, req.smooth)
+            out, check = _checked_output(spec.fn(problem), problem, name, run.checker, req.smooth, req.validate)
             run.attempts.append(Attempt(name, True, time.perf_counter() - ta))
             run.used = name
             return out, check
@@ -249,16 +267,31 @@ def _run_planners(run: _PlannerRun, plan_checker: CollisionChecker) -> tuple[Pla
 
 @dataclasses.dataclass(frozen=True)
 class _Timed:
-    """A validated trajectory and the smallest clearance [m] over the path's and its samples' checks."""
+    """A validated trajectory and the smallest clearance [m] over the path's and its samples' checks (or the
+    check that gives it, deferred)."""
 
     trajectory: TrajectoryStep
-    min_clearance: float
+    min_clearance: float | Callable[[], float]
+
+
+@dataclasses.dataclass(frozen=True)
+class _DeferredClearance:
+    """The exact minimum clearance [m] of a certified path, as plan_motion's final check would give it, computed
+    when called (MotionResult.min_clearance reads it on first use)."""
+
+    checker: CollisionChecker
+    path: np.ndarray
+
+    def __call__(self) -> float:
+        return float(self.checker.check_paths([self.path], exact=True, exact_below=EXACT_BELOW).clearance[0])
 
 
 def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, path: np.ndarray,
-                         known: PathCheck | None, req: MotionOptions) -> tuple[_Timed | None, str | None]:
+                         known: PathCheck | None, req: MotionOptions,
+                         certified: bool = False) -> tuple[_Timed | None, str | None]:
     """(_Timed, None) when the path (unless the planner timed it) and the timed motion validate at `checker`'s
-    margin, else (None, why).
+    margin, else (None, why). A `certified` path (the planner's certified output, not shortcut here, with
+    MotionOptions.validate "certified") timed on its polyline needs no check: its clearance is deferred.
 
     The path is timed first. Rest-to-rest timing (Ruckig, phase-synchronized) moves along the polyline itself,
     so when every timed sample lies on the path (within ON_PATH_TOL) the path's exact check is the motion's.
@@ -272,6 +305,8 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     planner_timed = out.trajectory is not None
     traj = out.trajectory if planner_timed else timing(out.blend)
     if not planner_timed and not out.blend and on_polyline(traj.positions, path):
+        if known is None and certified:  # nothing left to check: the exact clearance when it is read
+            return _Timed(traj, _DeferredClearance(checker, path)), None
         path_check = known if known is not None else checker.check_paths([path], exact=True,
                                                                           exact_below=EXACT_BELOW)
         if not path_check.valid[0]:
@@ -325,11 +360,13 @@ def _on_polyline_exact(samples: np.ndarray, path: np.ndarray, tol: float) -> boo
     return bool(gap.min(axis=1).max() <= tol)
 
 
-def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionChecker,
-                    smooth: bool) -> tuple[PlannerOutput, PathCheck | None]:
+def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionChecker, smooth: bool,
+                    validate: str = "dense") -> tuple[PlannerOutput, PathCheck | None]:
     """The planner's output with its path snapped to the endpoints and validated (unless the planner timed the
-    motion itself: its samples are checked instead), and the path's check with exact clearance when the path
-    is final as it is (not shortcut), else None; MotionPlanningError if the path is malformed or invalid."""
+    motion itself: its samples are checked instead, or `_trusted`: it certified the path itself), and the
+    path's check with exact clearance when the path is final as it is (not shortcut), else None;
+    MotionPlanningError if the path is malformed or invalid. Snapping moves an end by at most 1e-5 rad (a
+    float32 round trip), far inside the planning buffer a certified path keeps."""
     if isinstance(out, np.ndarray):
         out = PlannerOutput(out)
     path = np.asarray(out.path, dtype=np.float64)
@@ -339,13 +376,19 @@ def _checked_output(out, problem: MotionProblem, name: str, checker: CollisionCh
         raise MotionPlanningError(f"{name}: the returned path does not join the start and goal")
     path[0], path[-1] = problem.q_start, problem.q_goal
     out = dataclasses.replace(out, path=path)
-    if out.trajectory is not None:
+    if out.trajectory is not None or _trusted(out, smooth, validate):
         return out, None
     final = not _smoothed(out, smooth)  # then its exact clearance is the result's
     check = checker.check_paths([path], exact=final, exact_below=EXACT_BELOW)
     if not check.valid[0]:
         raise MotionPlanningError(f"{name}: the returned path failed validation at the checker's resolution")
     return out, check if final else None
+
+
+def _trusted(out: PlannerOutput, smooth: bool, validate: str) -> bool:
+    """Whether plan_motion takes the planner's certification of its path (PlannerOutput.certified) instead of
+    checking it: with validate "certified", for a path that is final as the planner returned it."""
+    return validate == "certified" and out.certified and out.trajectory is None and not _smoothed(out, smooth)
 
 
 def _concat(a: TrajectoryStep, b: TrajectoryStep) -> TrajectoryStep:

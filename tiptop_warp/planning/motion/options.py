@@ -21,6 +21,7 @@ PLANNING_BUFFER = 0.002  # [m] extra clearance while planning (see MotionOptions
 MAX_SEED = 2**32 - 1  # seeds reach Warp kernels as 32-bit unsigned integers
 MAX_TIME_BUDGET = 3600.0  # [s] one motion query; a larger budget is a typo (and an infeasible query would hang)
 MAX_MARGIN = 0.5  # [m] clearance larger than the arm's reach is a typo
+VALIDATE_MODES = ("certified", "dense")  # MotionOptions.validate
 DT_RANGE = (1e-4, 1.0)  # [s] trajectory sample period: 0.1 ms keeps a long motion's samples in the 1e5s
 
 
@@ -69,6 +70,10 @@ class MotionOptions:
             segments, does not meet sub-millimetre penetrations between the planner's samples; doubled and
             replanned (up to twice) if the final validation fails anyway.
         smooth: shortcut the planner's path (sampling planners only).
+        validate: how the final path is validated: "certified" (default) takes a planner's word that it
+            certified every edge (PlannerOutput.certified: the kernel RRT-Connect, whose certification at the
+            planning margin is never coarser than the checker's resolution) and checks every other path's
+            dense samples; "dense" checks every path's dense samples at the checker's resolution.
         options: planner options by name (see each planner's module; values checked by `check_planner_options`).
         label: the returned TrajectoryStep's label.
     """
@@ -82,6 +87,7 @@ class MotionOptions:
     repair_threshold: float = REPAIR_THRESHOLD
     planning_buffer: float = PLANNING_BUFFER
     smooth: bool = True
+    validate: str = "certified"
     options: Mapping | None = None
     label: str = "motion"
 
@@ -97,6 +103,8 @@ class MotionOptions:
         check_number("planning_buffer", self.planning_buffer, least=0.0, unit="m")
         if not isinstance(self.smooth, bool):
             raise InputError(f"smooth must be True or False, got {short(self.smooth)}")
+        if self.validate not in VALIDATE_MODES:
+            raise InputError(f"validate must be one of {', '.join(VALIDATE_MODES)}, got {short(self.validate)}")
         if self.options is not None and (not isinstance(self.options, Mapping)
                                          or not all(isinstance(k, str) for k in self.options)):
             raise InputError(f"options must be a dict of planner options by name, got {short(self.options)}")

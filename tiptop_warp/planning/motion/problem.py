@@ -68,6 +68,9 @@ class PlannerOutput:
         smooth: whether the caller should shortcut the path (sampling planners: yes).
         blend: time the path with blended (non-stop) waypoints; if the timed samples then fail validation the
             path is timed rest-to-rest instead.
+        certified: every straight edge of `path` was certified collision-free by kernels/certify.py at the
+            problem checker's margin, never more coarsely than its resolution (the kernel RRT-Connect's paths):
+            with MotionOptions.validate "certified", plan_motion does not check such a path again.
         stats: free-form numbers for reports (nodes, iterations, ...).
     """
 
@@ -75,6 +78,7 @@ class PlannerOutput:
     trajectory: TrajectoryStep | None = None
     smooth: bool = True
     blend: bool = False
+    certified: bool = False
     stats: dict = dataclasses.field(default_factory=dict)
 
 

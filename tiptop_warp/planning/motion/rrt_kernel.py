@@ -7,7 +7,8 @@ than its resolution, so plan_motion's validation of the path at that resolution 
 at most a bounded number of iterations per tree pair (8 at first, doubling up to 1024, and never more than
 the time left allows at the rate measured so far), so the deadline is checked between launches; the state
 stays on the device between launches, so the path does not depend on how the iterations were split. The
-returned path is already shortcut (`smooth` False: plan_motion validates it as final, with one check).
+returned path is already shortcut (`smooth` False) and `certified`: every edge of it was certified by the
+kernels (plan_motion does not check it again unless MotionOptions.validate is "dense").
 
 Sampling: a fraction `local` of the samples is drawn around the root of the tree that extends (normal,
 `sigma` per joint, clipped to the limits), the rest uniformly: start and goal often sit in narrow places
@@ -208,7 +209,7 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
              "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
              "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
              "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
-    return PlannerOutput(path, smooth=False, stats=stats)
+    return PlannerOutput(path, smooth=False, certified=True, stats=stats)
 
 
 def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
