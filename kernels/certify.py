@@ -23,16 +23,17 @@ that level). r > 0 if and only if the configuration is
 valid. This is conservative advancement (Schwarzer, Saha and Latombe, "Exact collision checking of robot
 paths", WAFR 2002, use the same kind of distance-over-motion-bound argument).
 
-Edges. Along an edge a -> b the motion of each term is known, so inside an edge the clearance excess of
-term T is divided by its own rate Lambda_T = sum_j L_Tj |b_j - a_j| [m per unit t] (L_Tj: `term_bounds`,
-the walk's bound of that clearance per joint) instead of kappa_T sum_j L_j |dq_j|: a configuration at t
-with such a radius rho [in t] covers t +- rho; the edge's ends keep their stored radii r, which cover
-r / Lambda (Lambda = sum_j L_j |b_j - a_j|). `edge_free` starts from the two ends and splits every interval
-of t that its ends do not cover at the middle of the uncovered gap, depth first, until every interval is
-covered or at most 1 / n long, n = max(max_j |dq_j| / angular_resolution, Lambda / resolution) being the
-checker's own sample count: far from everything an edge costs a few configurations, near obstacles it is
-sampled at least as finely as CollisionChecker samples it, and a collision in the middle of an edge is
-found by its first configuration.
+Edges. Along an edge a -> b the motion of each term is known, so inside an edge the clearance excess of term T
+is divided by its own rate Lambda_T = sum_j L_Tj |b_j - a_j| [m per unit t] (L_Tj: `term_bounds`, the walk's
+bound of that clearance per joint) instead of kappa_T sum_j L_j |dq_j|: a configuration at t with such a radius
+rho [in t] covers t +- rho; the edge's ends keep their stored radii r, which cover r / Lambda (Lambda = sum_j
+L_j |b_j - a_j|). `edge_free` starts from the two ends and splits every interval of t that its ends do not cover
+at the middle of the uncovered gap, depth first, until every interval is covered or at most 1 / n long, n =
+max(max_j |dq_j| / angular_resolution, Lambda / resolution) being the checker's own sample count; a sample in
+the middle of an uncovered gap needs a radius of only half the gap to cover it, so its radius is looked for only
+up to that (terms farther away are not opened): far from everything an edge costs a few configurations, near
+obstacles it is sampled at least as finely as CollisionChecker samples it, and a collision in the middle of an
+edge is found by its first configuration.
 """
 
 from __future__ import annotations
@@ -95,6 +96,7 @@ def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.arra
     return certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
 
 
+NEED_SLACK = wp.constant(1.01)  # a sample's radius is looked for up to this times half its gap (rounding aside)
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
 _Stack = wp.types.vector(length=STACK, dtype=float)
 
@@ -137,11 +139,14 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
         reach_b = s_rb[top]
         if tb - ta > wp.max(reach_a + reach_b, h):
             t = 0.5 * (ta + reach_a + tb - reach_b)
+            need = NEED_SLACK * 0.5 * (tb - reach_b - ta - reach_a)  # half the uncovered gap: a radius this
+            # large covers it all, so terms farther than that are not opened (the radius is looked for up to it)
             if top + 2 > STACK:  # out of stack: step on from the start side instead
                 t = ta + wp.max(reach_a, h)
+                need = level
             for j in range(q.shape[1]):
                 q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
-            r = certified_radius(m, q, i, link_pose, m.edge_scale, i, level)  # in units of t
+            r = certified_radius(m, q, i, link_pose, m.edge_scale, i, wp.min(level, need))  # in units of t
             if r <= 0.0:
                 return False
             s_ta[top] = t  # [t, tb] stays below [ta, t] on the stack
