@@ -31,7 +31,8 @@ L_j |b_j - a_j|). `edge_free` starts from the two ends and splits every interval
 at the middle of the uncovered gap, depth first, until every interval is covered or at most 1 / n long, n =
 max(max_j |dq_j| / angular_resolution, Lambda / resolution) being the checker's own sample count; a sample in
 the middle of an uncovered gap needs a radius of only half the gap to cover it, so its radius is looked for only
-up to that (terms farther away are not opened): far from everything an edge costs a few configurations, near
+up to that plus one step 1 / n (terms farther away are not opened; the step keeps float32 rounding of t from
+leaving an uncovered sliver, which split without end): far from everything an edge costs a few configurations, near
 obstacles it is sampled at least as finely as CollisionChecker samples it, and a collision in the middle of an
 edge is found by its first configuration.
 """
@@ -96,7 +97,6 @@ def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.arra
     return certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
 
 
-NEED_SLACK = wp.constant(1.01)  # a sample's radius is looked for up to this times half its gap (rounding aside)
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
 _Stack = wp.types.vector(length=STACK, dtype=float)
 
@@ -139,8 +139,9 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
         reach_b = s_rb[top]
         if tb - ta > wp.max(reach_a + reach_b, h):
             t = 0.5 * (ta + reach_a + tb - reach_b)
-            need = NEED_SLACK * 0.5 * (tb - reach_b - ta - reach_a)  # half the uncovered gap: a radius this
-            # large covers it all, so terms farther than that are not opened (the radius is looked for up to it)
+            # Half the uncovered gap plus one sampling step h: a radius this large covers the gap with h to spare
+            # (float32 rounding of t cannot leave a sliver), so terms farther than that are not opened.
+            need = 0.5 * (tb - reach_b - ta - reach_a) + h
             if top + 2 > STACK:  # out of stack: step on from the start side instead
                 t = ta + wp.max(reach_a, h)
                 need = level

@@ -263,3 +263,28 @@ def test_shortcut_gain_skips_attempts_that_would_gain_less(robot_cpu):
     assert path_length(some) <= path_length(bypass_only) + 1e-6
     assert path_length(some) <= 1.05 * path_length(every)
     assert prob.checker.path_valid(some)
+
+
+def test_published_problem_whose_certification_once_split_without_end(robot_cpu, tmp_path):
+    """bookshelf_thin_panda/0065 of the published MotionBenchMaker set: a certified edge whose sample radius was
+    looked for only up to half its gap left a float32 sliver of the gap uncovered and split it forever (the
+    kernel never returned). The radius is now looked for up to half the gap plus one sampling step. The query
+    runs in a daemon thread so that a regression fails here instead of hanging the suite; its path is checked
+    against the NumPy reference."""
+    import tarfile
+    import threading
+
+    with tarfile.open(os.path.join(os.path.dirname(PROBLEMS), "mbm", "problems.tar.bz2")) as tar:
+        for kind in ("scene", "request"):
+            tar.extract(f"problems/bookshelf_thin_panda/{kind}0065.yaml", tmp_path, filter="data")
+    folder = tmp_path / "problems" / "bookshelf_thin_panda"
+    world = load_planning_scene(str(folder / "scene0065.yaml"))
+    qs, qg = load_motion_plan_request(str(folder / "request0065.yaml"), robot_cpu)
+    out = {}
+    worker = threading.Thread(target=lambda: out.update(res=plan_motion(robot_cpu, world, qs, qg, planner="rrtc",
+                                                                        time_budget=5.0, seed=0)), daemon=True)
+    worker.start()
+    worker.join(120.0)
+    assert not worker.is_alive(), "the rrtc kernels did not return"
+    path = out["res"].path
+    assert reference_clearance(robot_cpu, world, dense_polyline(path), rigid_with_tcp=rigid(robot_cpu)).min() > 0.0
