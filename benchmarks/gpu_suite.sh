@@ -29,6 +29,8 @@ if [[ $phase == motion || $phase == all ]]; then
         --json "$out/motion_${set}_$p.json" 2>&1 | tee "$out/motion_${set}_$p.log"
     done
   done
+  run "$py" benchmarks/motion_gpu_profile.py out/mbm/problems --device cuda --planners trajopt,rrtc 2>&1 \
+    | tee "$out/motion_gpu_profile.log"  # GPU time per kernel / graph / copy, 3 problems per family
 fi
 if [[ $phase == kernels || $phase == all ]]; then
   run "$py" benchmarks/kinematics.py --device cuda 2>&1 | tee "$out/kinematics.log"
