@@ -82,6 +82,25 @@ def test_motion_bench_passes_planner_options(tmp_path, capsys):
         assert p["success"] and p["planner_stats"]["iterations"] % 5 == 0
 
 
+def test_motion_bench_validate_dense_checks_what_certified_trusts(tmp_path, capsys):
+    """--validate dense checks the kernel rrtc's paths again (one more checker pass per problem than the default,
+    which trusts their certification), with the same paths and clearances; the CLI's choices are plan_motion's."""
+    from tiptop_warp.planning.motion.options import VALIDATE_MODES
+
+    results = {}
+    for mode in VALIDATE_MODES:
+        out = tmp_path / f"{mode}.json"
+        assert main(["motion-bench", PROBLEMS, "--planner", "rrtc", "--limit", "3", "--json", str(out),
+                     "--validate", mode]) == 0
+        results[mode] = json.loads(out.read_text())
+    assert "validate=dense" in capsys.readouterr().out
+    for cert, dense in zip(results["certified"]["problems"], results["dense"]["problems"]):
+        assert cert["success"] and dense["success"]
+        assert dense["checker_launches"] == cert["checker_launches"] + 1
+        assert cert["path_length"] == dense["path_length"] and cert["min_clearance"] == dense["min_clearance"]
+    assert results["dense"]["settings"]["validate"] == "dense"
+
+
 @pytest.mark.parametrize("planner,option,message", [
     ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: certify, local, max_nodes, pairs, "
                           "range, shortcut, shortcut_gain, sigma"),

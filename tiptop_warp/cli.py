@@ -15,7 +15,7 @@
                             [--option NAME=VALUE ...] [--spheres] [--html OUT.html]
     tiptop-warp motion-bench PROBLEMS_DIR [--planner auto|trajopt|rrtc|rrtstar|prm] [--device cpu|cuda]
                              [--json OUT] [--limit N] [--time-budget S] [--seed K] [--margin M]
-                             [--option NAME=VALUE ...] [-v]
+                             [--option NAME=VALUE ...] [--validate certified|dense] [-v]
 
 Every argument is checked before any work starts (output paths writable, numbers in range, planner options
 known and of the right type). Exit codes (EXIT_CODES): 0 done and everything succeeded, 1 ran but something
@@ -121,7 +121,8 @@ def _motion_bench(args) -> int:
     _check_outputs(args, "json")
     result = bench.run_bench(args.problems, planner=args.planner, device=args.device, limit=limit,
                              time_budget=args.time_budget, seed=args.seed, margin=margin,
-                             options=chk.planner_options(args.option), progress=_Progress(args.verbose))
+                             options=chk.planner_options(args.option), validate=args.validate,
+                             progress=_Progress(args.verbose))
     print(bench.format_report(result))
     if args.json:
         bench.write_json(result, args.json)
@@ -229,6 +230,9 @@ def build_parser() -> argparse.ArgumentParser:
     mb.add_argument("--json", default=None, metavar="OUT", help="write per-problem and total figures as JSON")
     mb.add_argument("--limit", type=int, default=None, metavar="N", help="only the first N problems (N >= 1)")
     mb.add_argument("--margin", type=float, default=0.0, metavar="M", help="required clearance [m], >= 0")
+    mb.add_argument("--validate", choices=("certified", "dense"), default="certified",  # options.VALIDATE_MODES
+                    help="certified (default): a path the kernel rrtc certified is not checked again; dense: every "
+                         "path's dense samples are checked at the checker's resolution")
     mb.add_argument("-v", "--verbose", action="store_true", help="one line per problem on stderr")
     mb.set_defaults(func=_motion_bench)
 

@@ -105,7 +105,7 @@ STAGE_KEYS = ("stage_endpoints_time", "stage_planner_time", "stage_shortcut_time
 
 
 def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed: int, margin: float,
-                options: dict | None = None) -> dict:
+                options: dict | None = None, validate: str = "certified") -> dict:
     """Load one problem, set its world up (timed alone), plan and time it; the record of `summarize`."""
     from tiptop_warp.planning.motion import plan_motion
 
@@ -117,7 +117,7 @@ def run_problem(robot, problem: dict, *, planner: str, time_budget: float, seed:
         checker = CollisionChecker(robot, world, margin=margin)
         rec["world_setup_time"] = time.perf_counter() - t1
         res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=time_budget, seed=seed,
-                          checker=checker, options=options)
+                          checker=checker, options=options, validate=validate)
     except TiptopError as e:
         rec.update(error=type(e).__name__, message=str(e)[:500], wall_time=time.perf_counter() - t0)
         return rec
@@ -169,8 +169,9 @@ def summarize(records: list[dict]) -> dict:
 
 def run_bench(folder: str, *, planner: str = "auto", device: str = "cpu", limit: int | None = None,
               time_budget: float = 5.0, seed: int = 0, margin: float = 0.0, options: dict | None = None,
-              progress=None) -> dict:
-    """Run every problem (the first `limit`) with planner `options`.
+              validate: str = "certified", progress=None) -> dict:
+    """Run every problem (the first `limit`) with planner `options` and plan_motion's `validate` mode
+    (MotionOptions.validate: "certified" trusts the kernel rrtc's certified paths, "dense" checks every path).
 
     Every argument is checked before anything loads (InputError: a limit < 1, a negative margin or seed, a
     budget that is not > 0, a planner option unknown to the planner or of the wrong type or range).
@@ -184,7 +185,8 @@ def run_bench(folder: str, *, planner: str = "auto", device: str = "cpu", limit:
 
     if limit is not None:
         check_int("limit", limit, least=1)
-    request = MotionOptions(planner=planner, time_budget=time_budget, seed=seed, margin=margin, options=options)
+    request = MotionOptions(planner=planner, time_budget=time_budget, seed=seed, margin=margin, options=options,
+                            validate=validate)
     options = request.planner_options
     check_planner_options(planner, options, device)  # an unknown planner or option fails now, not per problem
     problems = find_problems(folder)[:limit]
@@ -192,16 +194,16 @@ def run_bench(folder: str, *, planner: str = "auto", device: str = "cpu", limit:
     compile_all(robot.device)
     if problems:  # warm-up: load every module the planner uses before anything is timed
         run_problem(robot, problems[0], planner=planner, time_budget=time_budget, seed=seed, margin=margin,
-                    options=options)
+                    options=options, validate=validate)
     records = []
     for k, p in enumerate(problems):
         rec = run_problem(robot, p, planner=planner, time_budget=time_budget, seed=seed, margin=margin,
-                          options=options)
+                          options=options, validate=validate)
         records.append(rec)
         if progress:
             progress(k, len(problems), rec)
     settings = {"folder": folder, "planner": planner, "device": robot.device, "time_budget": time_budget,
-                "seed": seed, "margin": margin, "options": options}
+                "seed": seed, "margin": margin, "options": options, "validate": validate}
     return {"settings": settings, "total": summarize(records), "families": by_family(records), "problems": records}
 
 
@@ -231,7 +233,8 @@ def format_report(result: dict) -> str:
     t, s = result["total"], result["settings"]
     lines = [f"motion-bench: {t['solved']}/{t['problems']} solved ({100 * t['success_rate']:.1f} %), planner "
              f"{s['planner']} on {s['device']}, budget {s['time_budget']:g} s, seed {s['seed']}"
-             + "".join(f", {k}={v}" for k, v in sorted(s.get("options", {}).items()))]
+             + "".join(f", {k}={v}" for k, v in sorted(s.get("options", {}).items()))
+             + (f", validate={s['validate']}" if s.get("validate", "certified") != "certified" else "")]
     if t.get("invalid_endpoints"):
         valid = t["problems"] - t["invalid_endpoints"]
         lines.append(f"  of the {valid} problems with valid endpoints: {t['solved']}/{valid} solved "
