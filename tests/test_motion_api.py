@@ -224,11 +224,35 @@ def test_certified_paths_are_not_checked_again_unless_dense(robot_cpu, pair, mon
     assert check.valid[0] and cert.min_clearance == pytest.approx(dense.min_clearance, abs=1e-9)
     assert cert.min_clearance == pytest.approx(float(check.clearance[0]), abs=1e-6)
 
+
     monkeypatch.setattr(registry, "_PLANNERS", dict(registry._PLANNERS))
     register_planner("liar", lambda problem: PlannerOutput(np.stack([problem.q_start, problem.q_goal]),
                                                            smooth=False, certified=True))  # through the post
     with pytest.raises(MotionPlanningError, match="liar: the returned path failed validation"):
         plan_motion(robot_cpu, world, *pair, planner="liar", validate="dense")
+
+
+def test_a_deferred_clearance_is_the_one_at_the_planned_gripper_opening(robot_cpu, pair):
+    """A small cube between the fingertips: far from the open fingers, inside the closed ones. The deferred
+    clearance of a path planned with the gripper open is the open gripper's even when it is read after the
+    gripper closed, and the robot's opening is left as it was."""
+    from tiptop_warp.planning.motion.api import _DeferredClearance
+
+    qs = pair[0]
+    tip = robot_cpu.tcp_pose(qs)[0, :3, 3]
+    world = PlanningWorld((box("cube", tip - 0.005, tip + 0.005),))
+    checker = CollisionChecker(robot_cpu, world)
+    path = np.stack([qs, qs + np.array([0, 0, 0, 0, 0, 0, 0.3])])  # a turn of the wrist about the cube
+    opening = robot_cpu.gripper_opening
+    try:
+        robot_cpu.set_gripper_opening(0.08)
+        deferred, open_value = _DeferredClearance(checker, path, 0.08), checker.path_clearance(path)
+        robot_cpu.set_gripper_opening(0.0)
+        closed_value = checker.path_clearance(path)
+        assert open_value > 0.01 and closed_value < 0.0
+        assert deferred() == pytest.approx(open_value, abs=1e-9) and robot_cpu.gripper_opening == 0.0
+    finally:
+        robot_cpu.set_gripper_opening(opening)
 
 
 # ---------------------------------------------------------------------------- approach / retreat

@@ -277,13 +277,23 @@ class _Timed:
 @dataclasses.dataclass(frozen=True)
 class _DeferredClearance:
     """The exact minimum clearance [m] of a certified path, as plan_motion's final check would give it, computed
-    when called (MotionResult.min_clearance reads it on first use)."""
+    when called (MotionResult.min_clearance reads it on first use), at the gripper opening [m] the path was
+    planned with (the robot's opening is set back for the check if it has changed since, then restored)."""
 
     checker: CollisionChecker
     path: np.ndarray
+    opening: float
 
     def __call__(self) -> float:
-        return float(self.checker.check_paths([self.path], exact=True, exact_below=EXACT_BELOW).clearance[0])
+        robot = self.checker.robot
+        now = robot.gripper_opening
+        if now != self.opening:
+            robot.set_gripper_opening(self.opening)
+        try:
+            return float(self.checker.check_paths([self.path], exact=True, exact_below=EXACT_BELOW).clearance[0])
+        finally:
+            if now != self.opening:
+                robot.set_gripper_opening(now)
 
 
 def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, path: np.ndarray,
@@ -306,7 +316,7 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     traj = out.trajectory if planner_timed else timing(out.blend)
     if not planner_timed and not out.blend and on_polyline(traj.positions, path):
         if known is None and certified:  # nothing left to check: the exact clearance when it is read
-            return _Timed(traj, _DeferredClearance(checker, path)), None
+            return _Timed(traj, _DeferredClearance(checker, path, robot.gripper_opening)), None
         path_check = known if known is not None else checker.check_paths([path], exact=True,
                                                                           exact_below=EXACT_BELOW)
         if not path_check.valid[0]:
