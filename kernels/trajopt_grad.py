@@ -158,43 +158,27 @@ def link_wrench_kernel(
     # In:
     centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
     sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
-    link_start: wp.array(dtype=int),             # [L] first sphere of each link's run
-    link_count: wp.array(dtype=int),             # [L] spheres in the run
+    sphere_link: wp.array(dtype=int),            # [Sph] the link of each sphere
+    use_runs: int,                               # 1: each link's spheres are the run below; 0: scan them all
+    link_start: wp.array(dtype=int),             # [L] first sphere of each link's run (use_runs)
+    link_count: wp.array(dtype=int),             # [L] spheres in the run (use_runs)
     # Out:
     force: wp.array2d(dtype=wp.vec3),            # [N, L] sum of the link's sphere gradients
     moment: wp.array2d(dtype=wp.vec3),           # [N, L] sum of c x gradient over them [m]
 ):
     """Per configuration i and link l, the sums F and M of step 4 (module docstring) over the link's own
     spheres, in registers; dim (N, L). One thread per configuration had summed all its spheres in turn, read
-    and written in global memory: on an H100 that was 400 us per trajopt iteration, more than the rest of it."""
+    and written in global memory: on an H100 that was 400 us per trajopt iteration, more than the rest of it.
+    Spheres that are not one run per link (a held object's, say) are found by scanning every sphere's link."""
     i, l = wp.tid()
     f = wp.vec3(0.0)
     m = wp.vec3(0.0)
-    s0 = link_start[l]
-    for s in range(s0, s0 + link_count[l]):
-        g = sphere_grad[i, s]
-        f += g
-        m += wp.cross(centres[i, s], g)
-    force[i, l] = f
-    moment[i, l] = m
-
-
-@wp.kernel(enable_backward=False)
-def link_wrench_scan_kernel(
-    # In:
-    centres: wp.array2d(dtype=wp.vec3),          # [N, Sph] [m]
-    sphere_grad: wp.array2d(dtype=wp.vec3),      # [N, Sph] d cost / d centre
-    sphere_link: wp.array(dtype=int),            # [Sph] the link of each sphere, in any order
-    # Out:
-    force: wp.array2d(dtype=wp.vec3),            # [N, L]
-    moment: wp.array2d(dtype=wp.vec3),           # [N, L] [m]
-):
-    """link_wrench_kernel for spheres that are not one run per link: each thread scans every sphere's link;
-    dim (N, L)."""
-    i, l = wp.tid()
-    f = wp.vec3(0.0)
-    m = wp.vec3(0.0)
-    for s in range(sphere_link.shape[0]):
+    s0 = int(0)
+    s1 = sphere_link.shape[0]
+    if use_runs != 0:
+        s0 = link_start[l]
+        s1 = s0 + link_count[l]
+    for s in range(s0, s1):
         if sphere_link[s] == l:
             g = sphere_grad[i, s]
             f += g
@@ -347,16 +331,14 @@ def self_sphere_grad(centres, link_pose, groups: SelfGroups, *, seeds: int, per_
 
 def joint_grad(link_pose, centres, sphere_grad, tree: LinkTree, *, runs: RobotSpheres | None, sphere_link,
                force, moment, q_grad) -> None:
-    """d cost / d q [N, dof] into q_grad: the per-link sums over (N, L) (link_wrench_kernel over the per-link
-    sphere runs of `runs`, or link_wrench_scan_kernel over sphere_link when runs is None), then
+    """d cost / d q [N, dof] into q_grad: the per-link sums over (N, L) (link_wrench_kernel, over the per-link
+    sphere runs of `runs`, or scanning sphere_link when runs is None), then
     joint_grad_kernel over the N configurations (force, moment: scratch [N, L])."""
     d = link_pose.device
-    if runs is not None:
-        wp.launch(link_wrench_kernel, dim=force.shape, device=d,
-                  inputs=[centres, sphere_grad, runs.link_start, runs.link_count], outputs=[force, moment])
-    else:
-        wp.launch(link_wrench_scan_kernel, dim=force.shape, device=d, inputs=[centres, sphere_grad, sphere_link],
-                  outputs=[force, moment])
+    starts, counts = (runs.link_start, runs.link_count) if runs is not None else (sphere_link, sphere_link)
+    wp.launch(link_wrench_kernel, dim=force.shape, device=d,
+              inputs=[centres, sphere_grad, sphere_link, int(runs is not None), starts, counts],
+              outputs=[force, moment])
     wp.launch(joint_grad_kernel, dim=q_grad.shape[0], device=d, inputs=[link_pose, tree, force, moment],
               outputs=[q_grad])
 
