@@ -183,8 +183,8 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     # endpoints, one pass per rrtc iteration, the planner's path, shortcut rounds, the path (samples lie on it)
     assert s["launches"] <= 1 + max(1, s["iterations"]) + 1 + SmoothSettings.for_device("cpu").rounds + 1
     p = res.trajectory.positions
-    tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK at every timed sample; tcp_length runs on the host, on
-    # chords of at most 0.01 rad (each about c^3 / (24 R^2) shorter than its arc: well under 0.1 mm in all)
+    tcp = robot_cpu.tcp_pose(p)[:, :3, 3]  # the kernel FK at every timed sample (chords of a few mrad); the result's
+    # length is the host's, along the path's segments (polyline_tcp_length: the motion is rest-to-rest)
     assert res.tcp_path_length == pytest.approx(np.linalg.norm(np.diff(tcp, axis=0), axis=1).sum(), abs=1e-4)
     final = checker.check_paths([res.path, p], exact=True)
     # the samples lie on the checked path, between its validation samples: the path's reported clearance is the
@@ -420,7 +420,7 @@ def test_rest_to_rest_samples_lie_on_the_polyline(robot_cpu):
     """Ruckig's phase-synchronized rest-to-rest timing moves along the straight segments (so the path's check is
     the motion's, and plan_motion skips re-checking the samples); blended timing leaves the polyline, and a
     sample moved 2e-6 rad off it is seen."""
-    from tiptop_warp.planning.motion.api import on_polyline
+    from tiptop_warp.planning.motion.api import _on_polyline_in_order, on_polyline
     from tiptop_warp.planning.timing import time_parameterize
 
     rng = np.random.default_rng(4)
@@ -430,6 +430,7 @@ def test_rest_to_rest_samples_lie_on_the_polyline(robot_cpu):
         path = rng.uniform(mid - half, mid + half, size=(n, 7))
         rest = time_parameterize(path, lim, dt=0.002)
         assert on_polyline(rest.positions, path)
+        assert _on_polyline_in_order(rest.positions, path, 1e-6)  # answered by the linear test, in order
         off = rest.positions.copy()
         off[len(off) // 3, 2] += 1e-4
         assert not on_polyline(off, path)
@@ -439,10 +440,31 @@ def test_rest_to_rest_samples_lie_on_the_polyline(robot_cpu):
             assert not on_polyline(time_parameterize(path, lim, dt=0.002, blend=True).positions, path)
 
 
+def test_polyline_tcp_length_is_the_arc_length_of_the_tcp_curve(robot_cpu):
+    """polyline_tcp_length (Richardson-extrapolated chords of at most 0.05 rad) against the chord sum of the kernel
+    FK's TCP positions at 4000 points per segment (within ~1e-8 m of the arc): within 1e-5 m over metres of
+    travel, closer than tcp_length's 0.01 rad chords, and it is what plan_motion reports for a rest-to-rest
+    motion."""
+    from tiptop_warp.planning.motion.api import polyline_tcp_length, tcp_length
+
+    rng = np.random.default_rng(12)
+    lim = robot_cpu.joint_limits
+    mid, half = 0.5 * (lim.lower + lim.upper), 0.45 * (lim.upper - lim.lower)
+    for n in (2, 3, 6):
+        path = rng.uniform(mid - half, mid + half, size=(n, 7))
+        t = np.linspace(0.0, 1.0, 4001)[:, None]
+        dense = np.concatenate([a + t * (b - a) for a, b in zip(path[:-1], path[1:])])
+        ref = np.linalg.norm(np.diff(robot_cpu.tcp_pose(dense)[:, :3, 3], axis=0), axis=1).sum()
+        got = polyline_tcp_length(robot_cpu, path)
+        assert ref > 0.5 and got == pytest.approx(ref, abs=1e-5)
+        assert abs(got - ref) < abs(tcp_length(robot_cpu, dense[::40]) - ref) + 1e-6
+    assert polyline_tcp_length(robot_cpu, path[:1]) == 0.0
+
+
 def test_on_polyline_agrees_with_a_per_segment_loop():
     """on_polyline (nearest segment by a matrix product, then the max norm) says what a plain loop over every
     sample and segment in the max norm says, for points on, near and off the segments and at the corners."""
-    from tiptop_warp.planning.motion.api import on_polyline
+    from tiptop_warp.planning.motion.api import _on_polyline_in_order, on_polyline
 
     def loop(samples, path, tol=1e-6):
         for x in samples:
@@ -463,6 +485,7 @@ def test_on_polyline_agrees_with_a_per_segment_loop():
         samples = path[k] + t[:, None] * (path[k + 1] - path[k])
         samples[rng.integers(0, 50)] += rng.choice([0.0, 5e-7, 3e-6, 1e-3]) * rng.choice([-1.0, 1.0], 7)
         assert on_polyline(samples, path) == loop(samples, path)
+        assert not _on_polyline_in_order(samples, path, 1e-6) or loop(samples, path)  # its True is an answer
 
 
 @pytest.mark.parametrize("obstacles, message", [(("wall",), "obstacle 0 is a str"), ("wall", "tuple of Box"),

@@ -181,7 +181,8 @@ def plan_motion(robot, world: PlanningWorld, q_start, q_goal, request: MotionOpt
                  configurations_checked=checker.checked - counters0[1], transfers=checker.transfers - counters0[2],
                  planning_buffer=buffer, stage_times=stages)
     return MotionResult(path, traj, run.used, planning_time, timing_time, path_length(traj.positions),
-                        tcp_length(robot, traj.positions), timed.min_clearance,
+                        polyline_tcp_length(robot, path) if timed.on_path else tcp_length(robot, traj.positions),
+                        timed.min_clearance,
                         tuple(r for r in (rep_s, rep_g) if r is not None), tuple(run.attempts), stats)
 
 
@@ -267,11 +268,12 @@ def _run_planners(run: _PlannerRun, plan_checker: CollisionChecker) -> tuple[Pla
 
 @dataclasses.dataclass(frozen=True)
 class _Timed:
-    """A validated trajectory and the smallest clearance [m] over the path's and its samples' checks (or the
-    check that gives it, deferred)."""
+    """A validated trajectory, the smallest clearance [m] over the path's and its samples' checks (or the check
+    that gives it, deferred), and whether its samples lie on the path's polyline (a rest-to-rest timing's)."""
 
     trajectory: TrajectoryStep
     min_clearance: float | Callable[[], float]
+    on_path: bool = False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -316,12 +318,12 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     traj = out.trajectory if planner_timed else timing(out.blend)
     if not planner_timed and not out.blend and on_polyline(traj.positions, path):
         if known is None and certified:  # nothing left to check: the exact clearance when it is read
-            return _Timed(traj, _DeferredClearance(checker, path, robot.gripper_opening)), None
+            return _Timed(traj, _DeferredClearance(checker, path, robot.gripper_opening), True), None
         path_check = known if known is not None else checker.check_paths([path], exact=True,
                                                                           exact_below=EXACT_BELOW)
         if not path_check.valid[0]:
             return None, "the path failed validation at the checker's resolution"
-        return _Timed(traj, float(path_check.clearance[0])), None
+        return _Timed(traj, float(path_check.clearance[0]), True), None
     check = checker.check_paths([traj.positions] if known is not None else [path, traj.positions], exact=True,
                                 exact_below=EXACT_BELOW)
     path_check = known if known is not None else check
@@ -331,10 +333,9 @@ def _timed_and_validated(robot, checker: CollisionChecker, out: PlannerOutput, p
     if not samples_ok and not planner_timed and out.blend:  # rest-to-rest on the validated polyline
         traj = timing(False)
         if on_polyline(traj.positions, path):
-            samples_ok, samples_clearance = True, float(path_check.clearance[0])
-        else:
-            check = checker.check_paths([traj.positions], exact=True, exact_below=EXACT_BELOW)
-            samples_ok, samples_clearance = bool(check.valid[0]), float(check.clearance[0])
+            return _Timed(traj, float(path_check.clearance[0]), True), None
+        check = checker.check_paths([traj.positions], exact=True, exact_below=EXACT_BELOW)
+        samples_ok, samples_clearance = bool(check.valid[0]), float(check.clearance[0])
     if not samples_ok:
         return None, "the timed trajectory failed validation at the checker's resolution"
     return _Timed(traj, min(float(path_check.clearance[0]), samples_clearance)), None
@@ -349,7 +350,11 @@ def on_polyline(samples: np.ndarray, path: np.ndarray, tol: float = ON_PATH_TOL)
 
     Each sample is first measured against its nearest segment in the Euclidean norm (projections from one
     matrix product); if that segment is within `tol` in the max norm for every sample the answer is True, else
-    every segment is measured in the max norm (`_on_polyline_exact`)."""
+    every segment is measured in the max norm (`_on_polyline_exact`). Samples that move along the path in order
+    (a rest-to-rest timing's) are first tested against the segment their travelled distance falls on
+    (`_on_polyline_in_order`, linear in the samples): a pass there is an answer, a failure is not."""
+    if _on_polyline_in_order(samples, path, tol):
+        return True
     a, d = path[:-1], np.diff(path, axis=0)  # [S, dof] segment starts and directions
     dd = np.maximum(np.einsum("sd,sd->s", d, d), 1e-300)
     xd = samples @ d.T - np.einsum("sd,sd->s", a, d)  # [T, S] (x - a_s) . d_s
@@ -359,6 +364,28 @@ def on_polyline(samples: np.ndarray, path: np.ndarray, tol: float = ON_PATH_TOL)
     rows = np.arange(len(samples))
     gap = np.abs(samples - (a[nearest] + u[rows, nearest, None] * d[nearest])).max(axis=1)
     return bool(gap.max() <= tol) or _on_polyline_exact(samples, path, tol)
+
+
+def _on_polyline_in_order(samples: np.ndarray, path: np.ndarray, tol: float) -> bool:
+    """Whether every sample lies within `tol` [rad] (max norm) of the segment of `path` that its distance
+    travelled from samples[0] (the sum of the Euclidean steps between samples) falls on, or of either segment
+    beside that one. True means on the polyline; False only that the samples do not follow it in order (a test
+    of O(T dof) work: one candidate segment per sample instead of every segment)."""
+    a, d = path[:-1], np.diff(path, axis=0)
+    if len(samples) < 1 or len(d) < 1:
+        return False
+    corners = np.concatenate([[0.0], np.cumsum(np.linalg.norm(d, axis=1))])  # [S + 1] arc length at waypoints
+    travelled = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(samples, axis=0), axis=1))])
+    seg = np.clip(np.searchsorted(corners, travelled, side="right") - 1, 0, len(d) - 1)
+    dd = np.maximum(np.einsum("sd,sd->s", d, d), 1e-300)
+    gap = np.full(len(samples), np.inf)
+    for k in (seg, np.maximum(seg - 1, 0), np.minimum(seg + 1, len(d) - 1)):
+        x = samples - a[k]
+        u = np.clip(np.einsum("td,td->t", x, d[k]) / dd[k], 0.0, 1.0)
+        gap = np.minimum(gap, np.abs(x - u[:, None] * d[k]).max(axis=1))
+        if gap.max() <= tol:
+            return True
+    return False
 
 
 def _on_polyline_exact(samples: np.ndarray, path: np.ndarray, tol: float) -> bool:
@@ -405,6 +432,31 @@ def _concat(a: TrajectoryStep, b: TrajectoryStep) -> TrajectoryStep:
     return TrajectoryStep(b.label, b.dt, np.concatenate([a.positions, b.positions[1:]]),
                           np.concatenate([a.velocities, b.velocities[1:]]),
                           np.concatenate([a.accelerations, b.accelerations[1:]]))
+
+
+POLYLINE_TCP_STEP = 0.05  # [rad] largest joint step of polyline_tcp_length's fine chords
+
+
+def polyline_tcp_length(robot, path: np.ndarray, max_step: float = POLYLINE_TCP_STEP) -> float:
+    """Distance [m] the TCP travels along the straight joint-space segments of `path` [M, dof] (the motion of a
+    rest-to-rest timing, which stays on them): each segment cut into an even number n of equal pieces of at
+    most `max_step` [rad] in every joint, and the chord sums L_h of the pieces and L_2h of piece pairs
+    extrapolated to (4 L_h - L_2h) / 3 (Richardson: a chord sum of a smooth curve falls short of its arc by
+    c h^2 + O(h^4); each segment's TCP curve is smooth, its corners lie at the waypoints, which the even counts
+    keep at even sample indices, so no chord of either sum crosses one). Host kinematics
+    (host_kinematics.tcp_positions) of about |path| / max_step configurations: a fifth of tcp_length's at its
+    step, and closer to the arc (about 1e-6 m against 1e-5 m to 1e-4 m over a few metres)."""
+    if len(path) < 2:
+        return 0.0
+    d = np.diff(path, axis=0)
+    n = 2 * np.maximum(1, np.ceil(np.abs(d).max(axis=1) / (2.0 * max_step))).astype(int)  # pieces per segment
+    seg = np.repeat(np.arange(len(n)), n)
+    t = np.arange(len(seg)) - np.repeat(np.cumsum(n) - n, n)  # piece index within its segment
+    q = np.concatenate([path[seg] + (t / n[seg])[:, None] * d[seg], path[-1:]])
+    p = tcp_positions(robot, q)
+    fine = np.linalg.norm(np.diff(p, axis=0), axis=1).sum()
+    coarse = np.linalg.norm(np.diff(p[::2], axis=0), axis=1).sum()
+    return float((4.0 * fine - coarse) / 3.0)
 
 
 TCP_LENGTH_STEP = 0.01  # [rad] largest joint step between the samples tcp_length measures chords between
