@@ -42,7 +42,7 @@ from __future__ import annotations
 import warp as wp
 
 from .collision import HeldObject, Primitives, RobotSpheres
-from .kinematics import LinkTree, fk_link_tree
+from .kinematics import JOINT_REVOLUTE, LinkTree, fk_link_tree
 from .validity import clearance_terms
 
 
@@ -54,8 +54,11 @@ class CheckModel:
     check_configurations_kernel takes them (the checker's own structs); lipschitz [dof] [m/rad];
     term_bounds [T, dof] [m/rad]: per term (L links vs the world, K self-collision pairs, the held object vs
     the world, V held-object-vs-link pairs) the Lipschitz bound of its clearance per joint; kappa_scale
-    [1, T]: 1 / kappa of each term; edge_scale [rows, T]: scratch, 1 / each term's motion per unit t along
-    the edge a row checks; threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter
+    [1, T]: 1 / kappa of each term; centre_bounds [L, dof] [m/rad]: the largest distance of link l's
+    bounding-sphere centre from joint j's axis over all configurations (1 for a prismatic joint, 0 for joints
+    that do not move l); edge_scale [rows, T]: scratch, 1 / each term's motion per unit t along the edge a
+    row checks; edge_world [rows, L]: scratch, per link its edge's constant rate and growth (module
+    docstring, "Link rates"); threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter
     per scratch row that certified_radius increments (one row per thread)."""
 
     tree: LinkTree
@@ -66,7 +69,9 @@ class CheckModel:
     lipschitz: wp.array(dtype=float)
     term_bounds: wp.array2d(dtype=float)
     kappa_scale: wp.array2d(dtype=float)
+    centre_bounds: wp.array2d(dtype=float)
     edge_scale: wp.array2d(dtype=float)
+    edge_world: wp.array2d(dtype=wp.vec2)
     threshold: float
     cap: float
     resolution: float
@@ -97,6 +102,69 @@ def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.arra
     return certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
 
 
+@wp.func
+def _link_edge_terms(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, l: int):
+    """Edge constants of link l's world term (module docstring, "Link rates"): (the walk's rate Lambda_l =
+    sum_j term_bounds[l, j] |dq_j|, the growth beta_l = sum_x |dq_x| sum_{y below x} centre_bounds[l, y]
+    |dq_y| over l's actuated ancestors x, y) for the edge nodes[ra] -> nodes[rb]."""
+    rate = float(0.0)
+    for j in range(nodes.shape[1]):
+        rate += m.term_bounds[l, j] * wp.abs(nodes[rb, j] - nodes[ra, j])
+    beta = float(0.0)
+    below = float(0.0)  # sum over the ancestors visited so far (below x) of centre_bounds |dq|
+    x = l
+    while x >= 0:
+        col = m.tree.q_index[x]
+        if col >= 0:
+            dq = wp.abs(nodes[rb, col] - nodes[ra, col])
+            beta += dq * below
+            below += m.centre_bounds[l, col] * dq
+        x = m.tree.parent[x]
+    return wp.vec2(rate, beta)
+
+
+@wp.func
+def _link_rate_here(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, i: int,
+                    link_pose: wp.array2d(dtype=wp.transform), l: int):
+    """alpha_l [m per unit t]: how fast link l's bounding sphere moves along the edge at the configuration whose
+    link poses are link_pose[i] (sum over l's actuated ancestors x of |dq_x| times the distance of the bound's
+    centre from x's axis plus the bound's radius; |dq_x| for a prismatic x)."""
+    centre = wp.transform_point(link_pose[i, l], m.spheres.bound_local[l])
+    radius = m.spheres.bound_radius[l]
+    alpha = float(0.0)
+    x = l
+    while x >= 0:
+        col = m.tree.q_index[x]
+        if col >= 0:
+            dq = wp.abs(nodes[rb, col] - nodes[ra, col])
+            if m.tree.joint_type[x] == JOINT_REVOLUTE:
+                pose = link_pose[i, x]
+                axis = wp.quat_rotate(wp.transform_get_rotation(pose), m.tree.joint_axis[x])
+                alpha += dq * (wp.length(wp.cross(centre - wp.transform_get_translation(pose), axis)) + radius)
+            else:
+                alpha += dq
+        x = m.tree.parent[x]
+    return alpha
+
+
+@wp.func
+def edge_sample_radius(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int,
+                       q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
+                       level: float):
+    """certified_radius [in units of t] of the edge configuration in q[i], looked for up to `level`, with each
+    link's world-term rate the smaller of the edge constant and the configuration's own (module docstring,
+    "Link rates"); the other terms' scales are m.edge_scale[i] as edge_free set them."""
+    m.evaluations[i] = m.evaluations[i] + 1
+    fk_link_tree(q, i, m.tree, link_pose)
+    for l in range(m.spheres.link_count.shape[0]):
+        if m.spheres.link_count[l] > 0:
+            k = m.edge_world[i, l]
+            rate = wp.min(k[0], _link_rate_here(m, nodes, ra, rb, i, link_pose, l) + 0.5 * level * k[1])
+            m.edge_scale[i, l] = 1.0 / wp.max(rate, 1.0e-9)
+    return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold,
+                           m.edge_scale, i, link_pose)
+
+
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
 _Stack = wp.types.vector(length=STACK, dtype=float)
 
@@ -116,11 +184,15 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
     if lam <= 0.0:
         return True
     h = 1.0 / wp.max(1.0, wp.ceil(wp.max(widest / m.angular_resolution, lam / m.resolution) - 1.0e-9))
+    n_links = m.spheres.link_count.shape[0]
     for term in range(m.term_bounds.shape[0]):  # each term's motion per unit t along this edge [m]
-        rate = float(0.0)
-        for j in range(q.shape[1]):
-            rate += m.term_bounds[term, j] * wp.abs(nodes[rb, j] - nodes[ra, j])
-        m.edge_scale[i, term] = 1.0 / wp.max(rate, 1.0e-9)
+        if term < n_links:
+            m.edge_world[i, term] = _link_edge_terms(m, nodes, ra, rb, term)
+        else:
+            rate = float(0.0)
+            for j in range(q.shape[1]):
+                rate += m.term_bounds[term, j] * wp.abs(nodes[rb, j] - nodes[ra, j])
+            m.edge_scale[i, term] = 1.0 / wp.max(rate, 1.0e-9)
     level = m.cap / lam
     s_ta = _Stack()
     s_ra = _Stack()
@@ -147,7 +219,7 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
                 need = level
             for j in range(q.shape[1]):
                 q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
-            r = certified_radius(m, q, i, link_pose, m.edge_scale, i, wp.min(level, need))  # in units of t
+            r = edge_sample_radius(m, nodes, ra, rb, q, i, link_pose, wp.min(level, need))  # in units of t
             if r <= 0.0:
                 return False
             s_ta[top] = t  # [t, tb] stays below [ta, t] on the stack
@@ -196,12 +268,14 @@ def edge_free_kernel(
 
 
 def scratch(model: CheckModel, rows: int) -> None:
-    """Gives `model` evaluation counters and edge-scale scratch rows for `rows` threads (new ones if its own are
-    fewer)."""
-    if model.evaluations is None or model.evaluations.shape[0] < rows:
+    """Gives `model` evaluation counters and edge scratch rows for `rows` threads (new ones if its own are fewer
+    or sized for another term count)."""
+    terms = model.term_bounds.shape[0]
+    if model.evaluations is None or model.evaluations.shape[0] < rows or model.edge_scale.shape[1] != terms:
         device = model.lipschitz.device
         model.evaluations = wp.zeros(rows, dtype=int, device=device)
-        model.edge_scale = wp.zeros((rows, model.term_bounds.shape[0]), dtype=float, device=device)
+        model.edge_scale = wp.zeros((rows, terms), dtype=float, device=device)
+        model.edge_world = wp.zeros((rows, model.spheres.link_count.shape[0]), dtype=wp.vec2, device=device)
 
 
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:

@@ -25,8 +25,9 @@ def test_tables_match_the_spheres_file(robot):
         assert (m.sphere_link[run] == li).all()
         np.testing.assert_array_equal(np.column_stack([m.sphere_local[run], m.sphere_radius[run]]), spheres)
     assert m.sphere_count == sum(len(s) for s in doc["links"].values())
+    never = {frozenset(p) for p in doc["self_collision_never_pairs"]["pairs"]}  # proven apart (test_self_pairs)
     want = {tuple(sorted((robot.link_names.index(a), robot.link_names.index(b))))
-            for a, b in doc["self_collision_link_pairs"]}
+            for a, b in doc["self_collision_link_pairs"] if frozenset((a, b)) not in never}
     assert {tuple(p) for p in m.self_link_pairs} == want
     got = {tuple(sorted(m.sphere_link[p])) for p in m.self_sphere_pairs}
     assert got == want and len(m.self_sphere_pairs) == sum(

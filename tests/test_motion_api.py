@@ -25,6 +25,7 @@ from tiptop_warp.planning.motion import (
     register_planner,
     registry,
 )
+from tiptop_warp.planning.motion.api import EXACT_BELOW
 from tiptop_warp.planning.motion.reference import reference_clearance
 from tiptop_warp.planning.world import Box, PlanningWorld, Sphere
 
@@ -199,8 +200,9 @@ def test_plan_motion_device_passes_and_figures(robot_cpu, pair, monkeypatch):
     checker = CollisionChecker(robot_cpu, free)
     res = plan_motion(robot_cpu, free, *pair, planner="direct", checker=checker)
     assert res.stats["launches"] == 2  # endpoints, the path (exact: it is final); the rest-to-rest samples lie on it
-    final = checker.check_paths([res.path, res.trajectory.positions], exact=True)
-    assert res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-6)  # (float32, as above)
+    final = checker.check_paths([res.path, res.trajectory.positions], exact=True, exact_below=EXACT_BELOW)
+    # (float32, as above; exact below margin + EXACT_BELOW, reported as that above: the TCP stays 11.6 cm clear)
+    assert res.min_clearance == pytest.approx(final.clearance.min(), abs=1e-6)
 
 
 def test_certified_paths_are_not_checked_again_unless_dense(robot_cpu, pair, monkeypatch):

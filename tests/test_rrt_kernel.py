@@ -12,6 +12,7 @@ from conftest import random_configurations
 
 from tiptop_warp.errors import NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify
+from tiptop_warp.kernels import kinematics as kin
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion import CollisionChecker, plan_motion
 from tiptop_warp.planning.motion.problem import MotionProblem, path_length
@@ -114,6 +115,49 @@ def test_certified_edges_agree_with_the_checker(robot):
     k = np.flatnonzero(free)[:60]
     dense = (qa[k, None] + t * (qb[k, None] - qa[k, None])).reshape(-1, robot.dof)
     assert reference_clearance(robot, world, dense, rigid_with_tcp=rigid(robot)).min() > 0.002 - 2e-4
+
+
+@wp.kernel(enable_backward=False)
+def _link_rates_kernel(m: certify.CheckModel, nodes: wp.array2d(dtype=float), t: wp.array(dtype=float),
+                       q: wp.array2d(dtype=float), link_pose: wp.array2d(dtype=wp.transform),
+                       out: wp.array2d(dtype=wp.vec3)):
+    e = wp.tid()  # edge nodes[2 e] -> nodes[2 e + 1] at t[e]: per link (alpha, beta, the walk's rate)
+    for j in range(nodes.shape[1]):
+        q[e, j] = nodes[2 * e, j] + t[e] * (nodes[2 * e + 1, j] - nodes[2 * e, j])
+    kin.fk_link_tree(q, e, m.tree, link_pose)
+    for l in range(out.shape[1]):
+        k = certify._link_edge_terms(m, nodes, 2 * e, 2 * e + 1, l)
+        out[e, l] = wp.vec3(certify._link_rate_here(m, nodes, 2 * e, 2 * e + 1, e, link_pose, l), k[1], k[0])
+
+
+def test_link_rates_bound_how_far_each_links_spheres_move(robot_cpu):
+    """The configuration's own link rate (kernels/certify.py, "Link rates"): along random edges, every sphere
+    centre of link l moves between t and t +- s by at most s alpha_l(t) + s^2 beta_l / 2 (positions from the
+    sphere kernel at both ends of the move); and alpha_l is well below the walk's constant rate, the point of it."""
+    robot = robot_cpu
+    checker = CollisionChecker(robot, PlanningWorld())
+    model = check_model(checker)
+    rng = np.random.default_rng(5)
+    qa = random_configurations(robot, 200, seed=6)
+    qb = np.clip(qa + rng.normal(0.0, 0.6, qa.shape), robot.joint_limits.lower, robot.joint_limits.upper)
+    t = rng.uniform(0.0, 1.0, len(qa))
+    nodes = np.stack([qa, qb], 1).reshape(-1, robot.dof)
+    n_links = len(robot.link_names)
+    out = wp.zeros((len(qa), n_links), dtype=wp.vec3)
+    wp.launch(_link_rates_kernel, dim=len(qa), inputs=[model, wp.array(nodes.astype(np.float32), dtype=float),
+              wp.array(t.astype(np.float32), dtype=float), wp.zeros((len(qa), robot.dof), dtype=float),
+              wp.zeros((len(qa), n_links), dtype=wp.transform), out])
+    rates = out.numpy()
+    link = robot.collision.sphere_link
+    at = robot.spheres(qa + t[:, None] * (qb - qa), check_limits=False)[..., :3]
+    for s in (-0.2, -0.05, 0.02, 0.1, 0.3):
+        t2 = np.clip(t + s, 0.0, 1.0)
+        moved = np.linalg.norm(robot.spheres(qa + t2[:, None] * (qb - qa), check_limits=False)[..., :3] - at, axis=-1)
+        ds = np.abs(t2 - t)[:, None]
+        bound = ds * rates[:, link, 0] + 0.5 * ds**2 * rates[:, link, 1]
+        assert (moved <= bound + 1e-5).all(), s
+    has = robot.collision.link_sphere_count > 0
+    assert (rates[:, has, 0] < 0.8 * rates[:, has, 2]).mean() > 0.5
 
 
 @pytest.mark.parametrize("name", ["shelf/0001", "cage/0001"])

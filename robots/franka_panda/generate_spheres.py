@@ -28,7 +28,9 @@ samples need. Centres and radii are rounded to 0.1 mm (radii upwards) and the bo
 
 The file also lists the link pairs self-collision checking uses: pairs of sphere-carrying links that are not
 adjacent in the kinematic tree (fixed joints collapsed), not disabled in the SRDF with reason "Adjacent" or
-"Default", and not already overlapping at the SRDF "default" configuration with the fingers fully open.
+"Default", and not already overlapping at the SRDF "default" configuration with the fingers fully open; and,
+among those, the pairs proven to stay more than 1 cm apart everywhere inside the joint limits and gripper range
+(self_collision_never_pairs, tiptop_warp/robot/self_pairs.py), which the collision model leaves out.
 """
 
 from __future__ import annotations
@@ -578,11 +580,26 @@ def dumps(doc: dict) -> str:
     return re.sub(r"\[\s+([^\[\]{}]*?)\s+\]", lambda m: "[" + " ".join(m.group(1).split()) + "]", text) + "\n"
 
 
+def record_never_pairs(doc: dict, log=print) -> None:
+    """Adds the candidate pairs proven never to come within 1 cm (tiptop_warp.robot.self_pairs) to the written
+    file as "self_collision_never_pairs": the robot is loaded from the file just written, so the proof runs on
+    these spheres."""
+    from tiptop_warp.robot import load_robot  # noqa: PLC0415
+    from tiptop_warp.robot.self_pairs import never_pairs  # noqa: PLC0415
+
+    log("self-collision pairs that cannot come within 1 cm (proof over the joint limits and gripper range):")
+    doc["self_collision_never_pairs"] = never_pairs(load_robot("franka_panda", device="cpu"),
+                                                    doc["self_collision_link_pairs"], log=log)
+    with open(OUTPUT, "w") as f:
+        f.write(dumps(doc))
+
+
 def main() -> int:
     t0 = time.perf_counter()
     doc, errors = generate()
     with open(OUTPUT, "w") as f:
         f.write(dumps(doc))
+    record_never_pairs(doc)
     print(f"wrote {OUTPUT} in {time.perf_counter() - t0:.1f} s")
     if errors:
         print("REQUIREMENTS VIOLATED:\n  " + "\n  ".join(errors))

@@ -2,7 +2,8 @@
 
 `CollisionModel` holds what every kernel needs of the robot's geometry alone: the link spheres (sorted by
 link, so each link's spheres are one contiguous run), each link's bounding sphere, the self-collision link
-pairs and sphere pairs, the links rigid with the TCP (a held object is not checked against them), the links a
+pairs (the candidates of spheres.json less the pairs proven never to come within 1 cm: robot/self_pairs.py)
+and sphere pairs, the links rigid with the TCP (a held object is not checked against them), the links a
 held object is checked against, and the per-link reach, ancestor matrix and joint offsets of the Lipschitz
 walk (`lipschitz`). The device side is `spheres` (a kernels.collision.RobotSpheres struct) and the plain
 arrays beside it; `Robot.arrays` (kinematics, IK) holds the same device arrays, not copies.
@@ -68,7 +69,9 @@ def read_spheres_file(path: str, link_index) -> tuple[np.ndarray, np.ndarray, np
         path: the file; link_index: maps a link name to its index (KinematicTree.link_index).
 
     Returns:
-        (link [S] int32, local [S, 3] [m], radius [S] [m], self-collision link pairs [(a, b)] as indices).
+        (link [S] int32, local [S, 3] [m], radius [S] [m], self-collision link pairs [(a, b)] as indices): the
+        candidate pairs (self_collision_link_pairs) less those proven never to come within the file's
+        self_collision_never_pairs clearance (tiptop_warp/robot/self_pairs.py).
     """
     try:
         with open(path) as f:
@@ -82,7 +85,9 @@ def read_spheres_file(path: str, link_index) -> tuple[np.ndarray, np.ndarray, np
             links.append(li)
             local.append((x, y, z))
             radius.append(r)
-    pairs = [(link_index(a), link_index(b)) for a, b in data.get("self_collision_link_pairs", [])]
+    never = {frozenset(p) for p in data.get("self_collision_never_pairs", {}).get("pairs", [])}
+    pairs = [(link_index(a), link_index(b)) for a, b in data.get("self_collision_link_pairs", [])
+             if frozenset((a, b)) not in never]
     return np.asarray(links, np.int32), np.asarray(local, np.float64).reshape(-1, 3), np.asarray(radius), pairs
 
 

@@ -370,19 +370,22 @@ def _on_polyline_in_order(samples: np.ndarray, path: np.ndarray, tol: float) -> 
     """Whether every sample lies within `tol` [rad] (max norm) of the segment of `path` that its distance
     travelled from samples[0] (the sum of the Euclidean steps between samples) falls on, or of either segment
     beside that one. True means on the polyline; False only that the samples do not follow it in order (a test
-    of O(T dof) work: one candidate segment per sample instead of every segment)."""
-    a, d = path[:-1], np.diff(path, axis=0)
+    of O(T dof) work: one candidate segment per sample instead of every segment). Joints run along the rows
+    ([dof, T] arrays): NumPy reduces across 7 long rows far faster than along 7-wide ones."""
+    d = np.diff(path, axis=0)
     if len(samples) < 1 or len(d) < 1:
         return False
-    corners = np.concatenate([[0.0], np.cumsum(np.linalg.norm(d, axis=1))])  # [S + 1] arc length at waypoints
-    travelled = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(samples, axis=0), axis=1))])
+    x = np.ascontiguousarray(samples.T)
+    step = np.diff(x, axis=1)
+    travelled = np.concatenate([[0.0], np.cumsum(np.sqrt((step * step).sum(axis=0)))])
+    corners = np.concatenate([[0.0], np.cumsum(np.sqrt((d * d).sum(axis=1)))])  # arc length at the waypoints
     seg = np.clip(np.searchsorted(corners, travelled, side="right") - 1, 0, len(d) - 1)
-    dd = np.maximum(np.einsum("sd,sd->s", d, d), 1e-300)
+    dd, a, d = np.maximum((d * d).sum(axis=1), 1e-300), path[:-1].T, d.T
     gap = np.full(len(samples), np.inf)
-    for k in (seg, np.maximum(seg - 1, 0), np.minimum(seg + 1, len(d) - 1)):
-        x = samples - a[k]
-        u = np.clip(np.einsum("td,td->t", x, d[k]) / dd[k], 0.0, 1.0)
-        gap = np.minimum(gap, np.abs(x - u[:, None] * d[k]).max(axis=1))
+    for k in (seg, np.maximum(seg - 1, 0), np.minimum(seg + 1, d.shape[1] - 1)):
+        r = x - a[:, k]
+        u = np.clip((r * d[:, k]).sum(axis=0) / dd[k], 0.0, 1.0)
+        gap = np.minimum(gap, np.abs(r - u * d[:, k]).max(axis=0))
         if gap.max() <= tol:
             return True
     return False

@@ -38,6 +38,7 @@ from tiptop_warp.errors import InputError, NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
+from tiptop_warp.robot.urdf import JOINT_REVOLUTE
 
 RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "certify", "local", "sigma")
 RANGE = 0.6  # [rad]
@@ -51,7 +52,7 @@ _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(p
 _LIMITS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> (limits, (lower, upper) arrays)
 _SCRATCH: dict = {}  # (device, dof, links) -> the shortcut kernel's arrays
 MODEL_CACHE = 4
-_MODELS: collections.OrderedDict = collections.OrderedDict()  # id(checker.held) -> (held, CheckModel)
+_MODELS: collections.OrderedDict = collections.OrderedDict()  # id(robot tables) -> [tables, CheckModel, structs set]
 _BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
 _ARRAYS: dict = {}  # the same key and the Lipschitz bound -> (model, (lipschitz, term_bounds, kappa_scale) arrays)
 
@@ -59,17 +60,26 @@ _ARRAYS: dict = {}  # the same key and the Lipschitz bound -> (model, (lipschitz
 def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
     """The CheckModel of a CollisionChecker: its kernel structs (robot tables, held object, self-collision
     pairs, world), Lipschitz bounds, margin (collision at clearance <= margin) and resolution; certified radii
-    capped at `cap` [m]; zeroed evaluation counters and scratch for `rows` threads. Built once per checker and
-    its `with_margin` copies (they share the held-object struct; building takes milliseconds, most of a short
-    search) and cached for the last MODEL_CACHE checkers."""
-    held = checker.held
-    hit = _MODELS.get(id(held))
-    if hit is None or hit[0] is not held:
-        hit = _MODELS[id(held)] = (held, _build_model(checker))
+    capped at `cap` [m]; zeroed evaluation counters and scratch for `rows` threads. One model per robot, its
+    robot tables set once and the checker's structs set again only when they change (a new world or held
+    object: setting the structs had been 0.15 ms a query, most of a short search), so a model is valid until
+    the next call (on the same thread)."""
+    tables = checker.tables
+    hit = _MODELS.get(id(tables))
+    if hit is None or hit[0] is not tables:
+        m = certify.CheckModel()
+        m.tree, m.spheres, m.evaluations = tables.tree, tables.spheres, None
+        hit = _MODELS[id(tables)] = [tables, m, None, None, None]  # tables, model, held, world, pairs set
         while len(_MODELS) > MODEL_CACHE:
             _MODELS.popitem(last=False)
-    _MODELS.move_to_end(id(held))
+    _MODELS.move_to_end(id(tables))
     m = hit[1]
+    for slot, name, value in ((2, "held", checker.held), (3, "world", checker.primitives),
+                              (4, "self_link_pairs", checker.self_link_pairs)):
+        if hit[slot] is not value:
+            setattr(m, name, value)
+            hit[slot] = value
+    m.lipschitz, m.term_bounds, m.kappa_scale, m.centre_bounds = _bound_arrays(checker)
     m.threshold, m.cap = float(checker.margin), float(cap)
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
     certify.scratch(m, rows)
@@ -77,18 +87,9 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
     return m
 
 
-def _build_model(checker) -> certify.CheckModel:
-    m = certify.CheckModel()
-    m.tree, m.spheres = checker.tables.tree, checker.tables.spheres
-    m.self_link_pairs, m.held, m.world = checker.self_link_pairs, checker.held, checker.primitives
-    m.lipschitz, m.term_bounds, m.kappa_scale = _bound_arrays(checker)
-    m.evaluations = None
-    return m
-
-
-def _bound_arrays(checker) -> tuple[wp.array, wp.array, wp.array]:
-    """The device arrays of CheckModel.lipschitz, term_bounds and kappa_scale, uploaded once per collision
-    model, gripper opening, held-object reach, pair lists and Lipschitz bound (a new checker of another
+def _bound_arrays(checker) -> tuple[wp.array, wp.array, wp.array, wp.array]:
+    """The device arrays of CheckModel.lipschitz, term_bounds, kappa_scale and centre_bounds, uploaded once per
+    collision model, gripper opening, held-object reach, pair lists and Lipschitz bound (a new checker of another
     world reuses them: uploading them took most of building a model)."""
     key = (*_bounds_key(checker), tuple(np.asarray(checker.lipschitz, np.float64)))
     hit = _ARRAYS.get(key)
@@ -100,7 +101,8 @@ def _bound_arrays(checker) -> tuple[wp.array, wp.array, wp.array]:
         hit = _ARRAYS[key] = (checker.tables.model, (
             wp.array(lipschitz.astype(np.float32), dtype=float, device=device),
             wp.array(bounds.astype(np.float32), dtype=float, device=device),
-            wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float, device=device)))
+            wp.array((1.0 / np.maximum(kappa, 1e-3))[None].astype(np.float32), dtype=float, device=device),
+            wp.array(centre_bounds(checker).astype(np.float32), dtype=float, device=device)))
         while len(_ARRAYS) > 4 * MODEL_CACHE:
             _ARRAYS.pop(next(iter(_ARRAYS)))
     return hit[1]
@@ -164,6 +166,23 @@ def term_bounds(checker) -> np.ndarray:
     rows.append(bounds(tcp, held_reach))
     rows += [pair(tcp, held_reach, int(l), c.reach[l]) for l in vs_links]
     return np.array(rows)
+
+
+def centre_bounds(checker) -> np.ndarray:
+    """CheckModel.centre_bounds [L, dof] [m/rad]: for each link l and joint column j, the largest distance of
+    l's bounding-sphere centre from joint j's axis over all configurations, for the actuated joints above l
+    (the chain of joint offsets from j's frame down to l's frame plus the centre's distance from l's origin,
+    at the current finger travel), 1 for a prismatic joint (it moves every point of l by its own travel), 0
+    for the joints that do not move l."""
+    r, c = checker.robot, checker.tables.model
+    depth = c.ancestors @ (c.joint_offset + np.abs(r.joint_fixed_values()))
+    revolute = np.asarray(r.tree.joint_type) == JOINT_REVOLUTE
+    out = np.zeros((c.link_count, r.dof))
+    for l in range(c.link_count):
+        for x in np.flatnonzero(c.ancestors[l] & (c.q_index >= 0)):
+            reach = np.linalg.norm(c.link_bound_centre[l]) + depth[l] - depth[x]
+            out[l, c.q_index[x]] = reach if revolute[x] else 1.0
+    return out
 
 
 def _state(robot, pairs: int, capacity: int) -> rrt_connect.RRTConnectState:
