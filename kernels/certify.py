@@ -35,6 +35,18 @@ up to that plus one step 1 / n (terms farther away are not opened; the step keep
 leaving an uncovered sliver, which split without end): far from everything an edge costs a few configurations, near
 obstacles it is sampled at least as finely as CollisionChecker samples it, and a collision in the middle of an
 edge is found by its first configuration.
+
+Link rates. Along an edge the walk's rate of link l's world term is a constant, Lambda_l = sum_j L_lj |dq_j|, with
+L_lj the chain length from joint j down to l plus l's reach: the farthest link l could be from joint j's axis.
+At a sample the actual distances are known: every point of l's bounding sphere (centre c, radius R) moves at
+t at most alpha_l = sum_x |dq_x| (dist(c, axis_x) + R) over l's actuated ancestors x (|dq_x| for a prismatic
+x). Farther along the edge the distances grow by at most beta_l per unit t, beta_l = sum_x |dq_x| sum_{y below
+x} Lc_ly |dq_y| (Lc_ly = centre_bounds: the largest distance of c from y's axis; joint x itself and the joints
+above it do not change c's distance from x's axis), so over s <= level the link moves at most
+s (alpha_l + beta_l level / 2). The rate used is the smaller of that and Lambda_l (both bound the motion):
+about 0.5-0.9 of Lambda_l for the hand, fingers and wrist links of a Panda, so edges near obstacles need fewer
+samples (20 % fewer evaluations on the published problem set). Self-collision and held-object terms keep
+their walk rates.
 """
 
 from __future__ import annotations

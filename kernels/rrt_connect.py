@@ -163,7 +163,7 @@ def rrt_connect_kernel(
     rng[p] = state
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(eq=False)  # identity: recorded launches are cached per state
 class RRTConnectState:
     """Device arrays of a search of `pairs` tree pairs with `capacity` nodes per tree (`rrt_connect_kernel`)."""
 
@@ -180,6 +180,7 @@ class RRTConnectState:
     q: wp.array
     link_pose: wp.array
     ends: wp.array = None  # [2, dof] start and goal of the current search (reset)
+    reset_cmd: object = None  # reset_kernel's recorded launch over these arrays
 
     @classmethod
     def allocate(cls, *, pairs: int, capacity: int, dof: int, links: int, device) -> RRTConnectState:
@@ -193,29 +194,40 @@ class RRTConnectState:
 
 
 @wp.kernel(enable_backward=False)
-def set_roots_kernel(
+def reset_kernel(
     # In:
     ends: wp.array2d(dtype=float),                 # [2, dof] start, goal [rad]
     capacity: int,
     # Out:
     nodes: wp.array2d(dtype=float),                # [pairs * 2 * capacity, dof]
+    count: wp.array2d(dtype=int),                  # [pairs, 2]
+    iteration: wp.array(dtype=int),                # [pairs]
+    status: wp.array2d(dtype=int),                 # [pairs, 3]
+    found: wp.array(dtype=int),                    # [1]
 ):
-    p, t, j = wp.tid()
-    nodes[(2 * p + t) * capacity, j] = ends[t, j]
+    p, t = wp.tid()  # pair p, tree t: its root, node count and (once per pair) the pair's counters
+    for j in range(nodes.shape[1]):
+        nodes[(2 * p + t) * capacity, j] = ends[t, j]
+    count[p, t] = 1
+    if t == 0:
+        iteration[p] = 0
+        for k in range(3):
+            status[p, k] = 0
+        if p == 0:
+            found[0] = NO_PAIR
 
 
 def reset(state: RRTConnectState, q_start: np.ndarray, q_goal: np.ndarray) -> None:
-    """Trees of one root each (start, goal) in every pair, nothing searched yet."""
+    """Trees of one root each (start, goal) in every pair, nothing searched yet (one upload and one launch,
+    recorded once per state)."""
     dof = len(q_start)
     if state.ends is None:
         state.ends = wp.empty((2, dof), dtype=float, device=state.nodes.device)
+        state.reset_cmd = wp.launch(reset_kernel, dim=(state.pairs, 2), device=state.nodes.device, record_cmd=True,
+                                    inputs=[state.ends, state.capacity],
+                                    outputs=[state.nodes, state.count, state.iteration, state.status, state.found])
     state.ends.assign(np.stack([q_start, q_goal]).astype(np.float32))
-    wp.launch(set_roots_kernel, dim=(state.pairs, 2, dof), device=state.nodes.device,
-              inputs=[state.ends, state.capacity], outputs=[state.nodes])
-    state.count.fill_(1)
-    state.iteration.zero_()
-    state.status.zero_()
-    state.found.fill_(int(NO_PAIR))
+    state.reset_cmd.launch()
 
 
 def run(state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int, step: float,
@@ -239,6 +251,14 @@ class RecordedSearch:
                              outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration,
                                       state.rng, state.status, state.found, state.q, state.link_pose])
         self.index = [a.label for a in rrt_connect_kernel.adj.args].index("iterations")
+
+    def configure(self, model: CheckModel, *, seed: int, step: float, local: float, sigma: float) -> None:
+        """Points the recorded launch at `model` (its current field values) and these search settings: a
+        search reuses the launch of an earlier one over the same state (recording packs every argument)."""
+        labels = [a.label for a in rrt_connect_kernel.adj.args]
+        for name, value in (("m", model), ("seed", int(seed) & 0x7FFFFFFF), ("step", float(step)),
+                            ("local", float(local)), ("sigma", float(sigma))):
+            self.cmd.set_param_at_index(labels.index(name), value)
 
     def __call__(self, iterations: int) -> None:
         if int(iterations) != self.iterations:

@@ -168,7 +168,9 @@ def test_adam_matches_numpy(device, bounded):
 
 TERMS = {
     "world": dict(self_collision_weight=0.0, velocity_weight=0.0, acceleration_weight=0.0, limit_weight=0.0),
-    "self": dict(collision_weight=0.0, self_eta=0.08, self_collision_every_substep=True, velocity_weight=0.0,
+    # self_eta 0.2 m: on these trajectories the link pairs that can touch stay more than 8 cm apart (the pairs
+    # proven never to come within 1 cm are not in the model: robot/self_pairs.py)
+    "self": dict(collision_weight=0.0, self_eta=0.2, self_collision_every_substep=True, velocity_weight=0.0,
                  acceleration_weight=0.0, limit_weight=0.0),
     "limits": dict(collision_weight=0.0, self_collision_weight=0.0, velocity_weight=0.0, acceleration_weight=0.0,
                    limit_margin=0.3),

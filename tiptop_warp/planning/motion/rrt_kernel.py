@@ -51,6 +51,7 @@ FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
 _LIMITS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> (limits, (lower, upper) arrays)
 _SCRATCH: dict = {}  # (device, dof, links) -> the shortcut kernel's arrays
+_SEARCHES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # state -> (lower, upper, RecordedSearch)
 MODEL_CACHE = 4
 _MODELS: collections.OrderedDict = collections.OrderedDict()  # id(robot tables) -> [tables, CheckModel, structs set]
 _BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
@@ -235,11 +236,7 @@ def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connec
     """Launches search iterations until a tree pair connects: (the winning pair, launches). Each launch runs
     at most as many iterations as the time left allows at the rate measured so far (and 8, 16, ... 1024)."""
     t0 = time.perf_counter()
-    lower, upper = _limits(problem.robot)
-    search = rrt_connect.RecordedSearch(state, model, lower, upper, seed=problem.seed,
-                                        step=float(problem.option("range", RANGE)),
-                                        local=float(problem.option("local", LOCAL)),
-                                        sigma=float(problem.option("sigma", SIGMA)))
+    search = _recorded_search(problem, model, state)
     rrt_connect.reset(state, problem.q_start, problem.q_goal)
     per_launch, done, launches = FIRST_LAUNCH, 0, 0
     while True:
@@ -263,6 +260,21 @@ def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connec
                               f"({1000 * problem.checker.margin:.1f} mm)")
         if (status == int(rrt_connect.FULL)).all():
             raise NoPathError(f"rrtc: no path within {state.capacity} nodes per tree ({state.pairs} tree pairs)")
+
+
+def _recorded_search(problem: MotionProblem, model: certify.CheckModel,
+                     state: rrt_connect.RRTConnectState) -> rrt_connect.RecordedSearch:
+    """The search kernel's recorded launch over `state` and the robot's limits, recorded once per state and
+    limits, set to this problem's model and settings."""
+    lower, upper = _limits(problem.robot)
+    settings = dict(seed=problem.seed, step=float(problem.option("range", RANGE)),
+                    local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
+    hit = _SEARCHES.get(state)
+    if hit is None or hit[0] is not lower or hit[1] is not upper:
+        hit = _SEARCHES[state] = (lower, upper, rrt_connect.RecordedSearch(state, model, lower, upper, **settings))
+    else:
+        hit[2].configure(model, **settings)
+    return hit[2]
 
 
 def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem) -> tuple[np.ndarray, int]:
