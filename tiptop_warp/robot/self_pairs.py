@@ -41,7 +41,7 @@ class PairProof:
     """The outcome of `prove_pair_clearance`.
 
     Attributes:
-        link_a, link_b: the pair (a above b in the tree); proven: True (the bound holds everywhere), False
+        link_a, link_b: the pair, as given; proven: True (the bound holds everywhere), False
             (refuted: `counterexample`), None (gave up after MAX_BOXES boxes).
         boxes: box centres evaluated; clearance [m]: proven, the smallest lower bound over the final boxes
             (> the requested clearance); refuted, the pair's clearance at the counterexample.
