@@ -250,15 +250,15 @@ class RecordedSearch:
                                      float(sigma), state.capacity, self.iterations],
                              outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration,
                                       state.rng, state.status, state.found, state.q, state.link_pose])
-        self.index = [a.label for a in rrt_connect_kernel.adj.args].index("iterations")
+        self.labels = [a.label for a in rrt_connect_kernel.adj.args]
+        self.index = self.labels.index("iterations")
 
     def configure(self, model: CheckModel, *, seed: int, step: float, local: float, sigma: float) -> None:
         """Points the recorded launch at `model` (its current field values) and these search settings: a
         search reuses the launch of an earlier one over the same state (recording packs every argument)."""
-        labels = [a.label for a in rrt_connect_kernel.adj.args]
         for name, value in (("m", model), ("seed", int(seed) & 0x7FFFFFFF), ("step", float(step)),
                             ("local", float(local)), ("sigma", float(sigma))):
-            self.cmd.set_param_at_index(labels.index(name), value)
+            self.cmd.set_param_at_index(self.labels.index(name), value)
 
     def __call__(self, iterations: int) -> None:
         if int(iterations) != self.iterations:

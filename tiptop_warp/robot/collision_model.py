@@ -216,6 +216,24 @@ class CollisionModel:
         np.maximum.at(L, self.q_index[moved], dist[moved])
         return L
 
+    def joint_reach(self, link: int, reach: float, joint_travel: np.ndarray, *, below: int = -1) -> np.ndarray:
+        """Per q column [dof], the largest distance [m] from each actuated joint above `link` (link included;
+        only those below link `below` when given) to a point within `reach` [m] of the link's origin: reach plus
+        the joint offsets and travels (`lipschitz`'s walk) from that joint's frame down to the link's, 0 for the
+        joints that do not move the link (or move it rigidly with `below`)."""
+        depth = self.ancestors @ (self.joint_offset + np.abs(joint_travel))  # root ... l, inclusive
+        joints = self.ancestors[link] & (self.q_index >= 0)
+        if below >= 0:
+            joints &= ~self.ancestors[below]
+        out = np.zeros(int(self.q_index.max()) + 1)
+        np.maximum.at(out, self.q_index[joints], reach + depth[link] - depth[joints])
+        return out
+
+    def common_ancestor(self, a: int, b: int) -> int:
+        """The deepest link that is an ancestor of (or equal to) both links a and b, -1 if none."""
+        both = np.flatnonzero(self.ancestors[a] & self.ancestors[b])
+        return int(both[np.argmax(self.ancestors[both].sum(axis=1))]) if len(both) else -1
+
     def held_object(self, centres=None, radii=None, *, vs_robot: bool = True) -> col.HeldObject:
         """The kernels' HeldObject struct of spheres rigidly attached to the TCP (none when centres is None).
 

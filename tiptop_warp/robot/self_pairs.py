@@ -66,15 +66,10 @@ def motion_bounds(robot, a: int, b: int) -> tuple[np.ndarray, float]:
     fixed = np.zeros(len(robot.link_names))
     fingers = [robot.tree.joint_names.index(n) for n in robot.config.finger_joints]
     fixed[fingers] = 0.5 * widest  # each finger at its farthest travel: the longest chain
-    depth = c.ancestors @ (c.joint_offset + fixed)
-    common = c.ancestors[a] & c.ancestors[b]  # the links above both (they move a and b rigidly together)
-    L, rate = np.zeros(robot.dof), 0.0
-    for link in (a, b):
-        between = c.ancestors[link] & ~common
-        for x in np.flatnonzero(between & (c.q_index >= 0)):
-            L[c.q_index[x]] += c.centre_reach[link] + depth[link] - depth[x]
-        rate += 0.5 if between[fingers].any() else 0.0
-    return L, rate
+    k = c.common_ancestor(a, b)  # it and the links above it move a and b rigidly together
+    L = sum(c.joint_reach(link, c.centre_reach[link], fixed, below=k) for link in (a, b))
+    above = c.ancestors[k] if k >= 0 else np.zeros(len(robot.link_names), bool)
+    return L, sum(0.5 for link in (a, b) if (c.ancestors[link] & ~above)[fingers].any())
 
 
 def pair_clearance(robot, q: np.ndarray, opening: np.ndarray, a: int, b: int) -> np.ndarray:

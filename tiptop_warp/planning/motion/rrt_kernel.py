@@ -55,7 +55,8 @@ _SEARCHES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # state -> (
 MODEL_CACHE = 4
 _MODELS: collections.OrderedDict = collections.OrderedDict()  # id(robot tables) -> [tables, CheckModel, structs set]
 _BOUNDS: dict = {}  # (id(collision model), opening, held reach, pairs, held-vs-links) -> (model, term_bounds)
-_ARRAYS: dict = {}  # the same key and the Lipschitz bound -> (model, (lipschitz, term_bounds, kappa_scale) arrays)
+_ARRAYS: dict = {}  # the same key and the Lipschitz bound -> (model, (lipschitz, term_bounds, kappa_scale,
+#                    centre_bounds) arrays)
 
 
 def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.CheckModel:
@@ -141,8 +142,7 @@ def term_bounds(checker) -> np.ndarray:
     actuated joints from the root down; for a pair, the sum of both parts' bounds counting only the joints
     below their deepest common ancestor link (the others move both rigidly together)."""
     r, c = checker.robot, checker.tables.model
-    depth = c.ancestors @ (c.joint_offset + np.abs(r.joint_fixed_values()))
-    q_index, dof, tcp, held_reach = c.q_index, r.dof, int(c.tcp_index), _held_reach(checker)
+    travel, tcp, held_reach = r.joint_fixed_values(), int(c.tcp_index), _held_reach(checker)
     # The checker's structs are the model's tables or empty (self-collision / held object vs robot off).
     pairs = c.self_link_pairs if checker.self_link_pairs.shape[0] else np.zeros((0, 2), np.int32)
     vs_links = c.held_vs_links if checker.held.vs_links.shape[0] else np.zeros(0, np.int32)
@@ -150,16 +150,10 @@ def term_bounds(checker) -> np.ndarray:
         raise InputError("rrtc: the checker's pair lists are not its robot's collision model's")
 
     def bounds(link: int, reach: float, below: int = -1) -> np.ndarray:
-        a = c.ancestors[link] & (q_index >= 0)
-        if below >= 0:
-            a &= ~c.ancestors[below]
-        out = np.zeros(dof)
-        np.maximum.at(out, q_index[a], reach + depth[link] - depth[a])
-        return out
+        return c.joint_reach(link, reach, travel, below=below)
 
     def pair(a: int, ra: float, b: int, rb: float) -> np.ndarray:
-        both = np.flatnonzero(c.ancestors[a] & c.ancestors[b])
-        k = int(both[np.argmax(depth[both])]) if len(both) else -1
+        k = c.common_ancestor(a, b)
         return bounds(a, ra, k) + bounds(b, rb, k)
 
     rows = [bounds(l, c.reach[l]) for l in range(len(c.reach))]
@@ -176,13 +170,11 @@ def centre_bounds(checker) -> np.ndarray:
     at the current finger travel), 1 for a prismatic joint (it moves every point of l by its own travel), 0
     for the joints that do not move l."""
     r, c = checker.robot, checker.tables.model
-    depth = c.ancestors @ (c.joint_offset + np.abs(r.joint_fixed_values()))
-    revolute = np.asarray(r.tree.joint_type) == JOINT_REVOLUTE
-    out = np.zeros((c.link_count, r.dof))
-    for l in range(c.link_count):
-        for x in np.flatnonzero(c.ancestors[l] & (c.q_index >= 0)):
-            reach = np.linalg.norm(c.link_bound_centre[l]) + depth[l] - depth[x]
-            out[l, c.q_index[x]] = reach if revolute[x] else 1.0
+    out = np.stack([c.joint_reach(l, float(np.linalg.norm(c.link_bound_centre[l])), r.joint_fixed_values())
+                    for l in range(c.link_count)])
+    prismatic = (np.asarray(r.tree.joint_type) != JOINT_REVOLUTE) & (c.q_index >= 0)
+    for x in np.flatnonzero(prismatic):
+        out[c.ancestors[:, x], c.q_index[x]] = 1.0
     return out
 
 
