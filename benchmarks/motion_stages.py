@@ -4,8 +4,12 @@ Part 1: plan_motion over the first problems of each family of a problem set, wit
 by CPU thread time (time.thread_time: on a shared machine it moves less with the other processes' load than
 wall time): the search kernel launches, the shortcut kernel, the collision checker's passes (endpoint
 clearances and the final exact check of the path), Ruckig timing, the on-polyline test, the TCP path length,
-the CheckModel build and the rest (Python and host work), with medians and means per query and the kernels'
-evaluation counts (deterministic for a seed: they compare versions without timing noise).
+the CheckModel build, trajopt's straight-line check, Adam iterations, dense checks of its seeds, retry seeding
+and rrtc guide, and the rest (Python and host work), with medians and means per query and the kernels'
+evaluation counts (deterministic for a seed: they compare versions without timing noise). A stage called inside
+another (the guide's search kernel) counts in the outer one only. With `--device cuda` the stages are wall
+times that end with a device synchronization (a GPU's work is waited for where it is launched), and part 2 is
+skipped.
 
 Part 2: the CPU cost of one configuration of the final paths' dense samples in each check mode: validity
 (stop at the margin), exact clearance below margin + 10 cm (plan_motion's final check, per configuration and
@@ -31,24 +35,33 @@ from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.kernels.warmup import compile_all
 from tiptop_warp.planning.motion import CollisionChecker, api, bench, plan_motion, rrt_kernel
+from tiptop_warp.planning.motion.trajopt import optimizer
+from tiptop_warp.planning.motion.trajopt import planner as trajopt_planner
+from tiptop_warp.planning.motion.trajopt.optimizer import TrajectoryOptimizer
 from tiptop_warp.robot import load_robot
 
 OPTIONS: dict = {}  # planner options (--options)
 STAGES = ("check_model", "search_kernel", "shortcut_kernel", "checker_passes", "ruckig", "on_polyline",
-          "tcp_length")
+          "tcp_length", "trajopt_line", "trajopt_iterations", "trajopt_evaluate", "trajopt_seeding", "guide")
+CLOCK = {"now": time.thread_time, "sync": lambda: None}  # wall time and device synchronization on a GPU
+_DEPTH = [0]  # timed calls open: only the outermost one counts
 
 
 def _timed(acc: dict, owner, name: str, key: str) -> None:
-    """Wrap owner.name so that its CPU thread time adds up in acc[key]."""
+    """Wrap owner.name so that its time (CLOCK) adds up in acc[key], unless another timed call encloses it."""
     fn = getattr(owner, name)
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
-        t = time.thread_time()
+        _DEPTH[0] += 1
+        t = CLOCK["now"]()
         try:
             return fn(*args, **kwargs)
         finally:
-            acc[key] += time.thread_time() - t
+            _DEPTH[0] -= 1
+            if _DEPTH[0] == 0:
+                CLOCK["sync"]()
+                acc[key] += CLOCK["now"]() - t
 
     setattr(owner, name, wrapper)
 
@@ -70,13 +83,18 @@ def stages(robot, problems: list[dict], planner: str) -> list:
     _timed(acc, api, "time_parameterize", "ruckig")
     _timed(acc, api, "on_polyline", "on_polyline")
     _timed(acc, api, "tcp_length", "tcp_length")
+    _timed(acc, TrajectoryOptimizer, "_straight_line_clearance", "trajopt_line")
+    _timed(acc, TrajectoryOptimizer, "_iterations", "trajopt_iterations")
+    _timed(acc, TrajectoryOptimizer, "_evaluate", "trajopt_evaluate")
+    _timed(acc, optimizer, "retry_seed_paths", "trajopt_seeding")
+    _timed(acc, trajopt_planner, "guide_path", "guide")
     bench.run_problem(robot, problems[0], planner=planner, time_budget=5.0, seed=0, margin=0.0)  # warm-up
     out = []
     for p in problems:
         world, qs, qg = bench.load_problem(robot, p)
         checker = CollisionChecker(robot, world, margin=0.0)
         acc.clear()
-        t = time.thread_time()
+        t = CLOCK["now"]()
         try:
             res = plan_motion(robot, world, qs, qg, planner=planner, time_budget=5.0, seed=0, checker=checker,
                               options=OPTIONS)
@@ -84,7 +102,7 @@ def stages(robot, problems: list[dict], planner: str) -> list:
             print(f"  {p['name']}: {type(e).__name__}")
             continue
         row = {k: acc[k] for k in STAGES}
-        row["total"] = time.thread_time() - t
+        row["total"] = CLOCK["now"]() - t
         row["rest"] = row["total"] - sum(row[k] for k in STAGES)
         out.append((p["name"], checker, res.path, robot.gripper_opening, row, res.stats))
     return out
@@ -122,18 +140,25 @@ def main() -> None:
     ap.add_argument("--planner", default="rrtc")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--options", default="{}", help="planner options as JSON, e.g. '{\"certify\": 0.1}'")
+    ap.add_argument("--device", default="cpu", help="cpu (thread times, and part 2) or cuda (wall times)")
     args = ap.parse_args()
     OPTIONS.update(json.loads(args.options))
-    robot = load_robot("franka_panda", device="cpu")
+    robot = load_robot("franka_panda", device=args.device)
     compile_all(robot.device)
+    cuda = wp.get_device(robot.device).is_cuda
+    if cuda:
+        CLOCK.update(now=time.perf_counter, sync=lambda: wp.synchronize_device(robot.device))
     solved = stages(robot, _problems(args.folder, args.per_family), args.planner)
     rows = np.array([[r[k] for k in ("total", *STAGES, "rest")] for *_, r, _ in solved]) * 1e3
-    print(f"{args.planner}: {len(solved)} problems solved; CPU thread time per query [ms]")
+    clock = "wall time" if cuda else "CPU thread time"
+    print(f"{args.planner} on {robot.device}: {len(solved)} problems solved; {clock} per query [ms]")
     for k, med, mean in zip(("total", *STAGES, "rest"), np.median(rows, 0), rows.mean(0)):
-        print(f"  {k:16s} median {med:7.2f}  mean {mean:7.2f}")
+        print(f"  {k:18s} median {med:7.2f}  mean {mean:7.2f}")
     for key in ("search_evaluations", "shortcut_evaluations", "configurations_checked"):
         v = [s.get(key, 0) for *_, s in solved]
         print(f"  {key:24s} median {np.median(v):7.0f}  mean {np.mean(v):7.0f}")
+    if cuda:
+        return
     print("CPU time per configuration of the final paths' dense samples [us]:")
     for k, v in check_costs(robot, solved, args.repeats).items():
         print(f"  {k:36s} {v * 1e6:6.2f}")
