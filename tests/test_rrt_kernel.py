@@ -10,7 +10,7 @@ import pytest
 import warp as wp
 from conftest import random_configurations
 
-from tiptop_warp.errors import NoPathError, PlanningTimeoutError
+from tiptop_warp.errors import InputError, NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify
 from tiptop_warp.kernels import kinematics as kin
 from tiptop_warp.kernels import shortcut as kshortcut
@@ -307,6 +307,32 @@ def test_shortcut_gain_skips_attempts_that_would_gain_less(robot_cpu):
     assert path_length(some) <= path_length(bypass_only) + 1e-6
     assert path_length(some) <= 1.05 * path_length(every)
     assert prob.checker.path_valid(some)
+
+
+def test_checker_shortcut_is_valid_shorter_and_not_certified(robot_cpu):
+    """shortcut_on="checker" (the GPU default) shortens the searched path by the batched rounds of
+    planning/motion/shortcut.py: the answer joins the same ends, is no longer than the unshortcut path, is
+    collision-free against the NumPy reference at a fine step, and is not marked certified (its new edges were
+    checked at the checker's resolution, so plan_motion validates it); the kernel shortcut's answer is."""
+    world, qs, qg = load(robot_cpu, "shelf/0001")
+    raw = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, shortcut=0))
+    out = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, shortcut_on="checker"))
+    kernel = rrt_connect_kernel(problem(robot_cpu, world, qs, qg, shortcut_on="kernel"))
+    assert raw.certified and kernel.certified and not out.certified
+    assert len(raw.path) > 2  # there was something to shortcut
+    np.testing.assert_array_equal(out.path[[0, -1]], raw.path[[0, -1]])
+    assert path_length(out.path) <= path_length(raw.path) + 1e-9 and len(out.path) <= len(raw.path)
+    assert reference_clearance(robot_cpu, world, dense_polyline(out.path), rigid_with_tcp=rigid(robot_cpu)).min() > 0
+    checked = {where: plan_motion(robot_cpu, world, qs, qg, planner="rrtc", time_budget=10.0,
+                                  options={"shortcut_on": where}).stats["configurations_checked"]
+               for where in ("checker", "kernel")}
+    assert checked["checker"] > checked["kernel"] + 100  # its shortcuts and plan_motion's validation of the path
+
+
+def test_unknown_shortcut_place_is_a_named_error(robot_cpu):
+    world, qs, qg = load(robot_cpu, "shelf/0001")
+    with pytest.raises(InputError, match="shortcut_on.*'kernel', 'checker'"):
+        plan_motion(robot_cpu, world, qs, qg, planner="rrtc", options={"shortcut_on": "gpu"})
 
 
 def test_published_problem_whose_certification_once_split_without_end(robot_cpu, tmp_path):

@@ -16,13 +16,21 @@ Sampling: a fraction `local` of the samples is drawn around the root of the tree
 40 % at 0.5 rad found paths 5-100 times sooner than uniform sampling alone.
 
 Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_host), pairs (tree pairs
-racing, 1 on the CPU where threads run one after another, 64 on a GPU), max_nodes (nodes per tree, 32768
+racing, 1 on the CPU where threads run one after another, 256 on a GPU: on the published problem set on an H100
+the median went 39.8 -> 36.1 ms and the p95 268 -> 226 ms from 64 pairs), max_nodes (nodes per tree, 32768
 on the CPU, 4096 on a GPU), shortcut (random shortcut attempts, 32; 0: none), shortcut_gain [rad] (an
 attempt that would shorten the path by less is not checked, 0.01: such attempts, certified near obstacles at
 the full resolution, took a quarter of the shortcut's evaluations on the published set for 0.2 % of its
 length), certify [m] (the largest certified radius looked for, 0.2: larger steps in free space against less
-pruning of the checks), local (0.4) and sigma [rad] (0.5). plan_motion's `smooth=False` does not reach a
-planner: pass shortcut=0.
+pruning of the checks), local (0.4) and sigma [rad] (0.5), shortcut_on ("kernel" on the CPU, "checker" on a
+GPU: see below). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
+
+Shortcutting. "kernel": kernels/shortcut.py, one thread that tries the attempts one after another with
+certified edges; the path stays certified. "checker": planning/motion/shortcut.py's rounds, each of many
+attempts and bypasses checked in one batched pass of the problem's CollisionChecker at its resolution; the
+path is then validated by plan_motion like any other planner's. A GPU thread runs the serial kernel about 18
+times slower than a CPU core (H100: 22 ms for the median path's 325 certified configurations), while a batched
+round of 256 attempts costs one pass there; on the CPU the kernel is the faster of the two.
 """
 
 from __future__ import annotations
@@ -38,9 +46,11 @@ from tiptop_warp.errors import InputError, NoPathError, PlanningTimeoutError
 from tiptop_warp.kernels import certify, rrt_connect
 from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion.problem import MotionProblem, PlannerOutput, default_batch
+from tiptop_warp.planning.motion.shortcut import smooth
 from tiptop_warp.robot.urdf import JOINT_REVOLUTE
 
-RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "certify", "local", "sigma")
+RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "certify", "local", "sigma",
+                "shortcut_on")
 RANGE = 0.6  # [rad]
 SHORTCUT_ATTEMPTS = 32
 SHORTCUT_GAIN = 0.01  # [rad] a random shortcut that would shorten the path by less is not checked
@@ -205,7 +215,7 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     """RRT-Connect in one kernel launch per batch of iterations, then shortcutting in one launch (module
     docstring). Raises PlanningTimeoutError at the deadline, NoPathError when every tree pair is full."""
     robot, t0 = problem.robot, time.perf_counter()
-    pairs = int(problem.option("pairs", default_batch(robot.device, 1, 64)))
+    pairs = int(problem.option("pairs", default_batch(robot.device, 1, 256)))
     capacity = int(problem.option("max_nodes", default_batch(robot.device, 32768, 4096)))
     model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)), rows=pairs)
     state = _state(robot, pairs, capacity)
@@ -213,15 +223,21 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     path, nodes = _path(state, winner, problem)
     t_search = time.perf_counter() - t0
     attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
+    where = problem.option("shortcut_on", "checker" if wp.get_device(robot.device).is_cuda else "kernel")
     raw, searched = len(path), int(model.evaluations.numpy().sum())
+    certified = True  # every edge certified by the kernels
     if attempts > 0 and len(path) > 2 and problem.time_left() > 0:
-        path = shortcut_path(model, path, seed=problem.seed, attempts=attempts,
-                             min_gain=float(problem.option("shortcut_gain", SHORTCUT_GAIN)))
+        if where == "kernel":
+            path = shortcut_path(model, path, seed=problem.seed, attempts=attempts,
+                                 min_gain=float(problem.option("shortcut_gain", SHORTCUT_GAIN)))
+        else:
+            path = smooth(problem.checker, path, np.random.default_rng([problem.seed, 11]), deadline=problem.deadline)
+            certified = False  # new edges checked at the checker's resolution: plan_motion validates the path
     stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
              "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
              "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
              "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
-    return PlannerOutput(path, smooth=False, certified=True, stats=stats)
+    return PlannerOutput(path, smooth=False, certified=certified, stats=stats)
 
 
 def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
