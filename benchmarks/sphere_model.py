@@ -134,7 +134,6 @@ def checker(args) -> None:
 
 def planners(args) -> None:
     from tiptop_warp.planning.motion.bench import run_problem
-    from tiptop_warp.planning.motion.trajopt import pipeline
 
     models = robots(old_spheres(args.old))
     variants = {"old": (models["old"], False), "new": (models["new"], True)}
@@ -147,11 +146,11 @@ def planners(args) -> None:
     for warm in (True, False):
         for prob in probs[:1] if warm else probs:
             for name, (robot, broadphase) in variants.items():
-                pipeline.LINK_BROADPHASE = broadphase
-                rec = run_problem(robot, prob, planner=args.planner, time_budget=5.0, seed=0, margin=0.0)
+                options = {"link_broadphase": broadphase} if args.planner == "trajopt" else None
+                rec = run_problem(robot, prob, planner=args.planner, time_budget=5.0, seed=0, margin=0.0,
+                                  options=options)
                 if not warm:
                     recs[name].append(rec)
-    pipeline.LINK_BROADPHASE = True
     base = recs[next(iter(recs))]
     for name, rs in recs.items():
         t = np.array([r["total_time"] for r in rs if r["success"]])

@@ -288,6 +288,23 @@ def test_same_seed_same_path(robot_cpu, endpoints, optimizer):
     np.testing.assert_array_equal(a.seed_costs, other.seed_costs)
 
 
+def test_per_sphere_kernels_plan_as_the_link_broadphase(robot_cpu, endpoints):
+    """link_broadphase=False optimizes with the per-sphere world gradient and dense check, which differ from the
+    broadphase kernels only in float32 summation order: the same query gives the same answer (path to 1e-4 rad,
+    cost, success, iterations). Both certified clearances are lower bounds of the path's (the broadphase's is
+    not exact above SELF_CHECK_EXACT_BELOW, so the two may differ there)."""
+    qs, qg = endpoints
+    world = make_world("cpu", OBSTACLE)
+    a, b = (TrajectoryOptimizer(robot_cpu, TrajOptConfig(link_broadphase=flag), world=world).optimize(qs, qg, seed=3)
+            for flag in (True, False))
+    assert a.success and b.success and a.iterations == b.iterations > 0
+    np.testing.assert_allclose(a.path, b.path, atol=1e-4)
+    assert a.cost == pytest.approx(b.cost, rel=1e-3)
+    dense = resample(a.path, 40)
+    truth = min(robot_cpu.world_collision(dense, world)[1].min(), robot_cpu.self_collision(dense)[1].min())
+    assert 0 < a.min_clearance <= truth + 1e-4 and 0 < b.min_clearance <= truth + 1e-4
+
+
 def test_bad_inputs(robot_cpu, endpoints, optimizer):
     qs, qg = endpoints
     with pytest.raises(InputError, match="shape"):

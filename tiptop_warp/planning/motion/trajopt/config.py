@@ -54,6 +54,11 @@ class TrajOptConfig:
             kernels: the slower reference).
         use_graph: capture the iteration in a CUDA graph (ignored on the CPU).
         graph_chunk: at most this many iterations per captured graph (the largest divisor of a block).
+        link_broadphase: the world gradient and the dense check by the kernels that test each link's bounding
+            sphere first (one thread per configuration and link); False: by the per-sphere kernels (one thread
+            per configuration and sphere, every primitive). The answers are the same; on the CPU the broadphase's
+            Adam iterations took 11x less time (19 published problems, benchmarks/motion_stages.py --options
+            '{"link_broadphase": false}').
     """
 
     seeds: int = 4  # CPU: 4 seeds, 2 sub-steps and blocks of 10 took 0.40x the time of 8, 4 and 20 (same success)
@@ -94,6 +99,7 @@ class TrajOptConfig:
     gradient: str = "analytic"
     use_graph: bool = True
     graph_chunk: int = 10
+    link_broadphase: bool = True
 
     @classmethod
     def for_device(cls, device: str, **overrides) -> TrajOptConfig:

@@ -24,9 +24,6 @@ from tiptop_warp.planning.motion.trajopt.config import TrajOptConfig
 from tiptop_warp.planning.motion.trajopt.spheres import SphereModel, lipschitz_bounds, self_collision_groups
 from tiptop_warp.planning.world import PlanningWorld
 
-LINK_BROADPHASE = True
-"""Use the link-level broadphase kernels for the world gradient and the dense check (False: the per-sphere
-kernels, which give the same answer; benchmarks/sphere_model.py compares them)."""
 SELF_CHECK_EXACT_BELOW = 0.05
 """[m] the dense self- and world-collision checks are exact wherever a clearance is below this (a lower bound
 above): link pairs, and links and primitives, whose bounds are farther apart contribute the bounds' distance."""
@@ -95,8 +92,8 @@ class TrajOptPipeline:
     def _link_spheres(self, spheres: SphereModel) -> col.RobotSpheres | None:
         """The spheres as runs per link with the link bounds (the world gradient's broadphase): the collision
         model's own struct without a held object; None when the held spheres do not make one run per link, or
-        when LINK_BROADPHASE is off."""
-        if not LINK_BROADPHASE:
+        when config.link_broadphase is off."""
+        if not self.config.link_broadphase:
             return None
         if spheres.held == 0:
             return self.robot.collision.spheres
