@@ -14,7 +14,8 @@ skipped.
 Part 2: the CPU cost of one configuration of the final paths' dense samples in each check mode: validity
 (stop at the margin), exact clearance below margin + 10 cm (plan_motion's final check, per configuration and
 with the running minimum of a single path) and the certified radius of kernels/certify.py (the in-kernel
-planners' check), the least of `--repeats` passes.
+planners' check), the least of `--repeats` passes. Part 3: the cost of one certified edge with certify's
+culling of primitives and pairs off and on, side by side.
 
     .venv/bin/python benchmarks/motion_stages.py /tmp/mb/problems --per-family 5 --planner rrtc
 """
@@ -133,6 +134,34 @@ def check_costs(robot, solved: list, repeats: int) -> dict:
     return best
 
 
+def edge_costs(robot, solved: list, repeats: int) -> dict:
+    """Part 3: least CPU time per certified edge [s] (kernels/certify.py's edges_free) with the culling of world
+    primitives and self-collision pairs off and on, over each final path's edges and 20 chords between random
+    pairs of its waypoints (like shortcut attempts); the answers are checked to be the same."""
+    rng = np.random.default_rng(0)
+    cases = []
+    for _, checker, path, opening, _, _ in solved:
+        i, j = rng.integers(0, len(path), (2, 20))
+        ends = np.concatenate([np.stack([path[:-1], path[1:]], 1), np.stack([path[i], path[j]], 1)]).reshape(-1, 7)
+        cases.append((checker, wp.array(ends.astype(np.float32), dtype=float, device=robot.device), opening))
+    best, answers = {}, {}
+    for rep in range(repeats):
+        for cull in (0, 1) if rep % 2 == 0 else (1, 0):  # alternate the order: drift hits both alike
+            total, out = 0.0, []
+            for checker, ends, opening in cases:
+                robot.set_gripper_opening(opening)
+                model = rrt_kernel.check_model(checker, rows=ends.shape[0] // 2)
+                model.cull = cull
+                t = time.thread_time()
+                out.append(certify.edges_free(model, ends).numpy().copy())
+                total += time.thread_time() - t
+            best[cull] = min(best.get(cull, np.inf), total / sum(e.shape[0] // 2 for _, e, _ in cases))
+            answers[cull] = out
+    if not all(np.array_equal(a, b) for a, b in zip(answers[0], answers[1])):
+        raise AssertionError("culling changed an edge's answer")
+    return {"culling off": best[0], "culling on": best[1]}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("folder")
@@ -162,6 +191,9 @@ def main() -> None:
     print("CPU time per configuration of the final paths' dense samples [us]:")
     for k, v in check_costs(robot, solved, args.repeats).items():
         print(f"  {k:36s} {v * 1e6:6.2f}")
+    print("CPU time per certified edge of the final paths and of chords between their waypoints [us]:")
+    for k, v in edge_costs(robot, solved, args.repeats).items():
+        print(f"  {k:36s} {v * 1e6:6.1f}")
 
 
 if __name__ == "__main__":

@@ -47,13 +47,24 @@ s (alpha_l + beta_l level / 2). The rate used is the smaller of that and Lambda_
 about 0.5-0.9 of Lambda_l for the hand, fingers and wrist links of a Panda, so edges near obstacles need fewer
 samples (20 % fewer evaluations on the published problem set). Self-collision and held-object terms keep
 their walk rates.
+
+Culled primitives. Inside an edge a sample opens link l's world primitive k only where that primitive's clearance
+to l's bounding sphere, less the threshold, is below the sample's level times its rate, which is at most
+level_max Lambda_l (level_max = cap / Lambda, Lambda_l the walk's rate). The bound's centre moves at most
+M_l = sum_x Lc_lx |dq_x| per unit t (Lc = centre_bounds), and a clearance to a primitive is 1-Lipschitz in the
+centre, so from the edge's first sample, at t0, a primitive whose clearance there exceeds level_max Lambda_l +
+threshold + max(t0, 1 - t0) M_l (plus 0.1 mm for float32 rounding) is never opened anywhere on the edge: it
+is culled for the whole edge (`edge_live`, a bit per primitive, the first 64), the bounding test included.
+Self-collision pairs likewise: pair (a, b) is opened only where its bounds' gap less the threshold is below
+level times its rate (at most level_max Lambda_ab), and the gap changes by at most M_a + M_b per unit t. The
+answers are the same (`cull` 0 turns it off, for tests and comparisons).
 """
 
 from __future__ import annotations
 
 import warp as wp
 
-from .collision import HeldObject, Primitives, RobotSpheres
+from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
 from .kinematics import JOINT_REVOLUTE, LinkTree, fk_link_tree
 from .validity import clearance_terms
 
@@ -69,9 +80,12 @@ class CheckModel:
     [1, T]: 1 / kappa of each term; centre_bounds [L, dof] [m/rad]: the largest distance of link l's
     bounding-sphere centre from joint j's axis over all configurations (1 for a prismatic joint, 0 for joints
     that do not move l); edge_scale [rows, T]: scratch, 1 / each term's motion per unit t along the edge a
-    row checks; edge_world [rows, L]: scratch, per link its edge's constant rate and growth (module
-    docstring, "Link rates"); threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter
-    per scratch row that certified_radius increments (one row per thread)."""
+    row checks; edge_world [rows, L]: scratch, per link its edge's constant rate, growth (module docstring,
+    "Link rates") and bound-centre motion per unit t; edge_live [rows, L + 1]: scratch, per link the world
+    primitives its edge can open, then the self-collision pairs it can (module docstring, "Culled
+    primitives"); cull: 1 to cull them, 0 not;
+    threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter per scratch row that
+    certified_radius increments (one row per thread)."""
 
     tree: LinkTree
     spheres: RobotSpheres
@@ -83,7 +97,9 @@ class CheckModel:
     kappa_scale: wp.array2d(dtype=float)
     centre_bounds: wp.array2d(dtype=float)
     edge_scale: wp.array2d(dtype=float)
-    edge_world: wp.array2d(dtype=wp.vec2)
+    edge_world: wp.array2d(dtype=wp.vec3)
+    edge_live: wp.array2d(dtype=wp.uint64)
+    cull: int
     threshold: float
     cap: float
     resolution: float
@@ -102,7 +118,7 @@ def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pos
     m.evaluations[i] = m.evaluations[i] + 1
     fk_link_tree(q, i, m.tree, link_pose)
     return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold, scales,
-                           srow, link_pose)
+                           srow, link_pose, int(0))
 
 
 @wp.func
@@ -118,7 +134,8 @@ def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.arra
 def _link_edge_terms(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, l: int):
     """Edge constants of link l's world term (module docstring, "Link rates"): (the walk's rate Lambda_l =
     sum_j term_bounds[l, j] |dq_j|, the growth beta_l = sum_x |dq_x| sum_{y below x} centre_bounds[l, y]
-    |dq_y| over l's actuated ancestors x, y) for the edge nodes[ra] -> nodes[rb]."""
+    |dq_y| over l's actuated ancestors x, y, the bound centre's motion bound M_l = sum_x centre_bounds[l, x]
+    |dq_x|) for the edge nodes[ra] -> nodes[rb]."""
     rate = float(0.0)
     for j in range(nodes.shape[1]):
         rate += m.term_bounds[l, j] * wp.abs(nodes[rb, j] - nodes[ra, j])
@@ -132,7 +149,7 @@ def _link_edge_terms(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb:
             beta += dq * below
             below += m.centre_bounds[l, col] * dq
         x = m.tree.parent[x]
-    return wp.vec2(rate, beta)
+    return wp.vec3(rate, beta, below)
 
 
 @wp.func
@@ -159,22 +176,67 @@ def _link_rate_here(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: 
     return alpha
 
 
+CULL_SLACK = 1.0e-4  # [m] float32 rounding of FK and distances between the culling sample and later ones
+
+
+@wp.func
+def _cull_world(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform), t: float, level_max: float):
+    """m.edge_live[i]: per link, the world primitives that row i's edge can open anywhere, then the
+    self-collision pairs it can (module docstring, "Culled primitives"), from the edge's first sample at t,
+    whose link poses are link_pose[i]."""
+    every = ~wp.uint64(0)
+    for l in range(m.spheres.link_count.shape[0]):
+        live = every
+        if m.cull != 0 and m.spheres.link_count[l] > 0:
+            k = m.edge_world[i, l]
+            reach = m.threshold + level_max * wp.max(k[0], 1.0e-9) + wp.max(t, 1.0 - t) * k[2] + CULL_SLACK
+            centre = wp.transform_point(link_pose[i, l], m.spheres.bound_local[l])
+            radius = m.spheres.bound_radius[l]
+            live = wp.uint64(0)
+            g = int(0)
+            for kind in range(PRIMITIVE_KINDS):
+                for p in range(primitive_count(m.world, kind)):
+                    if g >= 64 or primitive_clearance(centre, radius, m.world, kind, p) < reach:
+                        if g < 64:
+                            live = live | (wp.uint64(1) << wp.uint64(g))
+                    g += 1
+        m.edge_live[i, l] = live
+    pairs = every
+    if m.cull != 0:
+        n_links = m.spheres.link_count.shape[0]
+        pairs = wp.uint64(0)
+        for kp in range(m.self_link_pairs.shape[0]):
+            la = m.self_link_pairs[kp][0]
+            lb = m.self_link_pairs[kp][1]
+            motion = m.edge_world[i, la][2] + m.edge_world[i, lb][2]
+            reach = m.threshold + level_max / m.edge_scale[i, n_links + kp] + wp.max(t, 1.0 - t) * motion + CULL_SLACK
+            gap = wp.length(wp.transform_point(link_pose[i, la], m.spheres.bound_local[la])
+                            - wp.transform_point(link_pose[i, lb], m.spheres.bound_local[lb]))
+            if kp >= 64 or gap - m.spheres.bound_radius[la] - m.spheres.bound_radius[lb] < reach:
+                if kp < 64:
+                    pairs = pairs | (wp.uint64(1) << wp.uint64(kp))
+    m.edge_live[i, m.edge_live.shape[1] - 1] = pairs
+
+
 @wp.func
 def edge_sample_radius(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int,
                        q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
-                       level: float):
-    """certified_radius [in units of t] of the edge configuration in q[i], looked for up to `level`, with each
-    link's world-term rate the smaller of the edge constant and the configuration's own (module docstring,
-    "Link rates"); the other terms' scales are m.edge_scale[i] as edge_free set them."""
+                       level: float, t: float, first: bool, level_max: float):
+    """certified_radius [in units of t] of the edge configuration in q[i] (at t), looked for up to `level`, with
+    each link's world-term rate the smaller of the edge constant and the configuration's own (module docstring,
+    "Link rates"); the other terms' scales are m.edge_scale[i] as edge_free set them. The edge's `first`
+    sample culls its primitives for the whole edge (up to level_max: "Culled primitives")."""
     m.evaluations[i] = m.evaluations[i] + 1
     fk_link_tree(q, i, m.tree, link_pose)
+    if first:
+        _cull_world(m, i, link_pose, t, level_max)
     for l in range(m.spheres.link_count.shape[0]):
         if m.spheres.link_count[l] > 0:
             k = m.edge_world[i, l]
             rate = wp.min(k[0], _link_rate_here(m, nodes, ra, rb, i, link_pose, l) + 0.5 * level * k[1])
             m.edge_scale[i, l] = 1.0 / wp.max(rate, 1.0e-9)
     return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold,
-                           m.edge_scale, i, link_pose)
+                           m.edge_scale, i, link_pose, m.edge_live)
 
 
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
@@ -215,6 +277,7 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
     s_tb[0] = 1.0
     s_rb[0] = r1 / lam
     top = int(1)
+    first = bool(True)
     while top > 0:
         top -= 1
         ta = s_ta[top]
@@ -231,7 +294,9 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
                 need = level
             for j in range(q.shape[1]):
                 q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
-            r = edge_sample_radius(m, nodes, ra, rb, q, i, link_pose, wp.min(level, need))  # in units of t
+            # r in units of t; the edge's first sample culls the world primitives for the rest of it
+            r = edge_sample_radius(m, nodes, ra, rb, q, i, link_pose, wp.min(level, need), t, first, level)
+            first = False
             if r <= 0.0:
                 return False
             s_ta[top] = t  # [t, tb] stays below [ta, t] on the stack
@@ -287,7 +352,8 @@ def scratch(model: CheckModel, rows: int) -> None:
         device = model.lipschitz.device
         model.evaluations = wp.zeros(rows, dtype=int, device=device)
         model.edge_scale = wp.zeros((rows, terms), dtype=float, device=device)
-        model.edge_world = wp.zeros((rows, model.spheres.link_count.shape[0]), dtype=wp.vec2, device=device)
+        model.edge_world = wp.zeros((rows, model.spheres.link_count.shape[0]), dtype=wp.vec3, device=device)
+        model.edge_live = wp.zeros((rows, model.spheres.link_count.shape[0] + 1), dtype=wp.uint64, device=device)
 
 
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:

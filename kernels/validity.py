@@ -34,6 +34,10 @@ scale_t = term_scale(scales, row, t) (a float for every term, or a [rows, T] arr
 object bounding sphere) is opened only when its own scaled excess is below min(best, cutoff), and the walk
 stops once best <= stop. This kernel passes offset 0 and scale 1.0, so `best` is the clearance itself
 (stop = threshold); certify passes its threshold as the offset and per-term motion scales, stop 0.
+A link's world primitives and the self-collision pairs can also be culled beforehand: `primitive_live(live,
+row, l, g)` and `pair_live(live, row, k)` (an int: everything; a [rows, L + 1] uint64 array: bit g of
+live[row, l] for link l's g-th primitive in kind order, bit k of live[row, L] for pair k, the first 64 of
+each only) say which are tested at all; certify culls those an edge never brings within its levels.
 
 Not differentiable (no adjoint is generated); lengths in metres, angles in radians.
 """
@@ -74,18 +78,52 @@ def term_scale(scales: float, row: int, t: int):  # noqa: F811 - a Warp overload
 
 
 @wp.func
+def primitive_live(live: wp.array2d(dtype=wp.uint64), row: int, l: int, g: int):
+    """Whether link l's g-th world primitive (kind order) is tested in scratch row `row`: bit g of live[row, l]
+    (primitives past the 64th always are)."""
+    if g >= 64:
+        return True
+    return ((live[row, l] >> wp.uint64(g)) & wp.uint64(1)) != wp.uint64(0)
+
+
+@wp.func
+def primitive_live(live: int, row: int, l: int, g: int):  # noqa: F811 - a Warp overload, chosen by argument type
+    """Every primitive is tested (no culling)."""
+    return True
+
+
+@wp.func
+def pair_live(live: wp.array2d(dtype=wp.uint64), row: int, k: int):
+    """Whether self-collision pair k is tested in scratch row `row`: bit k of the row's last column (pairs past
+    the 64th always are)."""
+    if k >= 64:
+        return True
+    return ((live[row, live.shape[1] - 1] >> wp.uint64(k)) & wp.uint64(1)) != wp.uint64(0)
+
+
+@wp.func
+def pair_live(live: int, row: int, k: int):  # noqa: F811 - a Warp overload, chosen by argument type
+    """Every pair is tested (no culling)."""
+    return True
+
+
+@wp.func
 def spheres_world(T: wp.transform, local: wp.array(dtype=wp.vec3), radius: wp.array(dtype=float), s0: int, n: int,
                   cb: wp.vec3, rb: float, world: Primitives, best: float, stop: float, cutoff: float, offset: float,
-                  scale: float):
+                  scale: float, live: Any, row: int, l: int):
     """`best` lowered by scale * (d - offset) for the clearance d [m] of spheres s0 .. s0 + n (centres `local`
     in frame T) to each world primitive whose clearance to their bound (world centre cb, radius rb) gives a
     value below min(best, cutoff) (tested after `bounding_clearance`, which rules out most far primitives
     without a rotation: 15 % of a validity check on the published set); stops once best <= stop. The spheres
     of a bound opened to a box go straight from frame T into the box frame (one matrix per link and box, one
-    product per sphere: 12 % of a certified check)."""
+    product per sphere: 12 % of a certified check). Primitives that `primitive_live(live, row, l, g)` culls are
+    skipped."""
+    g = int(0)
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
-            if best > stop:
+            live_k = primitive_live(live, row, l, g)
+            g += 1
+            if best > stop and live_k:
                 level = wp.min(best, cutoff)
                 if scale * (bounding_clearance(cb, rb, world, kind, k) - offset) < level:
                     if scale * (primitive_clearance(cb, rb, world, kind, k) - offset) < level:
@@ -133,30 +171,34 @@ def spheres_pair(Ta: wp.transform, local_a: wp.array(dtype=wp.vec3), radius_a: w
 @wp.func
 def robot_world_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
                           world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
-                          srow: int):
+                          srow: int, live: Any):
     """Smallest of `best` and the robot spheres' scaled clearance excesses to the world at configuration row m
-    (poses in link_pose[m]; module docstring, "Clearance terms": term l is link l); each link's bound first."""
+    (poses in link_pose[m]; module docstring, "Clearance terms": term l is link l); each link's bound first,
+    its primitives culled by `live` (row srow)."""
     for l in range(spheres.link_count.shape[0]):
         n_s = spheres.link_count[l]
         if n_s > 0 and best > stop:
             T = link_pose[m, l]
             best = spheres_world(T, spheres.local, spheres.radius, spheres.link_start[l], n_s,
                                  wp.transform_point(T, spheres.bound_local[l]), spheres.bound_radius[l], world, best,
-                                 stop, cutoff, offset, term_scale(scales, srow, l))
+                                 stop, cutoff, offset, term_scale(scales, srow, l), live, srow, l)
     return best
 
 
 @wp.func
 def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
                          self_link_pairs: wp.array(dtype=wp.vec2i), best: float, stop: float, cutoff: float,
-                         offset: float, scales: Any, srow: int):
+                         offset: float, scales: Any, srow: int, live: Any):
     """Smallest of `best` and the scaled self-collision clearance excesses of configuration row m, link pair by
-    link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound)."""
+    link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound), the pairs
+    that `live` culls (row srow) left out."""
     n_l = spheres.link_count.shape[0]
     prev = int(-1)  # pairs come sorted by their first link: its pose and bound centre are reused
     Ta = wp.transform_identity()
     ca = wp.vec3()
     for kp in range(self_link_pairs.shape[0]):
+        if not pair_live(live, srow, kp):
+            continue
         la = self_link_pairs[kp][0]
         lb = self_link_pairs[kp][1]
         if la != prev:
@@ -184,7 +226,7 @@ def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: R
     Th = link_pose[m, held.link]
     ch = wp.transform_point(Th, held.bound_local)
     best = spheres_world(Th, held.local, held.radius, 0, n_a, ch, held.bound_radius, world, best, stop, cutoff,
-                         offset, term_scale(scales, srow, t0))
+                         offset, term_scale(scales, srow, t0), int(0), 0, 0)
     for v in range(held.vs_links.shape[0]):
         l = held.vs_links[v]
         T = link_pose[m, l]
@@ -198,11 +240,13 @@ def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: R
 @wp.func
 def clearance_terms(m: int, spheres: RobotSpheres, self_link_pairs: wp.array(dtype=wp.vec2i), held: HeldObject,
                     world: Primitives, best: float, stop: float, cutoff: float, offset: float,
-                    scales: Any, srow: int, link_pose: wp.array2d(dtype=wp.transform)):
+                    scales: Any, srow: int, link_pose: wp.array2d(dtype=wp.transform), live: Any):
     """Smallest of `best` and every term's scaled clearance excess (module docstring, "Clearance terms") of
-    configuration row m, whose link poses are in link_pose[m]: world, self and held-object terms in order."""
-    best = robot_world_clearance(m, link_pose, spheres, world, best, stop, cutoff, offset, scales, srow)
-    best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, stop, cutoff, offset, scales, srow)
+    configuration row m, whose link poses are in link_pose[m]: world (its primitives culled by `live`), self and
+    held-object terms in order."""
+    best = robot_world_clearance(m, link_pose, spheres, world, best, stop, cutoff, offset, scales, srow, live)
+    best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, stop, cutoff, offset, scales, srow,
+                                live)
     return held_clearance(m, link_pose, spheres, held, world, best, stop, cutoff, offset, scales, srow,
                           spheres.link_count.shape[0] + self_link_pairs.shape[0])
 
@@ -215,7 +259,7 @@ def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, 
     comparison with threshold counts): FK into link_pose[m], then world, self and held-object pairs."""
     fk_link_tree(q, m, tree, link_pose)
     return clearance_terms(m, spheres, self_link_pairs, held, world, float(BIG), threshold, cutoff, 0.0, 1.0, 0,
-                           link_pose)
+                           link_pose, int(0))
 
 
 @wp.kernel(enable_backward=False)

@@ -117,6 +117,40 @@ def test_certified_edges_agree_with_the_checker(robot):
     assert reference_clearance(robot, world, dense, rigid_with_tcp=rigid(robot)).min() > 0.002 - 2e-4
 
 
+def test_culled_primitives_and_pairs_change_no_answer(robot):
+    """Culling (kernels/certify.py, "Culled primitives") drops from an edge's checks only the world primitives
+    and self-collision pairs that none of its samples would open: on random edges in a shelf scene, every
+    answer and every row's evaluation count is the same with culling off, while culling did drop most of the
+    link-primitive tests and some pairs (so the comparison is not of two identical walks)."""
+    world, _, _ = load(robot, "shelf/0001")
+    checker = CollisionChecker(robot, world, margin=0.002)
+    rng = np.random.default_rng(3)
+    qa = random_configurations(robot, 300, seed=4)
+    qb = np.clip(qa + rng.normal(0.0, 0.5, qa.shape), robot.joint_limits.lower, robot.joint_limits.upper)
+    ends = wp.array(np.stack([qa, qb], 1).reshape(-1, robot.dof).astype(np.float32), dtype=float, device=robot.device)
+    runs = {}
+    for cull in (0, 1):
+        model = check_model(checker, rows=300)
+        model.cull = cull
+        free = certify.edges_free(model, ends).numpy()
+        runs[cull] = (free, model.evaluations.numpy().copy(), model.edge_live.numpy().copy())
+    assert 0.2 < (runs[1][0] > 0).mean() < 0.95
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
+    prims = checker.primitives
+    n_prim = sum(a.shape[0] for a in (prims.box_world_from_box, prims.plane_normals, prims.sphere_centres,
+                                      prims.capsule_a, prims.cylinder_world_from_cylinder))
+    n_pairs = checker.self_link_pairs.shape[0]
+    bits = np.vectorize(lambda x: bin(int(x)).count("1"))
+    has = np.asarray(robot.collision.spheres.link_count.numpy()) > 0
+    sampled = runs[1][1] > 2  # rows whose edge was sampled (beyond its two end radii): their masks were set
+    live = runs[1][2][sampled]
+    assert sampled.sum() > 100
+    assert (bits(live[:, :-1][:, has]) <= n_prim).all() and bits(live[:, :-1][:, has]).mean() < 0.5 * n_prim
+    assert bits(live[:, -1]).mean() < n_pairs
+    assert (bits(runs[0][2][sampled][:, -1]) == 64).all()  # culling off: every bit set
+
+
 @wp.kernel(enable_backward=False)
 def _link_rates_kernel(m: certify.CheckModel, nodes: wp.array2d(dtype=float), t: wp.array(dtype=float),
                        q: wp.array2d(dtype=float), link_pose: wp.array2d(dtype=wp.transform),

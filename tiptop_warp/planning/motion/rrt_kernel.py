@@ -92,7 +92,7 @@ def check_model(checker, *, cap: float = CERTIFY, rows: int = 1) -> certify.Chec
             setattr(m, name, value)
             hit[slot] = value
     m.lipschitz, m.term_bounds, m.kappa_scale, m.centre_bounds = _bound_arrays(checker)
-    m.threshold, m.cap = float(checker.margin), float(cap)
+    m.threshold, m.cap, m.cull = float(checker.margin), float(cap), 1
     m.resolution, m.angular_resolution = float(checker.resolution), float(checker.angular_resolution)
     certify.scratch(m, rows)
     m.evaluations.zero_()
