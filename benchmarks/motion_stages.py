@@ -142,7 +142,8 @@ def edge_costs(robot, solved: list, repeats: int) -> dict:
     cases = []
     for _, checker, path, opening, _, _ in solved:
         i, j = rng.integers(0, len(path), (2, 20))
-        ends = np.concatenate([np.stack([path[:-1], path[1:]], 1), np.stack([path[i], path[j]], 1)]).reshape(-1, 7)
+        ends = np.concatenate([np.stack([path[:-1], path[1:]], 1), np.stack([path[i], path[j]], 1)])
+        ends = ends.reshape(-1, robot.dof)
         cases.append((checker, wp.array(ends.astype(np.float32), dtype=float, device=robot.device), opening))
     best, answers = {}, {}
     for rep in range(repeats):

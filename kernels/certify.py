@@ -180,7 +180,7 @@ CULL_SLACK = 1.0e-4  # [m] float32 rounding of FK and distances between the cull
 
 
 @wp.func
-def _cull_world(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform), t: float, level_max: float):
+def _cull_terms(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform), t: float, level_max: float):
     """m.edge_live[i]: per link, the world primitives that row i's edge can open anywhere, then the
     self-collision pairs it can (module docstring, "Culled primitives"), from the edge's first sample at t,
     whose link poses are link_pose[i]."""
@@ -196,9 +196,8 @@ def _cull_world(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform)
             g = int(0)
             for kind in range(PRIMITIVE_KINDS):
                 for p in range(primitive_count(m.world, kind)):
-                    if g >= 64 or primitive_clearance(centre, radius, m.world, kind, p) < reach:
-                        if g < 64:
-                            live = live | (wp.uint64(1) << wp.uint64(g))
+                    if g < 64 and primitive_clearance(centre, radius, m.world, kind, p) < reach:
+                        live = live | (wp.uint64(1) << wp.uint64(g))  # past the 64th: always tested
                     g += 1
         m.edge_live[i, l] = live
     pairs = every
@@ -212,9 +211,8 @@ def _cull_world(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform)
             reach = m.threshold + level_max / m.edge_scale[i, n_links + kp] + wp.max(t, 1.0 - t) * motion + CULL_SLACK
             gap = wp.length(wp.transform_point(link_pose[i, la], m.spheres.bound_local[la])
                             - wp.transform_point(link_pose[i, lb], m.spheres.bound_local[lb]))
-            if kp >= 64 or gap - m.spheres.bound_radius[la] - m.spheres.bound_radius[lb] < reach:
-                if kp < 64:
-                    pairs = pairs | (wp.uint64(1) << wp.uint64(kp))
+            if kp < 64 and gap - m.spheres.bound_radius[la] - m.spheres.bound_radius[lb] < reach:
+                pairs = pairs | (wp.uint64(1) << wp.uint64(kp))
     m.edge_live[i, m.edge_live.shape[1] - 1] = pairs
 
 
@@ -225,11 +223,11 @@ def edge_sample_radius(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, r
     """certified_radius [in units of t] of the edge configuration in q[i] (at t), looked for up to `level`, with
     each link's world-term rate the smaller of the edge constant and the configuration's own (module docstring,
     "Link rates"); the other terms' scales are m.edge_scale[i] as edge_free set them. The edge's `first`
-    sample culls its primitives for the whole edge (up to level_max: "Culled primitives")."""
+    sample culls its primitives and self pairs for the whole edge (up to level_max: "Culled primitives")."""
     m.evaluations[i] = m.evaluations[i] + 1
     fk_link_tree(q, i, m.tree, link_pose)
     if first:
-        _cull_world(m, i, link_pose, t, level_max)
+        _cull_terms(m, i, link_pose, t, level_max)
     for l in range(m.spheres.link_count.shape[0]):
         if m.spheres.link_count[l] > 0:
             k = m.edge_world[i, l]
@@ -294,7 +292,7 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
                 need = level
             for j in range(q.shape[1]):
                 q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
-            # r in units of t; the edge's first sample culls the world primitives for the rest of it
+            # r in units of t; the edge's first sample culls primitives and self pairs for the rest of it
             r = edge_sample_radius(m, nodes, ra, rb, q, i, link_pose, wp.min(level, need), t, first, level)
             first = False
             if r <= 0.0:
