@@ -62,10 +62,13 @@ answers are the same (`cull` 0 turns it off, for tests and comparisons).
 
 from __future__ import annotations
 
+from typing import Any
+
 import warp as wp
 
 from .collision import PRIMITIVE_KINDS, HeldObject, Primitives, RobotSpheres, primitive_clearance, primitive_count
 from .kinematics import JOINT_REVOLUTE, LinkTree, fk_link_tree
+from .lanes import lanes_or, leads, owns
 from .validity import clearance_terms
 
 
@@ -109,25 +112,27 @@ class CheckModel:
 
 @wp.func
 def certified_radius(m: CheckModel, q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
-                     scales: wp.array2d(dtype=float), srow: int, level: float):
+                     scales: wp.array2d(dtype=float), srow: int, level: float, lanes: Any):
     """Certified radius of configuration row i of q (module docstring): the smallest clearance excess over
     m.threshold of every term t (kernels/validity.py's clearance terms: links vs the world, self-collision
     pairs, held object vs the world and vs links) times scales[srow, t], looked for up to `level`; > 0 if and
     only if the configuration is valid. Writes the link poses of row i to link_pose[i, :] and counts the
-    evaluation in m.evaluations[i]."""
-    m.evaluations[i] = m.evaluations[i] + 1
+    evaluation in m.evaluations[i]. The terms are divided among `lanes` (kernels/lanes.py; the int 0: one
+    thread), and every lane gets the radius."""
+    if leads(lanes):
+        m.evaluations[i] = m.evaluations[i] + 1
     fk_link_tree(q, i, m.tree, link_pose)
     return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold, scales,
-                           srow, link_pose, int(0))
+                           srow, link_pose, int(0), lanes)
 
 
 @wp.func
 def row_radius(m: CheckModel, src: wp.array2d(dtype=float), row: int, q: wp.array2d(dtype=float), i: int,
-               link_pose: wp.array2d(dtype=wp.transform)):
+               link_pose: wp.array2d(dtype=wp.transform), lanes: Any):
     """certified_radius of configuration src[row] (copied to the scratch row q[i])."""
     for j in range(q.shape[1]):
         q[i, j] = src[row, j]
-    return certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
+    return certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap, lanes)
 
 
 @wp.func
@@ -180,10 +185,11 @@ CULL_SLACK = 1.0e-4  # [m] float32 rounding of FK and distances between the cull
 
 
 @wp.func
-def _cull_terms(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform), t: float, level_max: float):
+def _cull_terms(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform), t: float, level_max: float,
+                lanes: Any):
     """m.edge_live[i]: per link, the world primitives that row i's edge can open anywhere, then the
     self-collision pairs it can (module docstring, "Culled primitives"), from the edge's first sample at t,
-    whose link poses are link_pose[i]."""
+    whose link poses are link_pose[i]; the tests divided among `lanes` as clearance_terms divides them."""
     every = ~wp.uint64(0)
     for l in range(m.spheres.link_count.shape[0]):
         live = every
@@ -196,9 +202,11 @@ def _cull_terms(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform)
             g = int(0)
             for kind in range(PRIMITIVE_KINDS):
                 for p in range(primitive_count(m.world, kind)):
-                    if g < 64 and primitive_clearance(centre, radius, m.world, kind, p) < reach:
-                        live = live | (wp.uint64(1) << wp.uint64(g))  # past the 64th: always tested
+                    if g < 64 and owns(lanes, l + g):
+                        if primitive_clearance(centre, radius, m.world, kind, p) < reach:
+                            live = live | (wp.uint64(1) << wp.uint64(g))  # past the 64th: always tested
                     g += 1
+            live = lanes_or(lanes, live)
         m.edge_live[i, l] = live
     pairs = every
     if m.cull != 0:
@@ -211,30 +219,32 @@ def _cull_terms(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform)
             reach = m.threshold + level_max / m.edge_scale[i, n_links + kp] + wp.max(t, 1.0 - t) * motion + CULL_SLACK
             gap = wp.length(wp.transform_point(link_pose[i, la], m.spheres.bound_local[la])
                             - wp.transform_point(link_pose[i, lb], m.spheres.bound_local[lb]))
-            if kp < 64 and gap - m.spheres.bound_radius[la] - m.spheres.bound_radius[lb] < reach:
+            if kp < 64 and owns(lanes, kp) and gap - m.spheres.bound_radius[la] - m.spheres.bound_radius[lb] < reach:
                 pairs = pairs | (wp.uint64(1) << wp.uint64(kp))
+        pairs = lanes_or(lanes, pairs)
     m.edge_live[i, m.edge_live.shape[1] - 1] = pairs
 
 
 @wp.func
 def edge_sample_radius(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int,
                        q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform),
-                       level: float, t: float, first: bool, level_max: float):
+                       level: float, t: float, first: bool, level_max: float, lanes: Any):
     """certified_radius [in units of t] of the edge configuration in q[i] (at t), looked for up to `level`, with
     each link's world-term rate the smaller of the edge constant and the configuration's own (module docstring,
     "Link rates"); the other terms' scales are m.edge_scale[i] as edge_free set them. The edge's `first`
     sample culls its primitives and self pairs for the whole edge (up to level_max: "Culled primitives")."""
-    m.evaluations[i] = m.evaluations[i] + 1
+    if leads(lanes):
+        m.evaluations[i] = m.evaluations[i] + 1
     fk_link_tree(q, i, m.tree, link_pose)
     if first:
-        _cull_terms(m, i, link_pose, t, level_max)
+        _cull_terms(m, i, link_pose, t, level_max, lanes)
     for l in range(m.spheres.link_count.shape[0]):
         if m.spheres.link_count[l] > 0:
             k = m.edge_world[i, l]
             rate = wp.min(k[0], _link_rate_here(m, nodes, ra, rb, i, link_pose, l) + 0.5 * level * k[1])
             m.edge_scale[i, l] = 1.0 / wp.max(rate, 1.0e-9)
     return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold,
-                           m.edge_scale, i, link_pose, m.edge_live)
+                           m.edge_scale, i, link_pose, m.edge_live, lanes)
 
 
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
@@ -243,10 +253,11 @@ _Stack = wp.types.vector(length=STACK, dtype=float)
 
 @wp.func
 def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r0: float, r1: float,
-              q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform)):
+              q: wp.array2d(dtype=float), i: int, link_pose: wp.array2d(dtype=wp.transform), lanes: Any):
     """Whether the straight edge nodes[ra] -> nodes[rb] is valid (module docstring), given the certified
-    radii r0, r1 > 0 [m] of its ends; scratch row i of q and link_pose. Intervals of t whose ends' reaches do
-    not cover them (nor are at most 1 / n long) are split at the middle of their uncovered gap, depth first."""
+    radii r0, r1 > 0 [m] of its ends; scratch row i of q and link_pose; the checks divided among `lanes`.
+    Intervals of t whose ends' reaches do not cover them (nor are at most 1 / n long) are split at the middle of
+    their uncovered gap, depth first."""
     lam = float(0.0)
     widest = float(0.0)
     for j in range(q.shape[1]):
@@ -293,7 +304,7 @@ def edge_free(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, r
             for j in range(q.shape[1]):
                 q[i, j] = nodes[ra, j] + t * (nodes[rb, j] - nodes[ra, j])
             # r in units of t; the edge's first sample culls primitives and self pairs for the rest of it
-            r = edge_sample_radius(m, nodes, ra, rb, q, i, link_pose, wp.min(level, need), t, first, level)
+            r = edge_sample_radius(m, nodes, ra, rb, q, i, link_pose, wp.min(level, need), t, first, level, lanes)
             first = False
             if r <= 0.0:
                 return False
@@ -322,7 +333,7 @@ def certified_radius_kernel(
     radius: wp.array(dtype=float),                 # [N] certified radius [m]
 ):
     i = wp.tid()
-    radius[i] = certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap)
+    radius[i] = certified_radius(m, q, i, link_pose, m.kappa_scale, 0, m.cap, int(0))
 
 
 @wp.kernel(enable_backward=False)
@@ -337,9 +348,9 @@ def edge_free_kernel(
     free: wp.array(dtype=int),                     # [E] 1 if the edge is valid
 ):
     e = wp.tid()
-    r0 = row_radius(m, ends, 2 * e, q, e, link_pose)
-    r1 = row_radius(m, ends, 2 * e + 1, q, e, link_pose)
-    free[e] = int(r0 > 0.0 and r1 > 0.0 and edge_free(m, ends, 2 * e, 2 * e + 1, r0, r1, q, e, link_pose))
+    r0 = row_radius(m, ends, 2 * e, q, e, link_pose, int(0))
+    r1 = row_radius(m, ends, 2 * e + 1, q, e, link_pose, int(0))
+    free[e] = int(r0 > 0.0 and r1 > 0.0 and edge_free(m, ends, 2 * e, 2 * e + 1, r0, r1, q, e, link_pose, int(0)))
 
 
 def scratch(model: CheckModel, rows: int) -> None:

@@ -23,11 +23,13 @@ of `nodes` [pairs * 2 * capacity, dof]; tree roots (k = 0) are set by the host (
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 import numpy as np
 import warp as wp
 
 from .certify import CheckModel, edge_free, row_radius
+from .lanes import lane_count, lane_index, lane_of, lanes_argmin, lanes_min, lanes_sync
 
 RUNNING = wp.constant(0)
 CONNECTED = wp.constant(1)
@@ -37,34 +39,39 @@ NO_PAIR = wp.constant(2147483647)
 
 
 @wp.func
-def _nearest(nodes: wp.array2d(dtype=float), base: int, n: int, target: int):
-    """Index k < n of the node row base + k nearest to row `target` (squared Euclidean distance)."""
+def _nearest(nodes: wp.array2d(dtype=float), base: int, n: int, target: wp.array2d(dtype=float), row: int,
+             lanes: Any):
+    """Index k < n of the node row base + k nearest to target[row] (squared Euclidean distance); the rows divided
+    among the lanes."""
     best = int(0)
     best_d = float(1.0e30)
-    for k in range(n):
+    for k in range(lane_index(lanes), n, lane_count(lanes)):
         d = float(0.0)
         for j in range(nodes.shape[1]):
-            x = nodes[base + k, j] - nodes[target, j]
+            x = nodes[base + k, j] - target[row, j]
             d += x * x
         if d < best_d:
             best_d = d
             best = k
-    return best
+    return lanes_argmin(lanes, best_d, best)
 
 
 @wp.func
-def _steer(nodes: wp.array2d(dtype=float), src: int, dst: int, out: int, step: float):
-    """nodes[out] = nodes[src] moved towards nodes[dst] by at most `step` [rad]; whether it reached dst."""
+def _steer(nodes: wp.array2d(dtype=float), src: int, target: wp.array2d(dtype=float), row: int, out: int,
+           step: float, lanes: Any):
+    """nodes[out] = nodes[src] moved towards target[row] by at most `step` [rad] (out is another row than both);
+    whether it reached target[row]. Every lane has read target[row] when this returns."""
     d = float(0.0)
     for j in range(nodes.shape[1]):
-        x = nodes[dst, j] - nodes[src, j]
+        x = target[row, j] - nodes[src, j]
         d += x * x
     d = wp.sqrt(d)
     s = float(1.0)
     if d > step:
         s = step / d
     for j in range(nodes.shape[1]):
-        nodes[out, j] = nodes[src, j] + s * (nodes[dst, j] - nodes[src, j])
+        nodes[out, j] = nodes[src, j] + s * (target[row, j] - nodes[src, j])
+    lanes_sync(lanes)
     return d <= step
 
 
@@ -80,6 +87,7 @@ def rrt_connect_kernel(
     sigma: float,                                  # their standard deviation per joint [rad]
     capacity: int,                                 # nodes per tree
     iterations: int,                               # most iterations per pair in this launch
+    team: Any,                                     # int 0: a thread per pair; wp.vec2i(0, B): B lanes per pair
     # In/out: search state
     nodes: wp.array2d(dtype=float),                # [pairs * 2 * capacity, dof]
     parent: wp.array(dtype=int),                   # [pairs * 2 * capacity] parent node index, -1 at a root
@@ -93,63 +101,72 @@ def rrt_connect_kernel(
     q: wp.array2d(dtype=float),                    # [pairs, dof]
     link_pose: wp.array2d(dtype=wp.transform),     # [pairs, L]
 ):
-    p = wp.tid()
+    p, lane = wp.tid()
+    lanes = lane_of(team, lane)  # kernels/lanes.py: every lane runs the pair's search, dividing the checks
     if status[p, 0] != RUNNING:
         return
     state = rng[p]
+    it = iteration[p]
+    n = wp.vec2i(count[p, 0], count[p, 1])  # nodes per tree (the lanes' own copy: see kernels/lanes.py)
     root0 = 2 * p * capacity
     root1 = root0 + capacity
     for _ in range(iterations):
-        if found[0] != NO_PAIR:
+        if lanes_min(lanes, found[0]) != NO_PAIR:  # every lane stops at the same iteration
             break
-        it = iteration[p]
-        iteration[p] = it + 1
-        if it == 0:  # the RNG, the roots' radii and the direct edge
+        it += 1
+        if it == 1:  # the RNG, the roots' radii and the direct edge
             state = wp.rand_init(seed, p)
-            radius[root0] = row_radius(m, nodes, root0, q, p, link_pose)
-            radius[root1] = row_radius(m, nodes, root1, q, p, link_pose)
-            if radius[root0] <= 0.0 or radius[root1] <= 0.0:
+            r0 = row_radius(m, nodes, root0, q, p, link_pose, lanes)
+            r1 = row_radius(m, nodes, root1, q, p, link_pose, lanes)
+            radius[root0] = r0
+            radius[root1] = r1
+            if r0 <= 0.0 or r1 <= 0.0:
                 status[p, 0] = BLOCKED
                 break
-            if edge_free(m, nodes, root0, root1, radius[root0], radius[root1], q, p, link_pose):
+            if edge_free(m, nodes, root0, root1, r0, r1, q, p, link_pose, lanes):
                 status[p, 0] = CONNECTED
                 status[p, 1] = -1  # the direct edge
                 wp.atomic_min(found, 0, p)
                 break
-        ta = it % 2
+        ta = (it - 1) % 2
         tb = 1 - ta
         base_a = (2 * p + ta) * capacity
         base_b = (2 * p + tb) * capacity
-        na = count[p, ta]
-        if na >= capacity or count[p, tb] >= capacity:
+        na = n[ta]
+        if na >= capacity or n[tb] >= capacity:
             status[p, 0] = FULL
             break
-        new = base_a + na  # extend: the sample goes to the free row, then is steered in place
+        new = base_a + na  # extend: the sample (in the scratch row q[p]) steered into the free row
         around_root = wp.randf(state) < local
         for j in range(nodes.shape[1]):
             x = wp.randf(state, lower[j], upper[j])
             if around_root:
                 x = wp.clamp(nodes[base_a, j] + sigma * wp.randn(state), lower[j], upper[j])
-            nodes[new, j] = x
-        near = _nearest(nodes, base_a, na, new)
-        _steer(nodes, base_a + near, new, new, step)
-        r_new = row_radius(m, nodes, new, q, p, link_pose)
-        if r_new > 0.0 and edge_free(m, nodes, base_a + near, new, radius[base_a + near], r_new, q, p, link_pose):
+            q[p, j] = x
+        near = _nearest(nodes, base_a, na, q, p, lanes)
+        _steer(nodes, base_a + near, q, p, new, step, lanes)
+        r_new = row_radius(m, nodes, new, q, p, link_pose, lanes)
+        if r_new > 0.0 and edge_free(m, nodes, base_a + near, new, radius[base_a + near], r_new, q, p, link_pose,
+                                     lanes):
             radius[new] = r_new
             parent[new] = near
+            n[ta] = na + 1
             count[p, ta] = na + 1
-            cur = _nearest(nodes, base_b, count[p, tb], new)  # connect the other tree, step by step
-            while count[p, tb] < capacity:
-                nb = count[p, tb]
+            cur = _nearest(nodes, base_b, n[tb], nodes, new, lanes)  # connect the other tree, step by step
+            connected = bool(False)
+            while n[tb] < capacity:
+                nb = n[tb]
                 row = base_b + nb
-                reached = _steer(nodes, base_b + cur, new, row, step)
+                reached = _steer(nodes, base_b + cur, nodes, new, row, step, lanes)
                 r = r_new
                 if not reached:
-                    r = row_radius(m, nodes, row, q, p, link_pose)
-                if r <= 0.0 or not edge_free(m, nodes, base_b + cur, row, radius[base_b + cur], r, q, p, link_pose):
+                    r = row_radius(m, nodes, row, q, p, link_pose, lanes)
+                if r <= 0.0 or not edge_free(m, nodes, base_b + cur, row, radius[base_b + cur], r, q, p, link_pose,
+                                             lanes):
                     break
                 radius[row] = r
                 parent[row] = cur
+                n[tb] = nb + 1
                 count[p, tb] = nb + 1
                 cur = nb
                 if reached:
@@ -157,9 +174,11 @@ def rrt_connect_kernel(
                     status[p, 1 + ta] = na
                     status[p, 1 + tb] = nb
                     wp.atomic_min(found, 0, p)
+                    connected = True
                     break
-            if status[p, 0] == CONNECTED:
+            if connected:
                 break
+    iteration[p] = it
     rng[p] = state
 
 
@@ -231,9 +250,11 @@ def reset(state: RRTConnectState, q_start: np.ndarray, q_goal: np.ndarray) -> No
 
 
 def run(state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int, step: float,
-        iterations: int, local: float = 0.0, sigma: float = 0.3) -> None:
-    """Launch `iterations` more iterations of every running pair (one kernel launch)."""
-    RecordedSearch(state, model, lower, upper, seed=seed, step=step, local=local, sigma=sigma)(iterations)
+        iterations: int, local: float = 0.0, sigma: float = 0.3, lanes: int = 1) -> None:
+    """Launch `iterations` more iterations of every running pair (one kernel launch; `lanes` threads per pair on a
+    GPU, kernels/lanes.py)."""
+    RecordedSearch(state, model, lower, upper, seed=seed, step=step, local=local, sigma=sigma,
+                   lanes=lanes)(iterations)
 
 
 class RecordedSearch:
@@ -243,11 +264,15 @@ class RecordedSearch:
     Args: as `run`, less the iteration count; calling it with `iterations` launches them."""
 
     def __init__(self, state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.array, *, seed: int,
-                 step: float, local: float = 0.0, sigma: float = 0.3):
+                 step: float, local: float = 0.0, sigma: float = 0.3, lanes: int = 1):
         self.iterations = 1
-        self.cmd = wp.launch(rrt_connect_kernel, dim=state.pairs, device=state.nodes.device, record_cmd=True,
+        team = int(0) if lanes == 1 else wp.vec2i(0, lanes)
+        device = wp.get_device(state.nodes.device)
+        block = lanes if lanes > 1 else (256 if device.is_cuda else 1)  # the CPU: pairs one after another
+        self.cmd = wp.launch(rrt_connect_kernel, dim=(state.pairs, lanes), block_dim=block,
+                             device=state.nodes.device, record_cmd=True,
                              inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), float(local),
-                                     float(sigma), state.capacity, self.iterations],
+                                     float(sigma), state.capacity, self.iterations, team],
                              outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration,
                                       state.rng, state.status, state.found, state.q, state.link_pose])
         self.labels = [a.label for a in rrt_connect_kernel.adj.args]

@@ -109,7 +109,7 @@ def _bypass(m: CheckModel, path: wp.array2d(dtype=float), radius: wp.array(dtype
     """Drops, in one pass along path[:n], every interior waypoint whose neighbours see each other; the new n."""
     k = int(1)
     while k < n - 1:
-        if edge_free(m, path, k - 1, k + 1, radius[k - 1], radius[k + 1], q, 0, link_pose):
+        if edge_free(m, path, k - 1, k + 1, radius[k - 1], radius[k + 1], q, 0, link_pose, int(0)):
             _move(path, radius, k + 1, k, n - k - 1)
             n -= 1
         else:
@@ -136,7 +136,7 @@ def shortcut_kernel(
     n = _drop_collinear(path, length[0])
     state = wp.rand_init(seed, 0)
     for k in range(n):
-        radius[k] = row_radius(m, path, k, q, 0, link_pose)
+        radius[k] = row_radius(m, path, k, q, 0, link_pose, int(0))
     n = _bypass(m, path, radius, n, q, link_pose)
     for _ in range(attempts):
         if n <= 2:
@@ -154,9 +154,9 @@ def shortcut_kernel(
         ib = _segment(path, n, u1, pts, 1)
         grows = ib == ia + 1  # the new path has one waypoint more
         if ib > ia and (u1 - u0) - _distance(pts, 0, pts, 1) > min_gain and (not grows or n < path.shape[0]):
-            r0 = row_radius(m, pts, 0, q, 0, link_pose)
-            r1 = row_radius(m, pts, 1, q, 0, link_pose)
-            if r0 > 0.0 and r1 > 0.0 and edge_free(m, pts, 0, 1, r0, r1, q, 0, link_pose):
+            r0 = row_radius(m, pts, 0, q, 0, link_pose, int(0))
+            r1 = row_radius(m, pts, 1, q, 0, link_pose, int(0))
+            if r0 > 0.0 and r1 > 0.0 and edge_free(m, pts, 0, 1, r0, r1, q, 0, link_pose, int(0)):
                 _move(path, radius, ib + 1, ia + 3, n - ib - 1)
                 for j in range(path.shape[1]):
                     path[ia + 1, j] = pts[0, j]

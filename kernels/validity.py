@@ -59,6 +59,7 @@ from .collision import (
     sdf_box_local,
 )
 from .kinematics import LinkTree, fk_link_tree
+from .lanes import lanes_min, owns
 
 NO_FAILURE = wp.constant(2147483647)
 """group_fail value of a group without a failing edge."""
@@ -110,18 +111,18 @@ def pair_live(live: int, row: int, k: int):  # noqa: F811 - a Warp overload, cho
 @wp.func
 def spheres_world(T: wp.transform, local: wp.array(dtype=wp.vec3), radius: wp.array(dtype=float), s0: int, n: int,
                   cb: wp.vec3, rb: float, world: Primitives, best: float, stop: float, cutoff: float, offset: float,
-                  scale: float, live: Any, row: int, l: int):
+                  scale: float, live: Any, row: int, l: int, lanes: Any, item0: int):
     """`best` lowered by scale * (d - offset) for the clearance d [m] of spheres s0 .. s0 + n (centres `local`
     in frame T) to each world primitive whose clearance to their bound (world centre cb, radius rb) gives a
     value below min(best, cutoff) (tested after `bounding_clearance`, which rules out most far primitives
     without a rotation: 15 % of a validity check on the published set); stops once best <= stop. The spheres
     of a bound opened to a box go straight from frame T into the box frame (one matrix per link and box, one
     product per sphere: 12 % of a certified check). Primitives that `primitive_live(live, row, l, g)` culls are
-    skipped."""
+    skipped; primitive g is this lane's work item item0 + g (kernels/lanes.py)."""
     g = int(0)
     for kind in range(PRIMITIVE_KINDS):
         for k in range(primitive_count(world, kind)):
-            live_k = primitive_live(live, row, l, g)
+            live_k = primitive_live(live, row, l, g) and owns(lanes, item0 + g)
             g += 1
             if best > stop and live_k:
                 level = wp.min(best, cutoff)
@@ -171,33 +172,33 @@ def spheres_pair(Ta: wp.transform, local_a: wp.array(dtype=wp.vec3), radius_a: w
 @wp.func
 def robot_world_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
                           world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
-                          srow: int, live: Any):
+                          srow: int, live: Any, lanes: Any):
     """Smallest of `best` and the robot spheres' scaled clearance excesses to the world at configuration row m
     (poses in link_pose[m]; module docstring, "Clearance terms": term l is link l); each link's bound first,
-    its primitives culled by `live` (row srow)."""
+    its primitives culled by `live` (row srow); link l's primitive g is work item l + g of the lanes."""
     for l in range(spheres.link_count.shape[0]):
         n_s = spheres.link_count[l]
         if n_s > 0 and best > stop:
             T = link_pose[m, l]
             best = spheres_world(T, spheres.local, spheres.radius, spheres.link_start[l], n_s,
                                  wp.transform_point(T, spheres.bound_local[l]), spheres.bound_radius[l], world, best,
-                                 stop, cutoff, offset, term_scale(scales, srow, l), live, srow, l)
+                                 stop, cutoff, offset, term_scale(scales, srow, l), live, srow, l, lanes, l)
     return best
 
 
 @wp.func
 def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres,
                          self_link_pairs: wp.array(dtype=wp.vec2i), best: float, stop: float, cutoff: float,
-                         offset: float, scales: Any, srow: int, live: Any):
+                         offset: float, scales: Any, srow: int, live: Any, lanes: Any):
     """Smallest of `best` and the scaled self-collision clearance excesses of configuration row m, link pair by
-    link pair (term L + k is pair k; pair bound, then each sphere against the other link's bound), the pairs
-    that `live` culls (row srow) left out."""
+    link pair (term L + k is pair k, work item k of the lanes; pair bound, then each sphere against the other
+    link's bound), the pairs that `live` culls (row srow) left out."""
     n_l = spheres.link_count.shape[0]
     prev = int(-1)  # pairs come sorted by their first link: its pose and bound centre are reused
     Ta = wp.transform_identity()
     ca = wp.vec3()
     for kp in range(self_link_pairs.shape[0]):
-        if not pair_live(live, srow, kp):
+        if not (pair_live(live, srow, kp) and owns(lanes, kp)):
             continue
         la = self_link_pairs[kp][0]
         lb = self_link_pairs[kp][1]
@@ -216,18 +217,20 @@ def robot_self_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), sphe
 @wp.func
 def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: RobotSpheres, held: HeldObject,
                    world: Primitives, best: float, stop: float, cutoff: float, offset: float, scales: Any,
-                   srow: int, t0: int):
+                   srow: int, t0: int, lanes: Any):
     """Smallest of `best` and the held object's scaled clearance excesses to the world (term t0) and to the
     links held.vs_links (term t0 + 1 + v, each link's spheres against the held object's bound first) at
-    configuration row m."""
+    configuration row m; world primitive g is work item t0 + g of the lanes, link v item v."""
     n_a = held.local.shape[0]
     if n_a == 0 or best <= stop:
         return best
     Th = link_pose[m, held.link]
     ch = wp.transform_point(Th, held.bound_local)
     best = spheres_world(Th, held.local, held.radius, 0, n_a, ch, held.bound_radius, world, best, stop, cutoff,
-                         offset, term_scale(scales, srow, t0), int(0), 0, 0)
+                         offset, term_scale(scales, srow, t0), int(0), 0, 0, lanes, t0)
     for v in range(held.vs_links.shape[0]):
+        if not owns(lanes, v):
+            continue
         l = held.vs_links[v]
         T = link_pose[m, l]
         best = spheres_pair(T, spheres.local, spheres.radius, spheres.link_start[l], spheres.link_count[l],
@@ -240,15 +243,17 @@ def held_clearance(m: int, link_pose: wp.array2d(dtype=wp.transform), spheres: R
 @wp.func
 def clearance_terms(m: int, spheres: RobotSpheres, self_link_pairs: wp.array(dtype=wp.vec2i), held: HeldObject,
                     world: Primitives, best: float, stop: float, cutoff: float, offset: float,
-                    scales: Any, srow: int, link_pose: wp.array2d(dtype=wp.transform), live: Any):
+                    scales: Any, srow: int, link_pose: wp.array2d(dtype=wp.transform), live: Any, lanes: Any):
     """Smallest of `best` and every term's scaled clearance excess (module docstring, "Clearance terms") of
     configuration row m, whose link poses are in link_pose[m]: world (its primitives culled by `live`), self and
-    held-object terms in order."""
-    best = robot_world_clearance(m, link_pose, spheres, world, best, stop, cutoff, offset, scales, srow, live)
+    held-object terms in order; the terms divided among `lanes` (kernels/lanes.py: the int 0 for one thread),
+    their minimum given to every lane."""
+    best = robot_world_clearance(m, link_pose, spheres, world, best, stop, cutoff, offset, scales, srow, live, lanes)
     best = robot_self_clearance(m, link_pose, spheres, self_link_pairs, best, stop, cutoff, offset, scales, srow,
-                                live)
-    return held_clearance(m, link_pose, spheres, held, world, best, stop, cutoff, offset, scales, srow,
-                          spheres.link_count.shape[0] + self_link_pairs.shape[0])
+                                live, lanes)
+    best = held_clearance(m, link_pose, spheres, held, world, best, stop, cutoff, offset, scales, srow,
+                          spheres.link_count.shape[0] + self_link_pairs.shape[0], lanes)
+    return lanes_min(lanes, best)
 
 
 @wp.func
@@ -259,7 +264,7 @@ def configuration_clearance(q: wp.array2d(dtype=float), m: int, tree: LinkTree, 
     comparison with threshold counts): FK into link_pose[m], then world, self and held-object pairs."""
     fk_link_tree(q, m, tree, link_pose)
     return clearance_terms(m, spheres, self_link_pairs, held, world, float(BIG), threshold, cutoff, 0.0, 1.0, 0,
-                           link_pose, int(0))
+                           link_pose, int(0), int(0))
 
 
 @wp.kernel(enable_backward=False)

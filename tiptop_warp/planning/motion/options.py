@@ -170,7 +170,7 @@ _SAMPLING_RULES = {
              "certify": OptionRule("float", positive=True, unit="m"), "local": OptionRule("float", least=0.0),
              "sigma": OptionRule("float", positive=True, unit="rad"),
              "shortcut_gain": OptionRule("float", least=0.0, unit="rad"),
-             "shortcut_on": OptionRule("str", choices=("kernel", "checker"))},
+             "shortcut_on": OptionRule("str", choices=("kernel", "checker")), "lanes": _int(1)},
     "rrtc_host": {"range": _RANGE, "batch": _int(1), "max_nodes": _int(2)},
     "rrtstar": {"range": _RANGE, "k_max": _int(1), "refine_iterations": _int(0), "max_nodes": _int(2)},
     "prm": {"samples": _int(1), "grow": _int(1), "k": _int(1), "batch": _int(1), "max_samples": _int(1),

@@ -50,13 +50,14 @@ from tiptop_warp.planning.motion.shortcut import smooth
 from tiptop_warp.robot.urdf import JOINT_REVOLUTE
 
 RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "certify", "local", "sigma",
-                "shortcut_on")
+                "shortcut_on", "lanes")
 RANGE = 0.6  # [rad]
 SHORTCUT_ATTEMPTS = 32
 SHORTCUT_GAIN = 0.01  # [rad] a random shortcut that would shorten the path by less is not checked
 CERTIFY = 0.2  # [m]
 LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
+LANES = 32  # threads per tree pair on a GPU (kernels/lanes.py)
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
 _LIMITS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> (limits, (lower, upper) arrays)
@@ -217,9 +218,10 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
     robot, t0 = problem.robot, time.perf_counter()
     pairs = int(problem.option("pairs", default_batch(robot.device, 1, 256)))
     capacity = int(problem.option("max_nodes", default_batch(robot.device, 32768, 4096)))
+    lanes = _lanes(problem)
     model = check_model(problem.checker, cap=float(problem.option("certify", CERTIFY)), rows=pairs)
     state = _state(robot, pairs, capacity)
-    winner, launches = _search(problem, model, state)
+    winner, launches = _search(problem, model, state, lanes)
     path, nodes = _path(state, winner, problem)
     t_search = time.perf_counter() - t0
     attempts = int(problem.option("shortcut", SHORTCUT_ATTEMPTS))
@@ -234,17 +236,31 @@ def rrt_connect_kernel(problem: MotionProblem) -> PlannerOutput:
             path = smooth(problem.checker, path, np.random.default_rng([problem.seed, 11]), deadline=problem.deadline)
             certified = False  # new edges checked at the checker's resolution: plan_motion validates the path
     stats = {"iterations": int(state.iteration.numpy()[winner]), "nodes": nodes, "kernel_launches": launches,
-             "pairs": pairs, "winner": winner, "direct": raw == 2, "search_time": t_search, "raw_waypoints": raw,
+             "pairs": pairs, "lanes": lanes, "winner": winner, "direct": raw == 2, "search_time": t_search,
+             "raw_waypoints": raw,
              "shortcut_time": time.perf_counter() - t0 - t_search, "search_evaluations": searched,
              "shortcut_evaluations": int(model.evaluations.numpy().sum()) - searched}
     return PlannerOutput(path, smooth=False, certified=certified, stats=stats)
 
 
-def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState) -> tuple[int, int]:
+def _lanes(problem: MotionProblem) -> int:
+    """Threads per tree pair (option `lanes`): 1 on the CPU, where a block has one thread unless
+    wp.config.enable_cpu_blocks is set (an InputError for more), 32 by default on a GPU."""
+    cuda = wp.get_device(problem.robot.device).is_cuda
+    lanes = int(problem.option("lanes", LANES if cuda else 1))
+    if lanes > 1 and not cuda and not wp.config.enable_cpu_blocks:
+        raise InputError(f"rrtc: option 'lanes' must be 1 on the CPU (one thread per block there), got {lanes}")
+    if lanes > 1024:
+        raise InputError(f"rrtc: option 'lanes' must be at most 1024 (a CUDA block), got {lanes}")
+    return lanes
+
+
+def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState,
+            lanes: int) -> tuple[int, int]:
     """Launches search iterations until a tree pair connects: (the winning pair, launches). Each launch runs
     at most as many iterations as the time left allows at the rate measured so far (and 8, 16, ... 1024)."""
     t0 = time.perf_counter()
-    search = _recorded_search(problem, model, state)
+    search = _recorded_search(problem, model, state, lanes)
     rrt_connect.reset(state, problem.q_start, problem.q_goal)
     per_launch, done, launches = FIRST_LAUNCH, 0, 0
     while True:
@@ -270,19 +286,20 @@ def _search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connec
             raise NoPathError(f"rrtc: no path within {state.capacity} nodes per tree ({state.pairs} tree pairs)")
 
 
-def _recorded_search(problem: MotionProblem, model: certify.CheckModel,
-                     state: rrt_connect.RRTConnectState) -> rrt_connect.RecordedSearch:
-    """The search kernel's recorded launch over `state` and the robot's limits, recorded once per state and
-    limits, set to this problem's model and settings."""
+def _recorded_search(problem: MotionProblem, model: certify.CheckModel, state: rrt_connect.RRTConnectState,
+                     lanes: int) -> rrt_connect.RecordedSearch:
+    """The search kernel's recorded launch over `state` and the robot's limits, recorded once per state, limits
+    and lane count, set to this problem's model and settings."""
     lower, upper = _limits(problem.robot)
     settings = dict(seed=problem.seed, step=float(problem.option("range", RANGE)),
                     local=float(problem.option("local", LOCAL)), sigma=float(problem.option("sigma", SIGMA)))
     hit = _SEARCHES.get(state)
-    if hit is None or hit[0] is not lower or hit[1] is not upper:
-        hit = _SEARCHES[state] = (lower, upper, rrt_connect.RecordedSearch(state, model, lower, upper, **settings))
+    if hit is None or hit[0] is not lower or hit[1] is not upper or hit[2] != lanes:
+        hit = _SEARCHES[state] = (lower, upper, lanes, rrt_connect.RecordedSearch(state, model, lower, upper,
+                                                                                   lanes=lanes, **settings))
     else:
-        hit[2].configure(model, **settings)
-    return hit[2]
+        hit[3].configure(model, **settings)
+    return hit[3]
 
 
 def _path(state: rrt_connect.RRTConnectState, pair: int, problem: MotionProblem) -> tuple[np.ndarray, int]:
