@@ -8,6 +8,14 @@ greedily, `step` at a time, until it reaches it (a path) or an edge fails; the t
 iteration. Configurations and edges are checked by kernels/certify.py (the validity kernel's collision
 model, certified radii). The first iteration of a pair checks the direct edge start -> goal first.
 
+Lanes. On a GPU one thread runs this serial code about 18 times slower than a CPU core, so a pair may be given a
+block of B threads instead (`team` = wp.vec2i(0, B), launched with block_dim B): every lane runs the pair's
+whole search on the same data and takes the same branches, and only the work inside a step is divided, each
+configuration's collision terms (link x world primitive, self-collision pair, held-object term) and the
+nearest-neighbour scan, combined by tile reductions (kernels/lanes.py, which also gives the rules such shared
+code keeps). The answer is the one thread's (tests/test_rrt_kernel.py runs both on Warp's CPU blocks). `team`
+= the int 0 compiles to one thread per pair, the CPU's layout.
+
 A launch runs at most `iterations` iterations per pair and keeps all state (nodes, parents, certified
 radii, node counts, iteration counts, RNG states) in device arrays, so the host can launch again until a
 pair connects or its deadline passes; the result does not depend on how iterations are split among
@@ -180,6 +188,10 @@ def rrt_connect_kernel(
                 break
     iteration[p] = it
     rng[p] = state
+
+
+for _team in (int, wp.vec2i):  # both variants exist before any launch (ahead-of-time compiles build them)
+    wp.overload(rrt_connect_kernel, {"team": _team})
 
 
 @dataclasses.dataclass(eq=False)  # identity: recorded launches are cached per state

@@ -102,8 +102,8 @@ def test_motion_bench_validate_dense_checks_what_certified_trusts(tmp_path, caps
 
 
 @pytest.mark.parametrize("planner,option,message", [
-    ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: certify, local, max_nodes, pairs, "
-                          "range, shortcut, shortcut_gain, shortcut_on, sigma"),
+    ("rrtc", "rnage=0.3", "planner 'rrtc' has no option 'rnage'; its options: certify, lanes, local, max_nodes, "
+                          "pairs, range, shortcut, shortcut_gain, shortcut_on, sigma"),
     ("trajopt", "iteration=5", "planner 'trajopt' has no option 'iteration'"),
     ("auto", "bogus=1", "no planner that 'auto' tries"),
     ("rrtc", "range", "--option wants NAME=VALUE, got 'range'"),

@@ -17,7 +17,7 @@ from tiptop_warp.kernels import shortcut as kshortcut
 from tiptop_warp.planning.motion import CollisionChecker, plan_motion
 from tiptop_warp.planning.motion.problem import MotionProblem, path_length
 from tiptop_warp.planning.motion.reference import reference_clearance
-from tiptop_warp.planning.motion.rrt_kernel import check_model, rrt_connect_kernel, shortcut_path
+from tiptop_warp.planning.motion.rrt_kernel import SHORTCUT_GAIN, check_model, rrt_connect_kernel, shortcut_path
 from tiptop_warp.planning.moveit_yaml import load_motion_plan_request, load_planning_scene
 from tiptop_warp.planning.timing import drop_collinear
 from tiptop_warp.planning.world import Box, PlanningWorld, SphereSet
@@ -337,7 +337,7 @@ def test_shortcut_gain_skips_attempts_that_would_gain_less(robot_cpu):
     bypass_only = shortcut_path(model, path, seed=0, attempts=0)
     np.testing.assert_array_equal(shortcut_path(model, path, seed=0, attempts=32, min_gain=1e3), bypass_only)
     every = shortcut_path(model, path, seed=0, attempts=32, min_gain=1e-6)
-    some = shortcut_path(model, path, seed=0, attempts=32, min_gain=0.01)
+    some = shortcut_path(model, path, seed=0, attempts=32, min_gain=SHORTCUT_GAIN)  # the default
     assert path_length(some) <= path_length(bypass_only) + 1e-6
     assert path_length(some) <= 1.05 * path_length(every)
     assert prob.checker.path_valid(some)
@@ -392,3 +392,26 @@ def test_published_problem_whose_certification_once_split_without_end(robot_cpu,
     assert not worker.is_alive(), "the rrtc kernels did not return"
     path = out["res"].path
     assert reference_clearance(robot_cpu, world, dense_polyline(path), rigid_with_tcp=rigid(robot_cpu)).min() > 0.0
+
+
+@pytest.mark.parametrize("held", [False, True])
+def test_lanes_of_a_block_search_as_one_thread(robot_cpu, monkeypatch, held):
+    """Lanes (kernels/lanes.py, the GPU default of 32 per tree pair) divide each configuration's collision terms
+    and the nearest-neighbour scan among a block's threads and combine them with tile reductions. Run here with
+    Warp's CPU blocks (cooperative fibers; 5 lanes, a count that divides none of the work lists), the search
+    must be the one thread's: the same path, iterations and evaluations, with and without a held object (its
+    terms are divided too). Lanes without CPU blocks are a named error."""
+    world, qs, qg = load(robot_cpu, "cage/0002")
+    if held:
+        world = world.with_attached(SphereSet("cube", [[0.0, 0.0, -0.005], [0.0, 0.02, -0.005]], [0.025, 0.02]))
+    with pytest.raises(InputError, match="'lanes' must be 1 on the CPU"):
+        rrt_connect_kernel(problem(robot_cpu, world, qs, qg, lanes=5))
+    monkeypatch.setattr(wp.config, "enable_cpu_blocks", True)
+    for seed in (0, 1):
+        one, five = (rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=seed, shortcut=0, lanes=lanes))
+                     for lanes in (1, 5))
+        assert five.stats["lanes"] == 5 and one.stats["lanes"] == 1
+        np.testing.assert_array_equal(one.path, five.path)
+        for key in ("iterations", "nodes", "search_evaluations"):
+            assert one.stats[key] == five.stats[key], key
+        assert one.stats["search_evaluations"] > 20  # a search, not only the direct edge
