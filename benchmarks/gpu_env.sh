@@ -9,7 +9,8 @@
 # split -b 55M into .gpuw0/part_00, .gpuw1/part_01 (git-ignored), carry one per call within 30 s. The Panda
 # description (11 MB) may instead travel in a git-ignored .extra/cmeel.prefix/share/example-robot-data/robots/
 # carried with every call: then `export PYTHONPATH=$PWD/.extra:$PYTHONPATH` after sourcing this (the robot
-# loader looks for cmeel.prefix/share/<package> on sys.path). The cp312 wheels (warp-lang, ruckig, pyyaml) come
+# loader looks for cmeel.prefix/share/<package> on sys.path; planning needs only meshes/collision, 136 kB, so
+# meshes/visual may stay behind when a call's 64 MiB is short). The cp312 wheels (warp-lang, ruckig, pyyaml) come
 # from `pip download --only-binary=:all: --python-version 3.12 --platform manylinux_2_28_x86_64 ...`.
 if [ ! -d /tmp/gsite ]; then
   cat /tmp/w/part_* | xz -d | tar xf - -C /tmp || { echo "gpu_env: cannot unpack /tmp/w/part_*" >&2; return 1; }

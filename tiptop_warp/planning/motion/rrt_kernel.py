@@ -19,13 +19,13 @@ Options (MotionProblem.options): range [rad] (longest tree edge, 0.6, as rrtc_ho
 the CPU where threads run one after another, 256 on a GPU: on the published problem set on an H100 the median went
 39.8 -> 36.1 ms and the p95 268 -> 226 ms from 64 pairs), max_nodes (nodes per tree, 32768 on the CPU, 4096 on a
 GPU), shortcut (random shortcut attempts, 32; 0: none), shortcut_gain [rad] (an attempt that would shorten the path
-by less is not checked, 0.03: such attempts, certified near obstacles at the full resolution, took a quarter of the
-shortcut's evaluations on the published set for 0.2 % of its length at 0.01, and 0.01 -> 0.03 took the CPU median
-5.14 -> 4.84 ms for paths 0.2 % longer), certify [m] (the largest certified radius looked for, 0.2: larger steps in
-free space against less pruning of the checks), local (0.4) and sigma [rad] (0.5), shortcut_on ("kernel" on the
-CPU, "checker" on a GPU: see below), lanes (threads per tree pair, kernels/rrt_connect.py "Lanes": 1 on the CPU, 32
-on a GPU, where on the published set on an H100 they took the median from 37.5 to 31.0 ms and the p95 from 227 to
-100 ms). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
+by less is not checked, 0.01: such attempts, certified near obstacles at the full resolution, took a quarter of the
+shortcut's evaluations on the published set for 0.2 % of its length; 0.03 made paths 0.2 % longer for no time shown
+in runs interleaved with 0.01), certify [m] (the largest certified radius looked for, 0.2: larger steps in free
+space against less pruning of the checks), local (0.4) and sigma [rad] (0.5), shortcut_on ("kernel" on the CPU,
+"checker" on a GPU: see below), lanes (threads per tree pair, kernels/rrt_connect.py "Lanes": 1 on the CPU, 32 on a
+GPU, where on the published set on an H100 they took the median from 37.5 to 31.0 ms and the p95 from 227 to 100
+ms). plan_motion's `smooth=False` does not reach a planner: pass shortcut=0.
 
 Shortcutting. "kernel": kernels/shortcut.py, one thread that tries the attempts one after another with
 certified edges; the path stays certified. "checker": planning/motion/shortcut.py's rounds, each of many
@@ -55,7 +55,7 @@ RRTC_OPTIONS = ("range", "pairs", "max_nodes", "shortcut", "shortcut_gain", "cer
                 "shortcut_on", "lanes")
 RANGE = 0.6  # [rad]
 SHORTCUT_ATTEMPTS = 32
-SHORTCUT_GAIN = 0.03  # [rad] a random shortcut that would shorten the path by less is not checked
+SHORTCUT_GAIN = 0.01  # [rad] a random shortcut that would shorten the path by less is not checked
 CERTIFY = 0.2  # [m]
 LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
