@@ -37,7 +37,10 @@ stops once best <= stop. This kernel passes offset 0 and scale 1.0, so `best` is
 A link's world primitives and the self-collision pairs can also be culled beforehand: `primitive_live(live,
 row, l, g)` and `pair_live(live, row, k)` (an int: everything; a [rows, L + 1] uint64 array: bit g of
 live[row, l] for link l's g-th primitive in kind order, bit k of live[row, L] for pair k, the first 64 of
-each only) say which are tested at all; certify culls those an edge never brings within its levels.
+each only) say which are tested at all; certify culls those an edge never brings within its levels. The terms
+can also be divided among the lanes of a block (`lanes`, kernels/lanes.py: world work item l + g for link l's
+primitive g, pair k, held-object items after them); `clearance_terms` then returns the minimum over the lanes
+to every lane. This kernel passes the int 0: one thread does every term.
 
 Not differentiable (no adjoint is generated); lengths in metres, angles in radians.
 """
