@@ -322,7 +322,7 @@ def test_planner_options_are_checked(robot_cpu, pair):
     """A misspelt option is an error naming it and the planner's options, not silently ignored; 'auto'
     accepts the options of any planner it tries."""
     world = PlanningWorld((TABLE,))
-    with pytest.raises(InputError, match="planner 'rrtc' has no option 'rnage'; its options: certify, local"):
+    with pytest.raises(InputError, match="planner 'rrtc' has no option 'rnage'; its options: certify, lanes, local"):
         plan_motion(robot_cpu, world, *pair, planner="rrtc", options={"rnage": 0.3})
     with pytest.raises(InputError, match="planner 'prm' has no option 'k_max'"):
         plan_motion(robot_cpu, world, *pair, planner="prm", options={"k_max": 3})
