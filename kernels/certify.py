@@ -86,7 +86,8 @@ class CheckModel:
     row checks; edge_world [rows, L]: scratch, per link its edge's constant rate, growth (module docstring,
     "Link rates") and bound-centre motion per unit t; edge_live [rows, L + 1]: scratch, per link the world
     primitives its edge can open, then the self-collision pairs it can (module docstring, "Culled
-    primitives"); cull: 1 to cull them, 0 not;
+    primitives"); edge_axis [rows, L]: scratch, at an edge sample the world direction of each revolute link's
+    joint axis; cull: 1 to cull them, 0 not;
     threshold, cap, resolution [m]; angular_resolution [rad]; evaluations: a counter per scratch row that
     certified_radius increments (one row per thread)."""
 
@@ -102,6 +103,7 @@ class CheckModel:
     edge_scale: wp.array2d(dtype=float)
     edge_world: wp.array2d(dtype=wp.vec3)
     edge_live: wp.array2d(dtype=wp.uint64)
+    edge_axis: wp.array2d(dtype=wp.vec3)
     cull: int
     threshold: float
     cap: float
@@ -158,11 +160,20 @@ def _link_edge_terms(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb:
 
 
 @wp.func
+def _joint_axes(m: CheckModel, i: int, link_pose: wp.array2d(dtype=wp.transform)):
+    """m.edge_axis[i, x]: the world direction of each actuated revolute link x's joint axis at the configuration
+    whose link poses are link_pose[i] (once per sample, for every link below x: `_link_rate_here`)."""
+    for x in range(m.edge_axis.shape[1]):
+        if m.tree.q_index[x] >= 0 and m.tree.joint_type[x] == JOINT_REVOLUTE:
+            m.edge_axis[i, x] = wp.quat_rotate(wp.transform_get_rotation(link_pose[i, x]), m.tree.joint_axis[x])
+
+
+@wp.func
 def _link_rate_here(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: int, i: int,
                     link_pose: wp.array2d(dtype=wp.transform), l: int):
     """alpha_l [m per unit t]: how fast link l's bounding sphere moves along the edge at the configuration whose
-    link poses are link_pose[i] (sum over l's actuated ancestors x of |dq_x| times the distance of the bound's
-    centre from x's axis plus the bound's radius; |dq_x| for a prismatic x)."""
+    link poses are link_pose[i] and joint axes m.edge_axis[i] (sum over l's actuated ancestors x of |dq_x| times
+    the distance of the bound's centre from x's axis plus the bound's radius; |dq_x| for a prismatic x)."""
     centre = wp.transform_point(link_pose[i, l], m.spheres.bound_local[l])
     radius = m.spheres.bound_radius[l]
     alpha = float(0.0)
@@ -172,9 +183,8 @@ def _link_rate_here(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, rb: 
         if col >= 0:
             dq = wp.abs(nodes[rb, col] - nodes[ra, col])
             if m.tree.joint_type[x] == JOINT_REVOLUTE:
-                pose = link_pose[i, x]
-                axis = wp.quat_rotate(wp.transform_get_rotation(pose), m.tree.joint_axis[x])
-                alpha += dq * (wp.length(wp.cross(centre - wp.transform_get_translation(pose), axis)) + radius)
+                origin = wp.transform_get_translation(link_pose[i, x])
+                alpha += dq * (wp.length(wp.cross(centre - origin, m.edge_axis[i, x])) + radius)
             else:
                 alpha += dq
         x = m.tree.parent[x]
@@ -238,6 +248,7 @@ def edge_sample_radius(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, r
     fk_link_tree(q, i, m.tree, link_pose)
     if first:
         _cull_terms(m, i, link_pose, t, level_max, lanes)
+    _joint_axes(m, i, link_pose)
     for l in range(m.spheres.link_count.shape[0]):
         if m.spheres.link_count[l] > 0:
             k = m.edge_world[i, l]
@@ -363,6 +374,7 @@ def scratch(model: CheckModel, rows: int) -> None:
         model.edge_scale = wp.zeros((rows, terms), dtype=float, device=device)
         model.edge_world = wp.zeros((rows, model.spheres.link_count.shape[0]), dtype=wp.vec3, device=device)
         model.edge_live = wp.zeros((rows, model.spheres.link_count.shape[0] + 1), dtype=wp.uint64, device=device)
+        model.edge_axis = wp.zeros((rows, model.tree.parent.shape[0]), dtype=wp.vec3, device=device)
 
 
 def certified_radii(model: CheckModel, q: wp.array) -> wp.array:
