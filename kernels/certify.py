@@ -249,13 +249,23 @@ def edge_sample_radius(m: CheckModel, nodes: wp.array2d(dtype=float), ra: int, r
     if first:
         _cull_terms(m, i, link_pose, t, level_max, lanes)
     _joint_axes(m, i, link_pose)
+    few = _primitive_total(m.world) <= 64  # then a zero mask culls every primitive of the link
     for l in range(m.spheres.link_count.shape[0]):
-        if m.spheres.link_count[l] > 0:
+        if m.spheres.link_count[l] > 0 and not (few and m.edge_live[i, l] == wp.uint64(0)):  # else: no use for it
             k = m.edge_world[i, l]
             rate = wp.min(k[0], _link_rate_here(m, nodes, ra, rb, i, link_pose, l) + 0.5 * level * k[1])
             m.edge_scale[i, l] = 1.0 / wp.max(rate, 1.0e-9)
     return clearance_terms(i, m.spheres, m.self_link_pairs, m.held, m.world, level, 0.0, level, m.threshold,
                            m.edge_scale, i, link_pose, m.edge_live, lanes)
+
+
+@wp.func
+def _primitive_total(world: Primitives):
+    """The world's primitives of every kind."""
+    n = int(0)
+    for kind in range(PRIMITIVE_KINDS):
+        n += primitive_count(world, kind)
+    return n
 
 
 STACK = 32  # pending intervals of a bisection (depth <= log2 of the samples per edge, plus one per level)
