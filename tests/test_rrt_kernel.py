@@ -159,6 +159,7 @@ def _link_rates_kernel(m: certify.CheckModel, nodes: wp.array2d(dtype=float), t:
     for j in range(nodes.shape[1]):
         q[e, j] = nodes[2 * e, j] + t[e] * (nodes[2 * e + 1, j] - nodes[2 * e, j])
     kin.fk_link_tree(q, e, m.tree, link_pose)
+    certify._joint_axes(m, e, link_pose)
     for l in range(out.shape[1]):
         k = certify._link_edge_terms(m, nodes, 2 * e, 2 * e + 1, l)
         out[e, l] = wp.vec3(certify._link_rate_here(m, nodes, 2 * e, 2 * e + 1, e, link_pose, l), k[1], k[0])
@@ -170,7 +171,7 @@ def test_link_rates_bound_how_far_each_links_spheres_move(robot_cpu):
     sphere kernel at both ends of the move); and alpha_l is well below the walk's constant rate, the point of it."""
     robot = robot_cpu
     checker = CollisionChecker(robot, PlanningWorld())
-    model = check_model(checker)
+    model = check_model(checker, rows=200)  # a scratch row per edge
     rng = np.random.default_rng(5)
     qa = random_configurations(robot, 200, seed=6)
     qb = np.clip(qa + rng.normal(0.0, 0.6, qa.shape), robot.joint_limits.lower, robot.joint_limits.upper)
