@@ -409,8 +409,9 @@ def test_lanes_of_a_block_search_as_one_thread(robot_cpu, monkeypatch, held):
         rrt_connect_kernel(problem(robot_cpu, world, qs, qg, lanes=5))
     monkeypatch.setattr(wp.config, "enable_cpu_blocks", True)
     for seed in (0, 1):
-        one, five = (rrt_connect_kernel(problem(robot_cpu, world, qs, qg, seed=seed, shortcut=0, lanes=lanes))
-                     for lanes in (1, 5))
+        # budget: the first call compiles the 5-lane kernel variant (a minute on a cold kernel cache)
+        one, five = (rrt_connect_kernel(problem(robot_cpu, world, qs, qg, budget=600.0, seed=seed, shortcut=0,
+                                                lanes=lanes)) for lanes in (1, 5))
         assert five.stats["lanes"] == 5 and one.stats["lanes"] == 1
         np.testing.assert_array_equal(one.path, five.path)
         for key in ("iterations", "nodes", "search_evaluations"):
