@@ -14,7 +14,8 @@ whole search on the same data and takes the same branches, and only the work ins
 configuration's collision terms (link x world primitive, self-collision pair, held-object term) and the
 nearest-neighbour scan, combined by tile reductions (kernels/lanes.py, which also gives the rules such shared
 code keeps). The answer is the one thread's (tests/test_rrt_kernel.py runs both on Warp's CPU blocks). `team`
-= the int 0 compiles to one thread per pair, the CPU's layout.
+= the int 0 compiles to one thread per pair, the CPU's layout. The two layouts are two kernels of one body, each
+in a Warp module of its own (`search_kernel`), so a device builds only the one it runs.
 
 A launch runs at most `iterations` iterations per pair and keeps all state (nodes, parents, certified
 radii, node counts, iteration counts, RNG states) in device arrays, so the host can launch again until a
@@ -83,8 +84,7 @@ def _steer(nodes: wp.array2d(dtype=float), src: int, target: wp.array2d(dtype=fl
     return d <= step
 
 
-@wp.kernel(enable_backward=False)
-def rrt_connect_kernel(
+def _rrt_connect(
     # In:
     m: CheckModel,
     lower: wp.array(dtype=float),                  # [dof] joint limits [rad]
@@ -190,13 +190,28 @@ def rrt_connect_kernel(
     rng[p] = state
 
 
-for _team in (int, wp.vec2i):  # both variants exist before any launch (ahead-of-time compiles build them)
-    wp.overload(rrt_connect_kernel, {"team": _team})
+LANES = 32  # lanes per tree pair on a GPU (the planner's default, kernels/lanes.py)
+_KERNELS: dict = {}  # whether lanes -> the search kernel of that layout
+
+
+def search_kernel(lanes: bool) -> wp.Kernel:
+    """The search kernel for one thread per pair (`team` int) or for lanes (`team` wp.vec2i), each in a Warp module
+    of its own, made at first use: a device builds only the variant it launches (a GPU the lanes, the CPU the one
+    thread), and the lanes variant only at the block size of its launches (Warp builds a module once per block
+    size, `warmup.compile_all` at LANES): one module with both had been built twice over on a GPU, at the default
+    block size and then at the lanes', four variant builds of minutes each."""
+    kernel = _KERNELS.get(lanes)
+    if kernel is None:
+        name = "rrt_connect_lanes_kernel" if lanes else "rrt_connect_kernel"
+        kernel = _KERNELS[lanes] = wp.kernel(_rrt_connect, enable_backward=False, name=name,
+                                             module=f"{__name__}.{name}")
+        wp.overload(kernel, {"team": wp.vec2i if lanes else int})
+    return kernel
 
 
 @dataclasses.dataclass(eq=False)  # identity: recorded launches are cached per state
 class RRTConnectState:
-    """Device arrays of a search of `pairs` tree pairs with `capacity` nodes per tree (`rrt_connect_kernel`)."""
+    """Device arrays of a search of `pairs` tree pairs with `capacity` nodes per tree (`search_kernel`)."""
 
     pairs: int
     capacity: int
@@ -270,7 +285,7 @@ def run(state: RRTConnectState, model: CheckModel, lower: wp.array, upper: wp.ar
 
 
 class RecordedSearch:
-    """rrt_connect_kernel recorded once for a search (wp.launch record_cmd): later launches set only the
+    """The search kernel recorded once for a search (wp.launch record_cmd): later launches set only the
     iteration count, so the CheckModel struct and the state arrays are packed once per search, not per launch.
 
     Args: as `run`, less the iteration count; calling it with `iterations` launches them."""
@@ -281,13 +296,14 @@ class RecordedSearch:
         team = int(0) if lanes == 1 else wp.vec2i(0, lanes)
         device = wp.get_device(state.nodes.device)
         block = lanes if lanes > 1 else (256 if device.is_cuda else 1)  # the CPU: pairs one after another
-        self.cmd = wp.launch(rrt_connect_kernel, dim=(state.pairs, lanes), block_dim=block,
+        kernel = search_kernel(lanes > 1)
+        self.cmd = wp.launch(kernel, dim=(state.pairs, lanes), block_dim=block,
                              device=state.nodes.device, record_cmd=True,
                              inputs=[model, lower, upper, int(seed) & 0x7FFFFFFF, float(step), float(local),
                                      float(sigma), state.capacity, self.iterations, team],
                              outputs=[state.nodes, state.parent, state.radius, state.count, state.iteration,
                                       state.rng, state.status, state.found, state.q, state.link_pose])
-        self.labels = [a.label for a in rrt_connect_kernel.adj.args]
+        self.labels = [a.label for a in kernel.adj.args]
         self.index = self.labels.index("iterations")
 
     def configure(self, model: CheckModel, *, seed: int, step: float, local: float, sigma: float) -> None:

@@ -59,7 +59,7 @@ SHORTCUT_GAIN = 0.01  # [rad] a random shortcut that would shorten the path by l
 CERTIFY = 0.2  # [m]
 LOCAL, SIGMA = 0.4, 0.5  # fraction of samples drawn around the extending tree's root, their std [rad]
 FIRST_LAUNCH, MAX_LAUNCH = 8, 1024  # iterations per pair and launch
-LANES = 32  # threads per tree pair on a GPU (kernels/lanes.py)
+LANES = rrt_connect.LANES  # threads per tree pair on a GPU (kernels/lanes.py)
 
 _STATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> {(pairs, capacity): state}
 _LIMITS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # robot -> (limits, (lower, upper) arrays)
