@@ -239,6 +239,19 @@ def test_direct_edge_in_free_space(robot):
     assert out.stats["direct"] and len(out.path) == 2
 
 
+def test_the_warm_up_builds_the_search_layout_the_cpu_runs(robot_cpu):
+    """Warp builds a module once per block size. The session's warm-up (kernels/warmup.compile_all) built the
+    one-thread search module at the CPU's block size 1, and a search then launches it without another build."""
+    from tiptop_warp.kernels import rrt_connect
+
+    module = rrt_connect.search_kernel(lanes=False).module
+    built = set(module.execs)
+    assert len(built) == 1 and next(iter(built))[1] == 1
+    world, qs, qg = load(robot_cpu, "cage/0001")
+    assert rrt_connect_kernel(problem(robot_cpu, world, qs, qg, shortcut=0)).stats["search_evaluations"] > 20
+    assert set(module.execs) == built
+
+
 def walled_off(robot):
     """A held sphere 15 cm beyond the fingertips and, at the goal, a closed hollow cube around it (8 cm inside,
     1 cm walls): the goal is valid, but no collision-free path reaches it from outside the cube."""
