@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 import warp as wp
 
-from tiptop_warp.kernels.certify import CheckModel, certified_radius, edge_free, row_radius
+from tiptop_warp.kernels.certify import CheckModel, certified_radii, certified_radius, edge_free
 from tiptop_warp.kernels.lanes import lane_of
 from tiptop_warp.planning.motion import CollisionChecker, bench
 from tiptop_warp.planning.motion.rrt_kernel import check_model
@@ -66,13 +66,6 @@ for _team in (int, wp.vec2i):
     wp.overload(_edges_kernel, {"team": _team})
 
 
-@wp.kernel(enable_backward=False)
-def _row_radius_kernel(m: CheckModel, q: wp.array2d(dtype=float), scratch: wp.array2d(dtype=float),
-                       link_pose: wp.array2d(dtype=wp.transform), out: wp.array(dtype=float)):
-    i = wp.tid()
-    out[i] = row_radius(m, q, i, scratch, i, link_pose, int(0))
-
-
 def _timed(kernel, dim, block, inputs, device, repeats: int) -> float:
     """The least of `repeats` launch times [s] (CUDA events; wall time on the CPU)."""
     best = np.inf
@@ -109,8 +102,7 @@ def main() -> None:
         n = q.shape[0]
         scratch = wp.zeros((max(n, args.pairs), robot.dof), dtype=float, device=device)
         link_pose = wp.zeros((max(n, args.pairs), m.tree.parent.shape[0]), dtype=wp.transform, device=device)
-        radius = wp.zeros(n, dtype=float, device=device)
-        wp.launch(_row_radius_kernel, dim=n, inputs=[m, q, scratch, link_pose, radius], device=device)
+        radius = certified_radii(m, q)  # the edges' end radii
         out = wp.zeros(args.pairs, dtype=float, device=device)
         stride = int(np.clip(round(args.edge / (np.linalg.norm(qg - qs) / args.count)), 1, args.count // 2))
         edges = args.count + 1 - stride
